@@ -1,0 +1,18 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the app. Its callback runs the
+// command and stores the exit code in `exit_code`; InputError escaping a callback means exit 2.
+#include <CLI/CLI.hpp>
+
+namespace hscell::cli {
+
+void add_run_command(CLI::App& app, int& exit_code);
+void add_campaign_command(CLI::App& app, int& exit_code);
+void add_fit_command(CLI::App& app, int& exit_code);
+void add_model_command(CLI::App& app, int& exit_code);
+void add_plot_command(CLI::App& app, int& exit_code);
+void add_export_lammps_command(CLI::App& app, int& exit_code);
+
+// For subcommands that exist in the design but are not built yet.
+int not_built_yet(const char* name);
+
+}  // namespace hscell::cli

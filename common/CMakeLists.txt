@@ -1,0 +1,8 @@
+add_library(hscell_common
+  input_error.cpp
+  did_you_mean.cpp
+  atomic_file.cpp
+  csv_table.cpp
+)
+target_include_directories(hscell_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hscell_common PUBLIC nlohmann_json::nlohmann_json)

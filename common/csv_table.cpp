@@ -1,0 +1,157 @@
+#include "common/csv_table.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "common/atomic_file.hpp"
+#include "common/did_you_mean.hpp"
+#include "common/input_error.hpp"
+
+namespace hscell {
+namespace {
+
+std::string trim(const std::string& s) {
+  std::size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return {};
+  std::size_t b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trim(cur));
+  return out;
+}
+
+bool parse_double(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const char* b = s.data();
+  const char* e = b + s.size();
+  if (*b == '+') ++b;
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (ec == std::errc::result_out_of_range) return false;
+  return ec == std::errc() && p == e;
+}
+
+}  // namespace
+
+std::string format_double(double v) {
+  char buf[64];
+  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, p);
+}
+
+CsvTable::CsvTable(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+bool CsvTable::has_column(const std::string& name) const {
+  for (const auto& c : columns_)
+    if (c == name) return true;
+  return false;
+}
+
+std::size_t CsvTable::column_index(const std::string& name) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    if (columns_[i] == name) return i;
+  std::string list;
+  for (const auto& c : columns_) {
+    if (!list.empty()) list += ", ";
+    list += c;
+  }
+  throw InputError("no column '" + name + "'" + did_you_mean(name, columns_) + "; columns are: " + list);
+}
+
+std::vector<double> CsvTable::column(const std::string& name) const {
+  std::size_t j = column_index(name);
+  std::vector<double> out(rows());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = at(i, j);
+  return out;
+}
+
+void CsvTable::add_row(const std::vector<double>& values) {
+  if (values.size() != columns_.size())
+    throw std::logic_error("CsvTable::add_row: " + std::to_string(values.size()) + " values for " +
+                           std::to_string(columns_.size()) + " columns");
+  data_.insert(data_.end(), values.begin(), values.end());
+}
+
+std::string CsvTable::header_line(const std::vector<std::string>& columns) {
+  std::string s;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i) s += ',';
+    s += columns[i];
+  }
+  return s + "\n";
+}
+
+std::string CsvTable::row_line(const std::vector<double>& values) {
+  std::string s;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) s += ',';
+    s += format_double(values[i]);
+  }
+  return s + "\n";
+}
+
+std::string CsvTable::to_string() const {
+  std::string s = header_line(columns_);
+  std::vector<double> row(columns_.size());
+  for (std::size_t i = 0; i < rows(); ++i) {
+    for (std::size_t j = 0; j < columns_.size(); ++j) row[j] = at(i, j);
+    s += row_line(row);
+  }
+  return s;
+}
+
+CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t lineno = 0;
+  CsvTable t;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    auto fields = split_fields(line);
+    std::string where = source + ":" + std::to_string(lineno);
+    if (!have_header) {
+      for (const auto& f : fields)
+        if (f.empty()) throw_input_error(where, "empty column name in header");
+      t.columns_ = fields;
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != t.columns_.size())
+      throw_input_error(where, std::to_string(fields.size()) + " fields, header has " +
+                                   std::to_string(t.columns_.size()));
+    for (std::size_t j = 0; j < fields.size(); ++j) {
+      double v;
+      if (!parse_double(fields[j], v))
+        throw_input_error(where, "column '" + t.columns_[j] + "': '" + fields[j] + "' is not a number");
+      t.data_.push_back(v);
+    }
+  }
+  if (!have_header) throw_input_error(source, "empty CSV file (no header)");
+  return t;
+}
+
+CsvTable CsvTable::read(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw_input_error(path.string(), "cannot open file");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse(ss.str(), path.string());
+}
+
+void CsvTable::write_atomic(const std::filesystem::path& path) const { write_file_atomic(path, to_string()); }
+
+}  // namespace hscell

@@ -1,0 +1,1 @@
+# tests of continuum/ (one file per unit)

@@ -1,0 +1,1 @@
+# tests of dem/ (one file per unit)

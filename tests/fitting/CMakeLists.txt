@@ -1,0 +1,1 @@
+# tests of fitting/ (one file per unit)
