@@ -1,1 +1,4 @@
 # tests of continuum/ (one file per unit)
+hscell_test(test_continuum
+  SOURCES test_ode_solver.cpp test_depth_models.cpp
+  LIBS hscell_continuum)
