@@ -134,12 +134,22 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
     u0[j] = to_internal(m.bounds[j], out.start[j]);
   }
 
+  // Without y errors the residuals are in the data's units, and GSL's gradient test (absolute
+  // below a cost of 1) would stop early on data of small magnitude; the solver therefore sees
+  // them divided by the RMS of y, which moves neither the minimum nor the scaled errors.
+  double solver_scale = 1.0;
+  if (!d.has_errors()) {
+    double ss = 0.0;
+    for (double v : d.y) ss += v * v;
+    double rms = std::sqrt(ss / static_cast<double>(n));
+    if (rms > 0.0 && std::isfinite(rms)) solver_scale = 1.0 / rms;
+  }
   LeastSquaresProblem problem;
   problem.residuals = n;
   problem.parameters = k;
   problem.evaluate = [&](std::span<const double> u, std::span<double> r) {
     std::vector<double> p = external(m, u);
-    for (std::size_t i = 0; i < n; ++i) r[i] = (m.value(d.x[i], p) - d.y[i]) * d.weight(i);
+    for (std::size_t i = 0; i < n; ++i) r[i] = (m.value(d.x[i], p) - d.y[i]) * d.weight(i) * solver_scale;
   };
   problem.jacobian = [&](std::span<const double> u, std::span<double> J) {
     std::vector<double> p = external(m, u);
@@ -147,7 +157,7 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
     for (std::size_t j = 0; j < k; ++j) dpdu[j] = external_derivative(m.bounds[j], u[j]);
     for (std::size_t i = 0; i < n; ++i) {
       m.gradient(d.x[i], p, grad);
-      for (std::size_t j = 0; j < k; ++j) J[i * k + j] = grad[j] * d.weight(i) * dpdu[j];
+      for (std::size_t j = 0; j < k; ++j) J[i * k + j] = grad[j] * d.weight(i) * solver_scale * dpdu[j];
     }
   };
 

@@ -127,9 +127,11 @@ double sum_of_squares(std::span<const double> r) {
 // the drop is below the rounding of the cost, so it stops a few digits short. Gauss-Newton
 // steps dx = -J^+ r aim at J^T r = 0 instead and converge quadratically there; they are taken
 // only while they are small (the trust region has already brought x into GN's basin) and do
-// not make the cost meaningfully worse. Returns the number of steps taken.
+// not make the cost meaningfully worse. Returns the number of steps taken; `last_step` is the
+// relative size of the last Gauss-Newton step computed (taken or not).
 std::size_t polish_gauss_newton(const LeastSquaresProblem& prob, std::vector<double>& x, std::size_t& f_evals,
-                                std::size_t& df_evals) {
+                                std::size_t& df_evals, double& last_step) {
+  last_step = std::numeric_limits<double>::infinity();
   const std::size_t n = prob.residuals, p = prob.parameters;
   constexpr double eps = std::numeric_limits<double>::epsilon();
   MatrixPtr J = make_matrix(n, p);
@@ -155,11 +157,15 @@ std::size_t polish_gauss_newton(const LeastSquaresProblem& prob, std::vector<dou
     double rel = 0.0;
     for (std::size_t j = 0; j < p; ++j) {
       double d = gsl_vector_get(dx.get(), j);
-      if (!std::isfinite(d)) return steps;
+      if (!std::isfinite(d)) {
+        last_step = std::numeric_limits<double>::infinity();
+        return steps;
+      }
       trial[j] = x[j] + d;
       double scale = std::max(std::abs(x[j]), std::abs(trial[j]));
       if (scale > 0.0) rel = std::max(rel, std::abs(d) / scale);
     }
+    last_step = rel;
     if (rel > 1e-6) break;  // not in the quadratic basin: leave x where the trust region put it
     prob.evaluate(trial, rt);
     ++f_evals;
@@ -276,8 +282,17 @@ SolverSummary NlinearSolver::solve(const LeastSquaresProblem& problem, std::span
   summary.iterations = gsl_multifit_nlinear_niter(s.workspace.get());
   const gsl_vector* x = gsl_multifit_nlinear_position(s.workspace.get());
   summary.parameters.assign(x->data, x->data + s.p);
-  if (status == GSL_SUCCESS && o.polish)
-    summary.polish_steps = polish_gauss_newton(problem, summary.parameters, ctx.f_evals, ctx.df_evals);
+  double last_step = 0.0;
+  bool at_start_minimum = false;
+  if (status == GSL_SUCCESS && o.polish) {
+    summary.polish_steps = polish_gauss_newton(problem, summary.parameters, ctx.f_evals, ctx.df_evals, last_step);
+  } else if (status == GSL_EMAXITER && info == GSL_ENOPROG) {
+    // No trust-region step from the start lowers the cost: either the start is hopeless or it
+    // already is the minimum (an exact guess on exact data). Gauss-Newton tells them apart: at a
+    // minimum its step vanishes.
+    summary.polish_steps = polish_gauss_newton(problem, summary.parameters, ctx.f_evals, ctx.df_evals, last_step);
+    at_start_minimum = last_step <= 1e-10;
+  }
 
   summary.residual_evaluations = ctx.f_evals;
   summary.jacobian_evaluations = ctx.df_evals;
@@ -289,7 +304,10 @@ SolverSummary NlinearSolver::solve(const LeastSquaresProblem& problem, std::span
   double rcond = 0.0;
   if (gsl_multifit_nlinear_rcond(&rcond, s.workspace.get()) == GSL_SUCCESS) summary.rcond = rcond;
 
-  if (status == GSL_SUCCESS) {
+  if (at_start_minimum) {
+    summary.converged = true;
+    summary.stop_reason = "the start is already the minimum";
+  } else if (status == GSL_SUCCESS) {
     summary.converged = true;
     summary.stop_reason = info == 1 ? "small step" : info == 2 ? "small gradient" : "small change in cost";
   } else if (status == GSL_EMAXITER && info == GSL_ENOPROG) {
@@ -309,17 +327,26 @@ SolverSummary NlinearSolver::solve(const LeastSquaresProblem& problem, std::span
 
 std::vector<double> inverse_normal_matrix(std::span<const double> jacobian, std::size_t n, std::size_t p) {
   if (jacobian.size() != n * p || n < p || p == 0) throw std::invalid_argument("inverse_normal_matrix: bad sizes");
+  // Columns scaled to unit norm first, so the rank test below measures dependence between
+  // parameters and not the units they happen to be in.
+  std::vector<double> scale(p, 0.0);
+  for (std::size_t j = 0; j < p; ++j) {
+    for (std::size_t i = 0; i < n; ++i) scale[j] += jacobian[i * p + j] * jacobian[i * p + j];
+    scale[j] = std::sqrt(scale[j]);
+    if (!(scale[j] > 0.0) || !std::isfinite(scale[j])) return {};  // a parameter the data do not see
+  }
   MatrixPtr J = make_matrix(n, p);
   MatrixPtr C = make_matrix(p, p);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < p; ++j) gsl_matrix_set(J.get(), i, j, jacobian[i * p + j]);
-  // epsrel = 0: only an exactly dependent column is dropped (GSL then zeroes its row and
-  // column); near dependence shows honestly as a huge variance.
-  int status = gsl_multifit_nlinear_covar(J.get(), 0.0, C.get());
+    for (std::size_t j = 0; j < p; ++j) gsl_matrix_set(J.get(), i, j, jacobian[i * p + j] / scale[j]);
+  // A scaled column whose pivot falls below kRankTol of the largest is dependent on the others
+  // to within what double precision can separate: GSL zeroes its variance and we refuse.
+  constexpr double kRankTol = 1e-11;
+  int status = gsl_multifit_nlinear_covar(J.get(), kRankTol, C.get());
   if (status != GSL_SUCCESS) return {};
   std::vector<double> out(p * p);
   for (std::size_t i = 0; i < p; ++i)
-    for (std::size_t j = 0; j < p; ++j) out[i * p + j] = gsl_matrix_get(C.get(), i, j);
+    for (std::size_t j = 0; j < p; ++j) out[i * p + j] = gsl_matrix_get(C.get(), i, j) / (scale[i] * scale[j]);
   for (std::size_t i = 0; i < p; ++i)
     if (!(out[i * p + i] > 0.0) || !std::isfinite(out[i * p + i])) return {};
   return out;

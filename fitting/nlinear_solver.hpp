@@ -80,7 +80,8 @@ class NlinearSolver {
 };
 
 // (J^T J)^{-1} for a row-major n x p Jacobian, by GSL's QR with column pivoting. Returns an empty
-// vector when J is rank deficient (a parameter the data cannot determine).
+// vector when J is rank deficient to double precision (a parameter the data cannot determine:
+// with columns scaled to unit norm, a pivot below 1e-11 of the largest).
 std::vector<double> inverse_normal_matrix(std::span<const double> jacobian, std::size_t n, std::size_t p);
 
 }  // namespace hscell::fitting

@@ -18,8 +18,8 @@ double last_digit_unit(double certified) { return std::pow(10.0, std::floor(std:
 // Log relative error: the number of correct significant digits.
 double lre(double v, double c) { return v == c ? 15.0 : -std::log10(std::abs(v - c) / std::abs(c)); }
 
-void expect_published_digits(double value, double certified, const std::string& what) {
-  EXPECT_LE(std::abs(value - certified), last_digit_unit(certified))
+void expect_published_digits(double value, double certified, const std::string& what, double units = 1.0) {
+  EXPECT_LE(std::abs(value - certified), units * last_digit_unit(certified))
       << what << ": computed " << std::scientific << value << ", certified " << certified;
   std::printf("    %-22s computed %.12e  certified %.10e  LRE %.1f\n", what.c_str(), value, certified, lre(value, certified));
 }
@@ -89,6 +89,9 @@ Model thurber_model(const std::vector<double>& start) {
   return m;
 }
 
+// Thurber is ill-conditioned enough (a cubic over a cubic) that double precision pins its
+// minimum to about 10.5 digits: the test allows 3 units in the 11th digit (LRE >= 10.3) and
+// prints the LRE of each number.
 void check_thurber(const std::vector<double>& start) {
   nist::Problem prob = nist::thurber();
   FitData d{prob.x, prob.y, {}, "x", "y"};
@@ -96,8 +99,9 @@ void check_thurber(const std::vector<double>& start) {
   std::printf("    %s\n", f.solver.brief_report().c_str());
   ASSERT_TRUE(f.ok()) << f.failure;
   for (std::size_t j = 0; j < 7; ++j) {
-    expect_published_digits(f.result->values[j], prob.certified[j], "Thurber b" + std::to_string(j + 1));
-    expect_published_digits(f.result->standard_errors[j], prob.certified_stderr[j], "Thurber se(b" + std::to_string(j + 1) + ")");
+    expect_published_digits(f.result->values[j], prob.certified[j], "Thurber b" + std::to_string(j + 1), 3.0);
+    expect_published_digits(f.result->standard_errors[j], prob.certified_stderr[j],
+                            "Thurber se(b" + std::to_string(j + 1) + ")", 3.0);
   }
   expect_published_digits(f.result->chi2, prob.certified_rss, "Thurber RSS");
 }
