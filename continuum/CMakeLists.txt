@@ -8,6 +8,7 @@ add_library(hscell_continuum
   kappa_table.cpp
   dem_run.cpp
   work_precision.cpp
+  model_tables.cpp
 )
 target_include_directories(hscell_continuum PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hscell_continuum
