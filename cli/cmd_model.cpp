@@ -220,11 +220,12 @@ int run_heap(const CLI::App& sub, const ModelArgs& a) {
   }
 
   const hc::HeapCurve curve = hc::predict_heap(p, N, opt);
+  const double l_used = p.kappa_fn ? hc::infinite_length : p.column_law().decay_length();
   std::ostringstream s;
   s << "model heap: w " << format_double(p.w) << ", theta_deg " << format_double(p.theta_deg) << ", rho "
     << format_double(p.rho) << ", mu_w " << format_double(p.mu_w);
   if (p.kappa_fn) s << ", kappa from " << a.kappa_table;
-  else s << ", kappa " << format_double(p.kappa) << " (l = " << format_double(l) << ")";
+  else s << ", kappa " << format_double(p.kappa) << " (l = " << format_double(l_used) << ")";
   if (p.z0 > 0) s << ", z0 " << format_double(p.z0);
   s << origin.str() << "; " << N.size() << " piles (" << method_summary(opt, curve.stats) << ")";
   const CsvTable table = batch_rows.empty() ? hc::heap_table(curve)

@@ -1,11 +1,13 @@
 // Work-precision table of the CVODE-integrated Hele-Shaw slab against its closed form, for BDF
 // and Adams at rtol 1e-3 ... 1e-12, and the stiff column (decay length 1e-6 over depth 1e4).
 // Prints Markdown, so the table in bench/continuum/README.md is this program's output.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "continuum/depth_profile.hpp"
+#include "continuum/heap_model.hpp"
 #include "continuum/work_precision.hpp"
 
 using namespace hscell::continuum;
@@ -35,6 +37,23 @@ void stiff_row(Method m) {
   }
 }
 
+// The heap system (6 states) with l = 6e-6 against piles up to 4000 grains high.
+void stiff_heap_row() {
+  HeapParams p;
+  p.theta_deg = 25.0;
+  p.kappa = 1e6;
+  std::array<double, 3> N{1e3, 1e6, 1e8};
+  SolverOptions opt;
+  opt.rtol = 1e-9;
+  opt.atol = 1e-14;
+  HeapCurve c = predict_heap(p, N, opt);
+  double worst = 0.0;
+  for (const HeapState& s : c.states)
+    worst = std::max(worst, std::abs((s.F_b + s.wall_friction_z) / s.weight - 1.0));
+  std::printf("| BDF, heap (l = 6e-6, H up to %.0f) | force balance %.1e | %ld | %ld | %ld |\n",
+              c.states.back().H, worst, c.stats.steps, c.stats.total_rhs_evals(), c.stats.error_test_failures);
+}
+
 }  // namespace
 
 int main() {
@@ -57,5 +76,6 @@ int main() {
   std::printf("|---|---|---|---|---|\n");
   stiff_row(Method::bdf);
   stiff_row(Method::adams);
+  stiff_heap_row();
   return 0;
 }
