@@ -9,6 +9,7 @@ add_library(hscell_fitting
   models_theta.cpp
   model_registry.cpp
   fit.cpp
+  fit_report.cpp
 )
 target_include_directories(hscell_fitting PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hscell_fitting PUBLIC hscell_common GSL::gsl)

@@ -163,6 +163,9 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
 
   NlinearSolver solver(n, k, options.solver);
   out.solver = solver.solve(problem, u0);
+  // Report costs as chi2 in the data's units, not in the solver's scaled ones.
+  out.solver.initial_cost /= solver_scale * solver_scale;
+  out.solver.final_cost /= solver_scale * solver_scale;
   if (!out.solver.converged) {
     out.failure = "the fit did not converge: " + out.solver.stop_reason;
     return out;

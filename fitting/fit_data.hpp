@@ -11,6 +11,7 @@ struct FitData {
   std::vector<double> yerr;  // empty: errors unknown, estimated from the scatter
   std::string x_name = "x";
   std::string y_name = "y";
+  std::string yerr_name;  // the error column's name, for reports
 
   std::size_t size() const { return x.size(); }
   bool has_errors() const { return !yerr.empty(); }

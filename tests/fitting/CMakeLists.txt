@@ -2,3 +2,7 @@
 hscell_test(test_fitting_nist SOURCES test_nist_strd.cpp LIBS hscell_fitting)
 hscell_test(test_fitting_models SOURCES test_models.cpp LIBS hscell_fitting)
 hscell_test(test_fitting_guess SOURCES test_starting_guess.cpp LIBS hscell_fitting)
+hscell_test(test_fitting_coverage SOURCES test_error_coverage.cpp LIBS hscell_fitting)
+hscell_test(test_fitting_bad_data SOURCES test_bad_data.cpp LIBS hscell_fitting)
+hscell_test(test_fitting_cli SOURCES test_cli_fit.cpp LIBS hscell_common)
+add_dependencies(test_fitting_cli hscell)

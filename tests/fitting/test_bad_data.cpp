@@ -1,0 +1,158 @@
+// Every kind of data no fit can honestly use is a clear error, and a failed fit carries no numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/input_error.hpp"
+#include "fitting/fit.hpp"
+#include "fitting/models.hpp"
+#include "synthetic.hpp"
+
+namespace hscell::fitting {
+namespace {
+
+using testing::exact_data;
+using testing::linspace;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+FitData good_janssen_data() {
+  FitData d = exact_data(janssen(), linspace(10.0, 1000.0, 8), {2.0, 300.0});
+  // Built then moved in: assigning short literals here trips GCC 12's -Wrestrict false positive.
+  std::string x_name = "N", y_name = "sigma_b";
+  d.x_name = std::move(x_name);
+  d.y_name = std::move(y_name);
+  return d;
+}
+
+// Runs the fit and returns the InputError message ("" when none was thrown).
+std::string input_error(const Model& m, const FitData& d) {
+  try {
+    fit(m, d);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_error(const Model& m, const FitData& d, const std::string& fragment) {
+  std::string msg = input_error(m, d);
+  EXPECT_NE(msg.find(fragment), std::string::npos) << "expected an error containing '" << fragment << "', got '" << msg << "'";
+}
+
+TEST(BadData, FewerPointsThanParameters) {
+  FitData d = exact_data(exponential(), {4.0, 8.0}, {20.0, 0.5, 3.0});
+  d.yerr = {0.1, 0.1};
+  expect_error(exponential(), d, "2 points for 3 parameters");
+}
+
+TEST(BadData, AsManyPointsAsParametersWithoutErrorsLeavesNoScatterEstimate) {
+  FitData d = exact_data(courrech(), {4.0, 8.0}, {20.0, 5.0});
+  expect_error(courrech(), d, "no degree of freedom");
+  d.yerr = {0.2, 0.2};  // with errors it is a well-posed (if exact) fit
+  EXPECT_EQ(input_error(courrech(), d), "");
+}
+
+TEST(BadData, NaNOrInfiniteValuesNameTheirPoint) {
+  FitData d = good_janssen_data();
+  d.x[3] = kNaN;
+  expect_error(janssen(), d, "N at point 4 is NaN");
+  d = good_janssen_data();
+  d.y[0] = kInf;
+  expect_error(janssen(), d, "sigma_b at point 1 is infinite");
+  d = good_janssen_data();
+  d.yerr.assign(d.size(), 0.1);
+  d.yerr[5] = kNaN;
+  expect_error(janssen(), d, "sigma_b error at point 6 is NaN");
+}
+
+TEST(BadData, ZeroOrNegativeErrors) {
+  FitData d = good_janssen_data();
+  d.yerr.assign(d.size(), 0.1);
+  d.yerr[2] = 0.0;
+  expect_error(janssen(), d, "error at point 3 is 0");
+  d.yerr[2] = -0.5;
+  expect_error(janssen(), d, "error at point 3 is -0.5");
+}
+
+TEST(BadData, AllXEqual) {
+  FitData d = good_janssen_data();
+  d.x.assign(d.size(), 500.0);
+  expect_error(janssen(), d, "all 8 values of N are equal");
+}
+
+TEST(BadData, SizeMismatch) {
+  FitData d = good_janssen_data();
+  d.y.pop_back();
+  expect_error(janssen(), d, "x has 8 values but y has 7");
+  d = good_janssen_data();
+  d.yerr = {0.1};
+  expect_error(janssen(), d, "but yerr has 1");
+}
+
+TEST(BadData, OutsideTheLawsDomain) {
+  FitData d = good_janssen_data();
+  d.x[0] = -1.0;
+  expect_error(janssen_sqrt(), d, "negative");
+  FitData t = exact_data(courrech(), linspace(2.0, 18.0, 6), {20.0, 5.0});
+  t.x[0] = 0.0;
+  expect_error(courrech(), t, "cell thicknesses must be > 0");
+  t = exact_data(courrech(), linspace(2.0, 18.0, 6), {20.0, 5.0});
+  t.y[1] = 0.41;  // fine: degrees
+  t.y[2] = 95.0;
+  expect_error(courrech(), t, "in (0, 90)");
+}
+
+TEST(FailedFits, NonConvergenceReturnsNoNumbers) {
+  FitData d = exact_data(exponential(), linspace(2.0, 18.0, 9), {21.0, 0.65, 3.8});
+  FitOptions opt;
+  opt.solver.max_iterations = 1;
+  opt.solver.polish = false;
+  opt.start = {40.0, 3.0, 0.3};
+  FitOutcome f = fit(exponential(), d, opt);
+  EXPECT_FALSE(f.ok());
+  EXPECT_FALSE(f.solver.converged);
+  EXPECT_NE(f.failure.find("did not converge"), std::string::npos) << f.failure;
+  EXPECT_NE(f.failure.find("iteration limit"), std::string::npos) << f.failure;
+  EXPECT_THROW(f.value("theta_inf"), std::logic_error);
+  EXPECT_THROW(f.standard_error("Delta"), std::logic_error);
+}
+
+TEST(FailedFits, ParametersTheDataCannotDetermineAreRefused) {
+  // Three parameters but only two distinct thicknesses: alpha and Delta trade off exactly.
+  FitData d;
+  d.x = {4.0, 4.0, 4.0, 10.0, 10.0, 10.0};
+  d.y = {30.0, 30.2, 29.8, 24.0, 24.1, 23.9};
+  FitOutcome f = fit(exponential(), d);
+  EXPECT_FALSE(f.ok());
+  EXPECT_FALSE(f.failure.empty());
+  std::printf("    %s\n", f.failure.c_str());
+}
+
+TEST(FailedFits, ADecayLengthRunningToZeroIsNotAResult) {
+  // Data already saturated at every x: the best Janssen curve has l -> 0, outside l > 0.
+  FitData d;
+  d.x = {100.0, 200.0, 300.0, 400.0, 500.0};
+  d.y = {5.0, 5.1, 4.9, 5.05, 4.95};
+  FitOutcome f = fit(janssen(), d);
+  EXPECT_FALSE(f.ok());
+  std::printf("    %s\n", f.failure.c_str());
+}
+
+TEST(FailedFits, ALayerDepthOfZeroIsAllowed) {
+  // Pure Janssen data through the hydrostatic model: z0 = 0 is inside its closed bound.
+  FitData d = exact_data(janssen(), linspace(1.0, 100.0, 30), {9.0, 18.0});
+  FitOutcome f = fit(hydrostatic(), d);
+  ASSERT_TRUE(f.ok()) << f.failure;
+  EXPECT_NEAR(f.value("y_sat"), 9.0, 1e-6);
+  EXPECT_NEAR(f.value("l"), 18.0, 1e-5);
+  // z0 enters the model only at second order near 0, so it creeps there slowly; 1e-3 of the
+  // data's depth range is zero for any practical purpose.
+  EXPECT_LT(f.value("z0"), 0.1);
+}
+
+}  // namespace
+}  // namespace hscell::fitting
