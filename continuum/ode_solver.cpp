@@ -8,6 +8,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -119,7 +120,10 @@ struct OdeSolver::Impl {
       std::rethrow_exception(e);
     }
     if (flag < 0) {
-      std::string msg = std::string(call) + " failed (" + CVodeGetReturnFlagName(flag) + ")";
+      // CVodeGetReturnFlagName hands over a malloc'd string.
+      char* name = CVodeGetReturnFlagName(flag);
+      std::string msg = std::string(call) + " failed (" + (name ? name : "?") + ")";
+      std::free(name);
       if (!last_message.empty()) msg += ": " + last_message;
       last_message.clear();
       throw SolverError(msg);
