@@ -27,7 +27,7 @@ void expect_published_digits(double value, double certified, const std::string& 
 // The Janssen model is NIST's y = b1 (1 - exp(-b2 x)) with y_sat = b1 and l = 1 / b2; the
 // linearised covariance maps exactly, so se(b2) = se(l) / l^2.
 void check_saturation_problem(const nist::Problem& prob, const std::vector<double>& start_b) {
-  FitData d{prob.x, prob.y, {}, "x", "y"};
+  FitData d{prob.x, prob.y, {}, "x", "y", ""};
   FitOptions opt;
   if (!start_b.empty()) opt.start = {start_b[0], 1.0 / start_b[1]};
   FitOutcome f = fit(janssen(), d, opt);
@@ -56,7 +56,7 @@ TEST(NistStrd, BoxBODThroughJanssenFromStart2) { check_saturation_problem(nist::
 // report numbers; the automatic guess (above) avoids the trap.
 TEST(NistStrd, BoxBODFromStart1IsRefusedNotMisreported) {
   nist::Problem prob = nist::boxbod();
-  FitData d{prob.x, prob.y, {}, "x", "y"};
+  FitData d{prob.x, prob.y, {}, "x", "y", ""};
   FitOptions opt;
   opt.start = {prob.start1[0], 1.0 / prob.start1[1]};
   FitOutcome f = fit(janssen(), d, opt);
@@ -94,7 +94,7 @@ Model thurber_model(const std::vector<double>& start) {
 // prints the LRE of each number.
 void check_thurber(const std::vector<double>& start) {
   nist::Problem prob = nist::thurber();
-  FitData d{prob.x, prob.y, {}, "x", "y"};
+  FitData d{prob.x, prob.y, {}, "x", "y", ""};
   FitOutcome f = fit(thurber_model(start), d);
   std::printf("    %s\n", f.solver.brief_report().c_str());
   ASSERT_TRUE(f.ok()) << f.failure;
