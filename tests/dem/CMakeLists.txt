@@ -1,1 +1,3 @@
-# tests of dem/ (one file per unit)
+hscell_test(test_dem_physics SOURCES
+  test_collisions.cpp
+  LIBS hscell_dem)

@@ -1,0 +1,114 @@
+#include "dem/integrator.hpp"
+#include "dem/parallel.hpp"
+
+namespace hscell::dem {
+namespace {
+
+constexpr double kInertiaFactor = 0.4;  // solid sphere, as nve/sphere
+
+// Gear coefficients: 4-value second-order (positions), 3-value first-order (spin).
+constexpr double g0 = 1.0 / 6.0, g1 = 5.0 / 6.0, g2 = 1.0, g3 = 1.0 / 3.0;
+constexpr double h0 = 5.0 / 12.0, h1 = 1.0, h2 = 0.5;
+
+}  // namespace
+
+void Integrator::resize(std::size_t n) {
+  if (kind_ != IntegratorKind::gear3) return;
+  r2_.resize(n);
+  r3_.resize(n);
+  w1_.resize(n);
+  w2_.resize(n);
+}
+
+void Integrator::permute(const std::vector<std::uint32_t>& order) {
+  if (kind_ != IntegratorKind::gear3) return;
+  permute_array(r2_, order);
+  permute_array(r3_, order);
+  permute_array(w1_, order);
+  permute_array(w2_, order);
+}
+
+void Integrator::start(const Particles& p, double dt) {
+  if (kind_ != IntegratorKind::gear3) return;
+  resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i]) continue;
+    r2_[i] = p.f[i] * (0.5 * dt * dt / p.mass[i]);
+    r3_[i] = {};
+    w1_[i] = p.torque[i] * (dt / p.inertia(i));
+    w2_[i] = {};
+  }
+}
+
+void Integrator::before_forces(Particles& p, double dt) {
+  const std::size_t n = p.size();
+  if (kind_ == IntegratorKind::verlet) {
+    const double dtf = 0.5 * dt;
+    const double dtfrotate = dtf / kInertiaFactor;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.fixed[i]) continue;
+      const double dtfm = dtf / p.mass[i];
+      p.v[i].x += dtfm * p.f[i].x;
+      p.v[i].y += dtfm * p.f[i].y;
+      p.v[i].z += dtfm * p.f[i].z;
+      p.x[i].x += dt * p.v[i].x;
+      p.x[i].y += dt * p.v[i].y;
+      p.x[i].z += dt * p.v[i].z;
+      const double dtirotate = dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i]);
+      p.omega[i].x += dtirotate * p.torque[i].x;
+      p.omega[i].y += dtirotate * p.torque[i].y;
+      p.omega[i].z += dtirotate * p.torque[i].z;
+    }
+    return;
+  }
+  resize(n);
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.fixed[i]) continue;
+    Vec3 r1 = p.v[i] * dt;
+    p.x[i] += r1 + r2_[i] + r3_[i];
+    r1 += r2_[i] * 2.0 + r3_[i] * 3.0;
+    r2_[i] += r3_[i] * 3.0;
+    p.v[i] = r1 * (1.0 / dt);
+    Vec3 w0 = p.omega[i] + w1_[i] + w2_[i];
+    w1_[i] += w2_[i] * 2.0;
+    p.omega[i] = w0;
+  }
+}
+
+void Integrator::after_forces(Particles& p, double dt) {
+  const std::size_t n = p.size();
+  if (kind_ == IntegratorKind::verlet) {
+    const double dtf = 0.5 * dt;
+    const double dtfrotate = dtf / kInertiaFactor;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.fixed[i]) continue;
+      const double dtfm = dtf / p.mass[i];
+      p.v[i].x += dtfm * p.f[i].x;
+      p.v[i].y += dtfm * p.f[i].y;
+      p.v[i].z += dtfm * p.f[i].z;
+      const double dtirotate = dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i]);
+      p.omega[i].x += dtirotate * p.torque[i].x;
+      p.omega[i].y += dtirotate * p.torque[i].y;
+      p.omega[i].z += dtirotate * p.torque[i].z;
+    }
+    return;
+  }
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.fixed[i]) continue;
+    const Vec3 corr = p.f[i] * (0.5 * dt * dt / p.mass[i]) - r2_[i];
+    p.x[i] += corr * g0;
+    p.v[i] += corr * (g1 / dt);
+    r2_[i] += corr * g2;
+    r3_[i] += corr * g3;
+    const Vec3 wcorr = p.torque[i] * (dt / p.inertia(i)) - w1_[i];
+    p.omega[i] += wcorr * h0;
+    w1_[i] += wcorr * h1;
+    w2_[i] += wcorr * h2;
+  }
+}
+
+}  // namespace hscell::dem

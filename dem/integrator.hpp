@@ -1,0 +1,36 @@
+#pragma once
+// Time integration. Velocity Verlet is LAMMPS fix nve/sphere, operation for operation. Gear-3
+// is the third-order predictor-corrector (positions and three scaled derivatives, Allen &
+// Tildesley's coefficients for second-order equations; the angular velocity as a first-order
+// equation with two derivatives).
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace hscell::dem {
+
+enum class IntegratorKind { verlet, gear3 };
+
+class Integrator {
+ public:
+  explicit Integrator(IntegratorKind kind) : kind_(kind) {}
+  IntegratorKind kind() const { return kind_; }
+
+  // Before the forces of a step: Verlet's half kick and drift, or Gear's prediction.
+  void before_forces(Particles& p, double dt);
+  // After the forces: Verlet's second half kick, or Gear's correction.
+  void after_forces(Particles& p, double dt);
+  // Gear needs the accelerations of the initial state; call after the set-up forces.
+  void start(const Particles& p, double dt);
+  // Keeps per-particle state in step with Particles::permute; new particles start at rest
+  // in the higher derivatives.
+  void permute(const std::vector<std::uint32_t>& order);
+  void resize(std::size_t n);
+
+ private:
+  IntegratorKind kind_;
+  // Gear-3 scaled derivatives: r2 = a dt^2/2, r3 = b dt^3/6; angular: w1 = w' dt, w2 = w'' dt^2/2.
+  std::vector<Vec3> r2_, r3_, w1_, w2_;
+};
+
+}  // namespace hscell::dem

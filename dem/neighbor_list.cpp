@@ -1,0 +1,119 @@
+#include "dem/neighbor_list.hpp"
+
+#include <algorithm>
+
+#include "dem/cell_grid.hpp"
+
+namespace hscell::dem {
+
+bool NeighborList::needs_rebuild(const Particles& p) const {
+  if (x_at_build_.size() != p.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+  return false;
+}
+
+void NeighborList::save_history(const Particles& p) {
+  save_history_from(p);
+  saved_valid_ = true;
+}
+
+void NeighborList::save_history_from(const Particles& p) {
+  saved_.clear();
+  const std::size_t n = std::min(p.size(), start_.empty() ? 0 : start_.size() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      if (!touch_[k]) continue;
+      std::uint64_t a = p.id[i], b = p.id[j_[k]];
+      if (a < b)
+        saved_.push_back({a, b, shear_[k]});
+      else
+        saved_.push_back({b, a, -shear_[k]});
+    }
+  }
+  std::sort(saved_.begin(), saved_.end(),
+            [](const SavedContact& u, const SavedContact& v) { return u.lo != v.lo ? u.lo < v.lo : u.hi < v.hi; });
+}
+
+void NeighborList::build(const Particles& p) {
+  if (!saved_valid_) save_history_from(p);
+  saved_valid_ = false;
+  ++builds_;
+
+  const std::size_t n = p.size();
+  double rmax = 0.0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  CellGrid grid;
+  grid.fill(p.x, 2.0 * rmax + skin_);
+
+  start_.assign(n + 1, 0);
+  j_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    int c[3];
+    grid.coords(p.x[i], c);
+    const Vec3 xi = p.x[i];
+    for (int dz = -1; dz <= 1; ++dz) {
+      int cz = c[2] + dz;
+      if (cz < 0 || cz >= grid.nz()) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        int cy = c[1] + dy;
+        if (cy < 0 || cy >= grid.ny()) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          int cx = c[0] + dx;
+          if (cx < 0 || cx >= grid.nx()) continue;
+          std::size_t cell = grid.index(cx, cy, cz);
+          for (std::uint32_t m = grid.start(cell); m < grid.start(cell + 1); ++m) {
+            std::uint32_t j = grid.members()[m];
+            if (j <= i) continue;
+            if (p.fixed[i] && p.fixed[j]) continue;
+            double cut = p.radius[i] + p.radius[j] + skin_;
+            if (norm2(xi - p.x[j]) < cut * cut) j_.push_back(j);
+          }
+        }
+      }
+    }
+    start_[i + 1] = static_cast<std::uint32_t>(j_.size());
+  }
+
+  // Carry the histories of touching pairs over, by id.
+  shear_.assign(j_.size(), Vec3{});
+  touch_.assign(j_.size(), 0);
+  if (!saved_.empty()) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+        std::uint64_t a = p.id[i], b = p.id[j_[k]];
+        bool flip = a > b;
+        SavedContact key{flip ? b : a, flip ? a : b, {}};
+        auto it = std::lower_bound(saved_.begin(), saved_.end(), key, [](const SavedContact& u, const SavedContact& v) {
+          return u.lo != v.lo ? u.lo < v.lo : u.hi < v.hi;
+        });
+        if (it != saved_.end() && it->lo == key.lo && it->hi == key.hi) {
+          shear_[k] = flip ? -it->shear : it->shear;
+          touch_[k] = 1;
+        }
+      }
+    }
+  }
+  saved_.clear();
+
+  // Reverse index: for each particle, the pairs in which it is the partner.
+  rstart_.assign(n + 1, 0);
+  for (std::uint32_t j : j_) ++rstart_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) rstart_[i + 1] += rstart_[i];
+  rpair_.resize(j_.size());
+  std::vector<std::uint32_t> fill(rstart_.begin(), rstart_.end() - 1);
+  for (std::uint32_t k = 0; k < j_.size(); ++k) rpair_[fill[j_[k]]++] = k;
+
+  x_at_build_ = p.x;
+}
+
+std::vector<std::uint32_t> NeighborList::cell_order(const Particles& p) const {
+  double rmax = 0.0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  CellGrid grid;
+  grid.fill(p.x, 2.0 * rmax + skin_);
+  return grid.members();
+}
+
+}  // namespace hscell::dem

@@ -1,0 +1,68 @@
+#pragma once
+// Verlet list with a skin over a cell grid: a half list (each pair once, under the lower index)
+// in CSR form, with each pair's tangential history beside it. The history is keyed by the
+// pair's stable ids, so it survives rebuilds, sorting and removal of particles.
+#include <cstdint>
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace hscell::dem {
+
+class NeighborList {
+ public:
+  explicit NeighborList(double skin = 0.3) : skin_(skin) {}
+
+  double skin() const { return skin_; }
+
+  // True when some particle has moved more than half the skin since the last build.
+  bool needs_rebuild(const Particles& p) const;
+
+  // Rebuilds the list for the current positions. Histories of pairs that were touching are
+  // carried over by id; `reorder` (optional) receives a cell order of the particles that the
+  // caller may apply before the next build to improve locality.
+  void build(const Particles& p);
+
+  std::size_t pairs() const { return j_.size(); }
+  std::size_t builds() const { return builds_; }
+
+  // Pairs of particle i are k in [begin(i), end(i)), partner j_[k].
+  std::uint32_t begin(std::size_t i) const { return start_[i]; }
+  std::uint32_t end(std::size_t i) const { return start_[i + 1]; }
+  const std::vector<std::uint32_t>& partner() const { return j_; }
+  // Pairs in which particle i is the partner, for the gather of pair forces in a fixed order.
+  std::uint32_t rbegin(std::size_t i) const { return rstart_[i]; }
+  std::uint32_t rend(std::size_t i) const { return rstart_[i + 1]; }
+  const std::vector<std::uint32_t>& rpair() const { return rpair_; }
+
+  // History u of pair k, oriented from j to i (as del = x_i - x_j); zero when not touching.
+  std::vector<Vec3>& shear() { return shear_; }
+  const std::vector<Vec3>& shear() const { return shear_; }
+  std::vector<std::uint8_t>& touching() { return touch_; }
+  const std::vector<std::uint8_t>& touching() const { return touch_; }
+
+  // Called before the particles are permuted (sorted, or lost grains removed): the list is
+  // stale afterwards and must be rebuilt, but histories travel with ids.
+  void save_history(const Particles& p);
+
+  // The order of particles by grid cell, for sorting the arrays for locality.
+  std::vector<std::uint32_t> cell_order(const Particles& p) const;
+
+ private:
+  struct SavedContact {
+    std::uint64_t lo, hi;  // ids
+    Vec3 shear;            // oriented from hi to lo (del = x_lo - x_hi)
+  };
+  void save_history_from(const Particles& p);
+
+  double skin_;
+  std::vector<std::uint32_t> start_, j_, rstart_, rpair_;
+  std::vector<Vec3> shear_;
+  std::vector<std::uint8_t> touch_;
+  std::vector<Vec3> x_at_build_;
+  std::vector<SavedContact> saved_;
+  bool saved_valid_ = false;
+  std::size_t builds_ = 0;
+};
+
+}  // namespace hscell::dem

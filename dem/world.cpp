@@ -1,0 +1,98 @@
+#include "dem/world.hpp"
+
+namespace hscell::dem {
+namespace {
+
+bool any_wall_friction(const std::vector<Wall>& walls) {
+  for (const Wall& w : walls)
+    if (w.params.has_friction()) return true;
+  return false;
+}
+
+}  // namespace
+
+World::World(WorldConfig cfg, std::vector<Wall> walls)
+    : cfg_(cfg),
+      walls_(std::move(walls)),
+      nl_(cfg.skin),
+      integrator_(cfg.integrator),
+      pair_kernel_(select_pair_kernel(cfg.model, cfg.pair.has_friction())),
+      wall_kernel_(select_wall_kernel(cfg.model, any_wall_friction(walls_))) {
+  wall_hist_.resize(walls_.size(), 0);
+}
+
+std::uint64_t World::add_particle(const ParticleInit& init) {
+  std::uint64_t id = p_.add(init);
+  wall_hist_.resize(walls_.size(), p_.size());
+  integrator_.resize(p_.size());
+  ready_ = false;
+  return id;
+}
+
+void World::remove_particles(const std::vector<std::uint8_t>& remove) {
+  std::vector<std::uint32_t> keep;
+  keep.reserve(p_.size());
+  for (std::uint32_t i = 0; i < p_.size(); ++i)
+    if (!remove[i]) keep.push_back(i);
+  if (keep.size() == p_.size()) return;
+  nl_.save_history(p_);
+  p_.permute(keep);
+  wall_hist_.permute(keep);
+  integrator_.permute(keep);
+  ready_ = false;
+}
+
+void World::rebuild_neighbors() {
+  StageScope s(timers_, Stage::neighbors);
+  nl_.build(p_);
+}
+
+void World::compute_forces(bool update_history) {
+  StepContext ctx{cfg_.dt, update_history};
+  {
+    StageScope s(timers_, Stage::pair_forces);
+    pair_kernel_(p_, nl_, cfg_.pair, ctx, pair_buf_);
+  }
+  {
+    StageScope s(timers_, Stage::gather);
+    gather_pair_forces(p_, nl_, pair_buf_);
+    add_gravity(p_, cfg_.gravity);
+  }
+  StageScope s(timers_, Stage::walls);
+  wall_kernel_(p_, walls_, wall_hist_, ctx, loads_);
+}
+
+void World::setup() {
+  rebuild_neighbors();
+  compute_forces(false);
+  integrator_.start(p_, cfg_.dt);
+  ready_ = true;
+}
+
+void World::step() {
+  if (!ready_) setup();
+  {
+    StageScope s(timers_, Stage::integrate);
+    integrator_.before_forces(p_, cfg_.dt);
+  }
+  if (nl_.needs_rebuild(p_)) rebuild_neighbors();
+  compute_forces(true);
+  {
+    StageScope s(timers_, Stage::integrate);
+    integrator_.after_forces(p_, cfg_.dt);
+  }
+  ++step_;
+  particle_steps_ += p_.size();
+  time_ += cfg_.dt;
+}
+
+double World::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.fixed[i]) continue;
+    e += 0.5 * p_.mass[i] * norm2(p_.v[i]) + 0.5 * p_.inertia(i) * norm2(p_.omega[i]);
+  }
+  return e;
+}
+
+}  // namespace hscell::dem

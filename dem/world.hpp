@@ -1,0 +1,75 @@
+#pragma once
+// The state of a DEM simulation and its step: a short list of named stages, each timed.
+// Protocols (the pour, a free run) drive a World; the World knows nothing of them.
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_params.hpp"
+#include "dem/forces.hpp"
+#include "dem/integrator.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/stage_timers.hpp"
+#include "dem/wall.hpp"
+
+namespace hscell::dem {
+
+struct WorldConfig {
+  ContactParams pair;
+  ContactModel model = ContactModel::hooke;
+  double dt = 0.002;
+  double skin = 0.3;
+  Vec3 gravity{0.0, 0.0, -1.0};
+  IntegratorKind integrator = IntegratorKind::verlet;
+};
+
+class World {
+ public:
+  World(WorldConfig cfg, std::vector<Wall> walls);
+
+  const WorldConfig& config() const { return cfg_; }
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const NeighborList& neighbors() const { return nl_; }
+  const std::vector<WallLoad>& wall_loads() const { return loads_; }
+  const StageTimers& timers() const { return timers_; }
+  const PairForceBuffer& pair_forces() const { return pair_buf_; }
+  std::uint64_t steps() const { return step_; }
+  double time() const { return time_; }
+  std::uint64_t particle_steps() const { return particle_steps_; }
+
+  std::uint64_t add_particle(const ParticleInit& init);
+  // Removes the particles whose index is flagged; their histories go with them.
+  void remove_particles(const std::vector<std::uint8_t>& remove);
+
+  // Forces of the current state without advancing histories (LAMMPS's set-up); called by the
+  // first step automatically, and again after particles are added or removed.
+  void setup();
+  void step();
+
+  // Total kinetic energy, translational plus rotational.
+  double kinetic_energy() const;
+
+ private:
+  void compute_forces(bool update_history);
+  void rebuild_neighbors();
+
+  WorldConfig cfg_;
+  std::vector<Wall> walls_;
+  Particles p_;
+  NeighborList nl_;
+  WallHistory wall_hist_;
+  Integrator integrator_;
+  PairKernel pair_kernel_;
+  WallKernel wall_kernel_;
+  PairForceBuffer pair_buf_;
+  std::vector<WallLoad> loads_;
+  StageTimers timers_;
+  bool ready_ = false;
+  std::uint64_t step_ = 0;
+  std::uint64_t particle_steps_ = 0;
+  double time_ = 0.0;
+};
+
+}  // namespace hscell::dem
