@@ -15,6 +15,8 @@ bool NeighborList::needs_rebuild(const Particles& p) const {
 }
 
 void NeighborList::save_history(const Particles& p) {
+  // After a first permutation the list's indices are stale: what was saved then still holds.
+  if (saved_valid_) return;
   save_history_from(p);
   saved_valid_ = true;
 }

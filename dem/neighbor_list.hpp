@@ -19,8 +19,7 @@ class NeighborList {
   bool needs_rebuild(const Particles& p) const;
 
   // Rebuilds the list for the current positions. Histories of pairs that were touching are
-  // carried over by id; `reorder` (optional) receives a cell order of the particles that the
-  // caller may apply before the next build to improve locality.
+  // carried over by id.
   void build(const Particles& p);
 
   std::size_t pairs() const { return j_.size(); }
@@ -42,7 +41,8 @@ class NeighborList {
   const std::vector<std::uint8_t>& touching() const { return touch_; }
 
   // Called before the particles are permuted (sorted, or lost grains removed): the list is
-  // stale afterwards and must be rebuilt, but histories travel with ids.
+  // stale afterwards and must be rebuilt, but histories travel with ids. Several permutations
+  // may follow one another before the rebuild.
   void save_history(const Particles& p);
 
   // The order of particles by grid cell, for sorting the arrays for locality.

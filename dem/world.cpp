@@ -35,10 +35,14 @@ void World::remove_particles(const std::vector<std::uint8_t>& remove) {
   for (std::uint32_t i = 0; i < p_.size(); ++i)
     if (!remove[i]) keep.push_back(i);
   if (keep.size() == p_.size()) return;
+  reorder(keep);
+}
+
+void World::reorder(const std::vector<std::uint32_t>& order) {
   nl_.save_history(p_);
-  p_.permute(keep);
-  wall_hist_.permute(keep);
-  integrator_.permute(keep);
+  p_.permute(order);
+  wall_hist_.permute(order);
+  integrator_.permute(order);
   ready_ = false;
 }
 

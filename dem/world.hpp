@@ -42,6 +42,9 @@ class World {
   std::uint64_t add_particle(const ParticleInit& init);
   // Removes the particles whose index is flagged; their histories go with them.
   void remove_particles(const std::vector<std::uint8_t>& remove);
+  // Keeps particle order[k] at index k (a permutation, or a subset to keep): for sorting the
+  // arrays for locality and for removal. Histories follow the particles.
+  void reorder(const std::vector<std::uint32_t>& order);
 
   // Forces of the current state without advancing histories (LAMMPS's set-up); called by the
   // first step automatically, and again after particles are added or removed.

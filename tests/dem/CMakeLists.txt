@@ -1,3 +1,6 @@
 hscell_test(test_dem_physics SOURCES
   test_collisions.cpp
+  test_conservation.cpp
+  test_friction.cpp
+  test_neighbor_list.cpp
   LIBS hscell_dem)

@@ -1,0 +1,147 @@
+// The Verlet list against brute force, and contact histories across rebuilds and reordering.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <map>
+#include <set>
+
+#include "dem/neighbor_list.hpp"
+#include "dem/world.hpp"
+
+using namespace hscell::dem;
+
+namespace {
+
+using IdPair = std::pair<std::uint64_t, std::uint64_t>;
+
+std::set<IdPair> list_pairs(const Particles& p, const NeighborList& nl) {
+  std::set<IdPair> s;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+      auto a = p.id[i], b = p.id[nl.partner()[k]];
+      EXPECT_TRUE(s.insert({std::min(a, b), std::max(a, b)}).second) << "pair listed twice";
+    }
+  return s;
+}
+
+std::set<IdPair> brute_force(const Particles& p, double extra) {
+  std::set<IdPair> s;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      double cut = p.radius[i] + p.radius[j] + extra;
+      if (norm2(p.x[i] - p.x[j]) < cut * cut) s.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+    }
+  return s;
+}
+
+Particles random_particles(std::size_t n, double box, unsigned seed, bool polydisperse) {
+  Particles p;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, box), d(0.6, 1.4);
+  for (std::size_t i = 0; i < n; ++i) p.add({{u(rng), u(rng), u(rng)}, {}, {}, polydisperse ? d(rng) : 1.0, 1.0});
+  return p;
+}
+
+}  // namespace
+
+TEST(NeighborList, EqualsBruteForceDenseAndDilute) {
+  for (auto [n, box] : {std::pair<std::size_t, double>{800, 8.0}, {300, 40.0}, {1500, 10.0}}) {
+    for (bool poly : {false, true}) {
+      Particles p = random_particles(n, box, static_cast<unsigned>(n), poly);
+      NeighborList nl(0.3);
+      nl.build(p);
+      EXPECT_EQ(list_pairs(p, nl), brute_force(p, 0.3)) << "n=" << n << " box=" << box;
+    }
+  }
+}
+
+// A dense, hot, frictional gas with damping: after every step the list still holds every pair in
+// contact (so no contact is ever missed between rebuilds), and after many rebuilds it equals
+// brute force at each rebuild.
+TEST(NeighborList, NeverMissesAContactOverManyStepsAndRebuilds) {
+  WorldConfig cfg;
+  cfg.gravity = {};
+  const double L = 7.0;
+  ContactParams wp;
+  std::vector<Wall> walls = {{"x0", {0, 0, 0}, {1, 0, 0}, INFINITY, wp}, {"x1", {L, 0, 0}, {-1, 0, 0}, INFINITY, wp},
+                             {"y0", {0, 0, 0}, {0, 1, 0}, INFINITY, wp}, {"y1", {0, L, 0}, {0, -1, 0}, INFINITY, wp},
+                             {"z0", {0, 0, 0}, {0, 0, 1}, INFINITY, wp}, {"z1", {0, 0, L}, {0, 0, -1}, INFINITY, wp}};
+  World w(cfg, walls);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k)
+        w.add_particle({{0.6 + 1.15 * i, 0.6 + 1.15 * j, 0.6 + 1.15 * k}, {3 * u(rng), 3 * u(rng), 3 * u(rng)}, {}, 1.0, 1.0});
+  std::size_t last_builds = 0, checked_builds = 0;
+  for (int s = 0; s < 3000; ++s) {
+    w.step();
+    const Particles& p = w.particles();
+    std::set<IdPair> in_list = list_pairs(p, w.neighbors());
+    for (const IdPair& c : brute_force(p, 0.0)) ASSERT_TRUE(in_list.count(c)) << "contact missed at step " << s;
+    if (w.neighbors().builds() != last_builds) {
+      last_builds = w.neighbors().builds();
+      ASSERT_EQ(in_list, brute_force(p, w.neighbors().skin()));
+      ++checked_builds;
+    }
+  }
+  EXPECT_GT(checked_builds, 20u);
+}
+
+// Histories are keyed by ids: sorting the arrays and removing particles must leave every
+// surviving contact's history as it was (and its orientation right).
+TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
+  WorldConfig cfg;
+  const double b = 2.5;
+  World w(cfg, {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, {}},
+                {"x0", {-b, 0, 0}, {1, 0, 0}, INFINITY, {}},
+                {"x1", {b, 0, 0}, {-1, 0, 0}, INFINITY, {}},
+                {"y0", {0, -b, 0}, {0, 1, 0}, INFINITY, {}},
+                {"y1", {0, b, 0}, {0, -1, 0}, INFINITY, {}}});
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
+  for (int s = 0; s < 4000; ++s) w.step();  // a small settled heap with many sheared contacts
+
+  auto histories = [](const World& world) {
+    std::map<IdPair, Vec3> h;
+    const Particles& p = world.particles();
+    const NeighborList& nl = world.neighbors();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+        if (!nl.touching()[k]) continue;
+        auto a = p.id[i], b = p.id[nl.partner()[k]];
+        h[{std::min(a, b), std::max(a, b)}] = a < b ? nl.shear()[k] : -nl.shear()[k];
+      }
+    return h;
+  };
+  auto before = histories(w);
+  ASSERT_GT(before.size(), 30u);
+
+  // Reverse the order of all particles and drop one; then rebuild.
+  World copy = w;
+  std::vector<std::uint8_t> remove(copy.particles().size(), 0);
+  remove[7] = 1;
+  const std::uint64_t gone = copy.particles().id[7];
+  copy.remove_particles(remove);
+  std::vector<std::uint32_t> reversed(copy.particles().size());
+  for (std::uint32_t i = 0; i < reversed.size(); ++i) reversed[i] = static_cast<std::uint32_t>(reversed.size() - 1 - i);
+  copy.reorder(reversed);
+  copy.setup();
+  ASSERT_EQ(copy.particles().id[0], w.particles().id.back());
+  auto after = histories(copy);
+  std::size_t compared = 0;
+  for (auto& [key, s] : before) {
+    if (key.first == gone || key.second == gone) {
+      EXPECT_EQ(after.count(key), 0u);
+      continue;
+    }
+    ASSERT_TRUE(after.count(key));
+    EXPECT_EQ(after[key].x, s.x);
+    EXPECT_EQ(after[key].y, s.y);
+    EXPECT_EQ(after[key].z, s.z);
+    ++compared;
+  }
+  EXPECT_GT(compared, 20u);
+}
