@@ -104,10 +104,8 @@ TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
   for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
   for (int s = 0; s < 4000; ++s) w.step();  // a small settled heap with many sheared contacts
 
-  auto histories = [](const World& world) {
+  auto histories = [](const Particles& p, const NeighborList& nl) {
     std::map<IdPair, Vec3> h;
-    const Particles& p = world.particles();
-    const NeighborList& nl = world.neighbors();
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
         if (!nl.touching()[k]) continue;
@@ -116,21 +114,26 @@ TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
       }
     return h;
   };
-  auto before = histories(w);
+  Particles p = w.particles();
+  NeighborList nl = w.neighbors();
+  auto before = histories(p, nl);
   ASSERT_GT(before.size(), 30u);
 
-  // Reverse the order of all particles and drop one; then rebuild.
-  World copy = w;
-  std::vector<std::uint8_t> remove(copy.particles().size(), 0);
-  remove[7] = 1;
-  const std::uint64_t gone = copy.particles().id[7];
-  copy.remove_particles(remove);
-  std::vector<std::uint32_t> reversed(copy.particles().size());
+  // Drop one particle, then reverse the order of the rest (two permutations before the
+  // rebuild, as a pour does when it removes lost grains and sorts), then rebuild.
+  const std::uint64_t gone = p.id[7];
+  std::vector<std::uint32_t> keep;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    if (i != 7) keep.push_back(i);
+  nl.save_history(p);
+  p.permute(keep);
+  std::vector<std::uint32_t> reversed(p.size());
   for (std::uint32_t i = 0; i < reversed.size(); ++i) reversed[i] = static_cast<std::uint32_t>(reversed.size() - 1 - i);
-  copy.reorder(reversed);
-  copy.setup();
-  ASSERT_EQ(copy.particles().id[0], w.particles().id.back());
-  auto after = histories(copy);
+  nl.save_history(p);
+  p.permute(reversed);
+  nl.build(p);
+  ASSERT_EQ(p.id[0], w.particles().id.back());
+  auto after = histories(p, nl);
   std::size_t compared = 0;
   for (auto& [key, s] : before) {
     if (key.first == gone || key.second == gone) {
