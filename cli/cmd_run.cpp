@@ -1,11 +1,131 @@
+// hscell run: one scene, from a file or the built-in default, with overrides; writes the run
+// folder of the contract (DESIGN.md) and prints a short table of results.
+#include <omp.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
 #include "cli/commands.hpp"
+#include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
+#include "common/progress.hpp"
+#include "dem/io/free_run.hpp"
+#include "dem/io/pour_outputs.hpp"
+#include "dem/io/scene_toml.hpp"
+#include "dem/pour/pour_protocol.hpp"
+#include "dem/scene_check.hpp"
+#include "dem/scene_world.hpp"
 
 namespace hscell::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hscell::dem;
+
+// Set by SIGINT/SIGTERM; the run stops after the current step and writes what it has. A signal
+// handler can only reach a static object.
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+struct RunOptions {
+  std::string scene_file;
+  std::string out;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false;
+};
+
+Scene resolve_scene(const RunOptions& o) {
+  Scene s = o.scene_file.empty() ? Scene{} : load_scene_file(o.scene_file);
+  resolve_defaults(s);
+  for (const auto& a : o.sets) apply_override(s, a);
+  for (const auto& w : validate_scene(s)) std::cerr << "hscell: warning: " << w << "\n";
+  return s;
+}
+
+void print_pour_table(const BatchRecord& r, const nlohmann::json& engine) {
+  std::printf("\n%-22s %12s\n", "quantity", "value");
+  auto row = [](const char* name, double v) { std::printf("%-22s %12.5g\n", name, v); };
+  row("N", static_cast<double>(r.N));
+  row("L", r.shape.L);
+  row("H", r.shape.H);
+  std::printf("%-22s %12.5g +- %.2g\n", "theta_deg", r.shape.theta_deg, r.shape.theta_err_deg);
+  row("F_b", r.forces.F_b);
+  row("F_v", r.forces.F_v());
+  row("F_s", r.forces.F_s);
+  row("wall_friction_z", r.forces.wall_friction_z);
+  row("weight", r.weight);
+  std::printf("%-22s %12.3e\n", "balance_residual", r.balance_residual);
+  row("sigma_b", r.stresses.sigma_b);
+  row("sigma_v", r.stresses.sigma_v);
+  row("sigma_s", r.stresses.sigma_s);
+  row("kappa", r.stresses.kappa);
+  row("packing_fraction", r.packing_fraction);
+  row("grains_lost", static_cast<double>(r.grains_lost()));
+  row("wall_time_s", engine.value("wall_time_s", 0.0));
+  row("ns_per_particle_step", engine.value("ns_per_particle_step", 0.0));
+}
+
+int run_scene(const RunOptions& o) {
+  Scene s = resolve_scene(o);
+  fs::path dir = o.out.empty() ? fs::path("runs") / (o.scene_file.empty() ? "default" : fs::path(o.scene_file).stem())
+                               : fs::path(o.out);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw_input_error("--out " + dir.string(), "cannot create the folder: " + ec.message());
+  write_file_atomic(dir / "scene.toml", scene_to_toml(s));
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+
+  g_stop = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  Progress progress(Progress::detect(o.quiet));
+  World world = make_world(s);
+
+  if (s.protocol == "free") {
+    nlohmann::json j = run_free(world, s, dir, g_stop, progress);
+    if (!o.quiet)
+      std::printf("free run: %zu particles, %llu steps, t = %g, %.1f ns per particle-step -> %s\n", world.particles().size(),
+                  static_cast<unsigned long long>(world.steps()), world.time(), j.value("ns_per_particle_step", 0.0),
+                  dir.c_str());
+    return g_stop ? 130 : 0;
+  }
+
+  PourOutputs outputs(dir);
+  PourProtocol pour(s);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  bool complete = pour.run(
+      world, g_stop,
+      [&](const BatchRecord& r, const World& w) {
+        outputs.add(r);
+        outputs.write_summary(engine_summary(w, elapsed()), false);
+      },
+      progress);
+  progress.finish();
+  nlohmann::json engine = engine_summary(world, elapsed());
+  outputs.write_summary(engine, complete);
+  if (!complete) std::cerr << "hscell: interrupted; " << dir.string() << " holds the batches measured so far\n";
+  if (!outputs.empty() && !o.quiet) {
+    print_pour_table(outputs.last(), engine);
+    std::printf("\noutputs in %s\n", dir.c_str());
+  }
+  return complete ? 0 : 130;
+}
+
+}  // namespace
 
 void add_run_command(CLI::App& app, int& exit_code) {
-  auto* sub = app.add_subcommand("run", "(not built yet)");
-  sub->allow_extras();
-  sub->callback([&exit_code] { exit_code = not_built_yet("run"); });
+  auto opts = std::make_shared<RunOptions>();
+  auto* sub = app.add_subcommand("run", "Run a scene (default: the built-in pour) and write its outputs");
+  sub->add_option("scene", opts->scene_file, "scene file (TOML); none: the built-in default pour");
+  sub->add_option("--out", opts->out, "output folder (default runs/<scene name>)");
+  sub->add_option("--set", opts->sets, "override a scene key: --set key=value (repeatable)");
+  sub->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  sub->add_flag("--quiet", opts->quiet, "no progress display");
+  sub->callback([opts, &exit_code] { exit_code = run_scene(*opts); });
 }
 
 }  // namespace hscell::cli

@@ -3,6 +3,7 @@ add_library(hscell_common
   did_you_mean.cpp
   atomic_file.cpp
   csv_table.cpp
+  progress.cpp
 )
 target_include_directories(hscell_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hscell_common PUBLIC nlohmann_json::nlohmann_json)

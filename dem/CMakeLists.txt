@@ -9,3 +9,23 @@ add_library(hscell_dem
 )
 target_include_directories(hscell_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hscell_dem PUBLIC hscell_common Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
+
+# The scene and its edges: TOML, outputs, protocols.
+target_sources(hscell_dem PRIVATE
+  scene_check.cpp
+  scene_world.cpp
+  io/scene_keys.cpp
+  io/scene_toml.cpp
+  io/run_writers.cpp
+  io/free_run.cpp
+)
+
+# The study's pour protocol.
+target_sources(hscell_dem PRIVATE
+  pour/pile_geometry.cpp
+  pour/pile_stresses.cpp
+  pour/contact_clusters.cpp
+  pour/release_box.cpp
+  pour/pour_protocol.cpp
+  io/pour_outputs.cpp
+)

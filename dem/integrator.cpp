@@ -28,10 +28,10 @@ void Integrator::permute(const std::vector<std::uint32_t>& order) {
   permute_array(w2_, order);
 }
 
-void Integrator::start(const Particles& p, double dt) {
+void Integrator::start(const Particles& p, double dt, std::size_t from) {
   if (kind_ != IntegratorKind::gear3) return;
   resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = from; i < p.size(); ++i) {
     if (p.fixed[i]) continue;
     r2_[i] = p.f[i] * (0.5 * dt * dt / p.mass[i]);
     r3_[i] = {};

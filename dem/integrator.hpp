@@ -20,8 +20,9 @@ class Integrator {
   void before_forces(Particles& p, double dt);
   // After the forces: Verlet's second half kick, or Gear's correction.
   void after_forces(Particles& p, double dt);
-  // Gear needs the accelerations of the initial state; call after the set-up forces.
-  void start(const Particles& p, double dt);
+  // Gear needs the accelerations of the initial state: call after the set-up forces, for the
+  // particles from index `from` on (those new since the last start).
+  void start(const Particles& p, double dt, std::size_t from = 0);
   // Keeps per-particle state in step with Particles::permute; new particles start at rest
   // in the higher derivatives.
   void permute(const std::vector<std::uint32_t>& order);

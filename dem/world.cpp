@@ -1,5 +1,7 @@
 #include "dem/world.hpp"
 
+#include <algorithm>
+
 namespace hscell::dem {
 namespace {
 
@@ -43,6 +45,7 @@ void World::reorder(const std::vector<std::uint32_t>& order) {
   p_.permute(order);
   wall_hist_.permute(order);
   integrator_.permute(order);
+  unstarted_from_ = std::min(unstarted_from_, order.size());
   ready_ = false;
 }
 
@@ -69,7 +72,8 @@ void World::compute_forces(bool update_history) {
 void World::setup() {
   rebuild_neighbors();
   compute_forces(false);
-  integrator_.start(p_, cfg_.dt);
+  integrator_.start(p_, cfg_.dt, unstarted_from_);
+  unstarted_from_ = p_.size();
   ready_ = true;
 }
 

@@ -46,8 +46,9 @@ class World {
   // arrays for locality and for removal. Histories follow the particles.
   void reorder(const std::vector<std::uint32_t>& order);
 
-  // Forces of the current state without advancing histories (LAMMPS's set-up); called by the
-  // first step automatically, and again after particles are added or removed.
+  // Neighbours and forces of the current state without advancing histories (LAMMPS's set-up).
+  // Called by step() whenever particles were added or removed since the last step; call it
+  // directly to inspect contacts before stepping.
   void setup();
   void step();
 
@@ -70,6 +71,8 @@ class World {
   std::vector<WallLoad> loads_;
   StageTimers timers_;
   bool ready_ = false;
+  // Particles from this index on were added since the last set-up: the integrator starts them.
+  std::size_t unstarted_from_ = 0;
   std::uint64_t step_ = 0;
   std::uint64_t particle_steps_ = 0;
   double time_ = 0.0;

@@ -1,0 +1,70 @@
+#include "dem/io/free_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "common/atomic_file.hpp"
+#include "dem/io/run_writers.hpp"
+
+namespace hscell::dem {
+
+nlohmann::json engine_summary(const World& w, double wall_time_s) {
+  nlohmann::json j;
+  j["steps"] = w.steps();
+  j["t"] = w.time();
+  j["particle_steps"] = w.particle_steps();
+  j["wall_time_s"] = wall_time_s;
+  j["ns_per_particle_step"] = w.particle_steps() ? 1e9 * wall_time_s / static_cast<double>(w.particle_steps()) : 0.0;
+  j["neighbor_builds"] = w.neighbors().builds();
+  nlohmann::json stages;
+  for (int s = 0; s < static_cast<int>(Stage::count); ++s)
+    stages[stage_name(static_cast<Stage>(s))] = w.timers().seconds(static_cast<Stage>(s));
+  j["stage_seconds"] = stages;
+  nlohmann::json walls;
+  for (std::size_t k = 0; k < w.walls().size() && k < w.wall_loads().size(); ++k) {
+    const WallLoad& L = w.wall_loads()[k];
+    walls[w.walls()[k].name] = {{"normal", {L.normal.x, L.normal.y, L.normal.z}},
+                                {"tangential", {L.tangential.x, L.tangential.y, L.tangential.z}},
+                                {"contacts", L.contacts}};
+  }
+  j["walls"] = walls;
+  return j;
+}
+
+nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::path& dir, const std::atomic<bool>& stop,
+                        Progress& progress) {
+  std::optional<TrajectoryWriter> traj;
+  std::optional<WallsWriter> walls;
+  if (s.output.trajectory_every > 0) traj.emplace(dir / "trajectory.csv", s.output.trajectory_ids);
+  if (s.output.walls_every > 0) walls.emplace(dir / "walls.csv");
+  const auto start = std::chrono::steady_clock::now();
+  const auto steps = static_cast<std::uint64_t>(std::llround(s.run.duration / s.run.dt));
+  world.setup();
+  if (traj) traj->write(world);
+  bool interrupted = false;
+  for (std::uint64_t n = 1; n <= steps; ++n) {
+    if (stop.load(std::memory_order_relaxed)) {
+      interrupted = true;
+      break;
+    }
+    world.step();
+    if (traj && n % s.output.trajectory_every == 0) traj->write(world);
+    if (walls && n % s.output.walls_every == 0) walls->write(world);
+    progress.update(static_cast<double>(n) / steps, "t = " + std::to_string(world.time()));
+  }
+  progress.finish();
+  if (traj) traj->finish();
+  if (walls) walls->finish();
+  double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json j = engine_summary(world, wall_time);
+  j["protocol"] = "free";
+  j["N"] = world.particles().size();
+  j["ke_per_grain"] = world.particles().size() ? world.kinetic_energy() / world.particles().size() : 0.0;
+  j["interrupted"] = interrupted;
+  j["grains_lost"] = 0;
+  write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
+  return j;
+}
+
+}  // namespace hscell::dem

@@ -1,0 +1,22 @@
+#pragma once
+// Protocol "free": the scene's explicit particles and planes, run for run.duration, with the
+// trajectory and wall forces written at their intervals and a summary at the end.
+#include <atomic>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "common/progress.hpp"
+#include "dem/scene.hpp"
+#include "dem/world.hpp"
+
+namespace hscell::dem {
+
+// Runs to the end or until `stop` is set; returns the summary (also written to DIR).
+nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::path& dir, const std::atomic<bool>& stop,
+                        Progress& progress);
+
+// Summary fields every protocol reports: steps, times, speed, stages, walls.
+nlohmann::json engine_summary(const World& w, double wall_time_s);
+
+}  // namespace hscell::dem

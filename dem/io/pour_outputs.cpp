@@ -1,0 +1,56 @@
+#include "dem/io/pour_outputs.hpp"
+
+#include "common/atomic_file.hpp"
+
+namespace hscell::dem {
+
+const std::vector<std::string>& batch_columns() {
+  static const std::vector<std::string> cols = {
+      "batch", "N", "t", "F_b", "F_v_front", "F_v_rear", "F_v", "F_s", "L", "H", "theta_deg", "sigma_b", "sigma_v",
+      "sigma_s", "kappa", "ke_per_grain", "weight", "wall_friction_z",
+      // extras
+      "theta_err_deg", "balance_residual", "packing_fraction", "at_rest", "grains_off_plate", "rollers_removed",
+      "grains_lost"};
+  return cols;
+}
+
+std::vector<double> batch_row(const BatchRecord& r) {
+  return {static_cast<double>(r.batch), static_cast<double>(r.N), r.t, r.forces.F_b, r.forces.F_v_front,
+          r.forces.F_v_rear, r.forces.F_v(), r.forces.F_s, r.shape.L, r.shape.H, r.shape.theta_deg,
+          r.stresses.sigma_b, r.stresses.sigma_v, r.stresses.sigma_s, r.stresses.kappa, r.ke_per_grain, r.weight,
+          r.forces.wall_friction_z, r.shape.theta_err_deg, r.balance_residual, r.packing_fraction,
+          r.at_rest ? 1.0 : 0.0, static_cast<double>(r.grains_off_plate), static_cast<double>(r.rollers_removed),
+          static_cast<double>(r.grains_lost())};
+}
+
+nlohmann::json batch_json(const BatchRecord& r) {
+  nlohmann::json j;
+  const auto& cols = batch_columns();
+  std::vector<double> row = batch_row(r);
+  for (std::size_t i = 0; i < cols.size(); ++i) j[cols[i]] = row[i];
+  j["batch"] = r.batch;
+  j["N"] = r.N;
+  j["at_rest"] = r.at_rest;
+  j["grains_lost"] = r.grains_lost();
+  j["grains_off_plate"] = r.grains_off_plate;
+  j["rollers_removed"] = r.rollers_removed;
+  return j;
+}
+
+void PourOutputs::add(const BatchRecord& r) {
+  table_.add_row(batch_row(r));
+  last_ = r;
+  table_.write_atomic(dir_ / "batches.csv");
+}
+
+void PourOutputs::write_summary(const nlohmann::json& engine, bool complete) const {
+  nlohmann::json j = engine;
+  if (last_) j.update(batch_json(*last_));
+  j["protocol"] = "pour";
+  j["complete"] = complete;
+  j["batches"] = table_.rows();
+  if (!last_) j["grains_lost"] = 0;
+  write_file_atomic(dir_ / "summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace hscell::dem

@@ -1,0 +1,34 @@
+#pragma once
+// What a pour writes: batches.csv (one row per measured state) and summary.json (the last
+// state), both rewritten atomically after every batch so an interrupted run leaves valid files.
+#include <filesystem>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "common/csv_table.hpp"
+#include "dem/pour/pour_protocol.hpp"
+
+namespace hscell::dem {
+
+// The contract's columns first (DESIGN.md), then extras.
+const std::vector<std::string>& batch_columns();
+std::vector<double> batch_row(const BatchRecord& r);
+nlohmann::json batch_json(const BatchRecord& r);
+
+class PourOutputs {
+ public:
+  explicit PourOutputs(std::filesystem::path dir) : dir_(std::move(dir)), table_(batch_columns()) {}
+  void add(const BatchRecord& r);
+  // summary.json: the last batch, the engine's counters, completion.
+  void write_summary(const nlohmann::json& engine, bool complete) const;
+  bool empty() const { return !last_; }
+  const BatchRecord& last() const { return *last_; }
+
+ private:
+  std::filesystem::path dir_;
+  CsvTable table_;
+  std::optional<BatchRecord> last_;
+};
+
+}  // namespace hscell::dem

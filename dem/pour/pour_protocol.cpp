@@ -1,0 +1,181 @@
+#include "dem/pour/pour_protocol.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "dem/pour/contact_clusters.hpp"
+#include "dem/pour/release_box.hpp"
+#include "dem/scene_world.hpp"
+
+namespace hscell::dem {
+namespace {
+
+constexpr double kCheckInterval = 0.1;  // time between looks at the pile while it settles
+
+// `floor`: the height grains rest on (the plate, or the top of the rough layer).
+bool touches_bottom(const Particles& p, std::size_t i, double floor) { return p.x[i].z - floor < 1.5 * p.radius[i]; }
+
+}  // namespace
+
+PourProtocol::PourProtocol(const Scene& s)
+    : s_(s), rng_(static_cast<std::uint64_t>(s.run.seed)), g_(norm(s.gravity)) {}
+
+void PourProtocol::lay_rough_bottom(World& world, const Scene& s, RandomStream& rng) {
+  // A square lattice of touching grains resting on the plate, jittered along z by a tenth of a
+  // diameter so that the surface is rough at the grain scale.
+  for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
+    for (double y = 0.5; y <= s.cell.w - 0.5 + 1e-9; y += 1.0)
+      world.add_particle({{x, y, 0.5 - 0.1 * rng.uniform()}, {}, {}, 1.0, 1.0, true});
+}
+
+void PourProtocol::release_batch(World& world, int count) {
+  const double r = 0.5;
+  const bool follow = s_.pour.release == "follow";
+  const double floor = s_.pour.rough_bottom ? 1.0 : 0.0;
+  double z0 = follow ? std::max(pile_top_, floor) + s_.pour.release_gap + r : s_.cell.height - 4.0;
+  ReleaseBox box{r, s_.pour.box_length - r, r, s_.cell.w - r, z0};
+  std::vector<Vec3> near;
+  const Particles& p = world.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.x[i].z > z0 - 1.0 && p.x[i].x < s_.pour.box_length + 1.0) near.push_back(p.x[i]);
+  std::vector<Vec3> pos = place_batch(box, count, 1.0, rng_, near);
+  for (const Vec3& c : pos) {
+    // Released lower than the top of the cell, a grain gets the speed of a fall from there: the
+    // impact is the same, the flight time is skipped.
+    double fall = follow ? std::max(0.0, s_.cell.height - c.z) : 0.0;
+    Vec3 v = g_ > 0 ? s_.gravity * std::sqrt(2.0 * fall / g_) : Vec3{};
+    world.add_particle({c, v, {}, 1.0, 1.0});
+  }
+  released_ += count;
+  ++batch_;
+}
+
+PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers) {
+  Particles& p = world.particles();
+  PileState st;
+  const double floor = s_.pour.rough_bottom ? 1.0 : 0.0;
+  st.in_pile = largest_contact_cluster(p, world.neighbors());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (st.in_pile[i]) {
+      if (touches_bottom(p, i, floor)) st.foot = std::max(st.foot, p.x[i].x + p.radius[i]);
+      st.top = std::max(st.top, p.x[i].z + p.radius[i]);
+    }
+  std::vector<std::uint8_t> remove(p.size(), 0);
+  bool any = false;
+  double ke = 0;
+  std::size_t counted = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i]) continue;
+    if (p.x[i].x > s_.cell.length + p.radius[i] || p.x[i].z < -1.0) {
+      remove[i] = 1, any = true, ++off_plate_;
+      continue;
+    }
+    const bool roller = !st.in_pile[i] && p.x[i].z - floor < 2.5 * p.radius[i] && p.x[i].x > st.foot;
+    if (roller) {
+      if (remove_rollers && p.x[i].x > st.foot + s_.pour.roller_distance) remove[i] = 1, any = true, ++rollers_;
+      continue;
+    }
+    ke += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]);
+    ++counted;
+  }
+  st.ke_per_grain = counted ? ke / counted : 0.0;
+  if (any) {
+    world.remove_particles(remove);
+    world.setup();
+    return inspect(world, false);
+  }
+  return st;
+}
+
+BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, bool at_rest) {
+  const auto steps = std::max<std::int64_t>(1, std::llround(s_.pour.measure_window / s_.run.dt));
+  WallForces sum;
+  std::int64_t n = 0;
+  for (; n < steps && !stop.load(std::memory_order_relaxed); ++n) {
+    world.step();
+    const auto& L = world.wall_loads();
+    sum.F_b += L[kBottom].normal.z;
+    sum.F_v_front += L[kFront].normal.y;
+    sum.F_v_rear += -L[kRear].normal.y;
+    sum.F_s += L[kSpacer].normal.x;
+    sum.wall_friction_z += L[kFront].tangential.z + L[kRear].tangential.z + L[kSpacer].tangential.z;
+  }
+  n = std::max<std::int64_t>(n, 1);
+  BatchRecord rec;
+  rec.forces = {sum.F_b / n, sum.F_v_front / n, sum.F_v_rear / n, sum.F_s / n, sum.wall_friction_z / n};
+  const Particles& p = world.particles();
+  if (s_.pour.rough_bottom) {
+    // The plate carries what the fixed grains carry: minus the forces the moving grains put on them.
+    double fz = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.fixed[i]) fz -= p.f[i].z;
+    rec.forces.F_b = fz;
+  }
+  PileState st = inspect(world, false);
+  std::vector<double> x, z, r;
+  double weight = 0;
+  std::size_t moving = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i]) continue;
+    ++moving;
+    weight += p.mass[i] * g_;
+    if (!st.in_pile[i]) continue;
+    x.push_back(p.x[i].x);
+    z.push_back(p.x[i].z - (s_.pour.rough_bottom ? 1.0 : 0.0));
+    r.push_back(p.radius[i]);
+  }
+  rec.batch = batch_;
+  rec.N = moving;
+  rec.t = world.time();
+  rec.shape = pile_shape(x, z, r);
+  rec.stresses = pile_stresses(rec.forces, rec.shape.L, rec.shape.H, s_.cell.w);
+  rec.ke_per_grain = st.ke_per_grain;
+  rec.weight = weight;
+  rec.balance_residual = weight > 0 ? (rec.forces.F_b + rec.forces.wall_friction_z - weight) / weight : 0.0;
+  rec.packing_fraction =
+      rec.shape.area > 0 ? static_cast<double>(x.size()) * std::numbers::pi / 6.0 / (rec.shape.area * s_.cell.w) : 0.0;
+  rec.at_rest = at_rest;
+  rec.grains_off_plate = off_plate_;
+  rec.rollers_removed = rollers_;
+  pile_top_ = st.top;
+  return rec;
+}
+
+bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress) {
+  if (s_.pour.rough_bottom && world.particles().size() == 0) lay_rough_bottom(world, s_, rng_);
+  const auto check_steps = std::max<std::int64_t>(1, std::llround(kCheckInterval / s_.run.dt));
+  while (released_ < s_.pour.grains) {
+    const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
+    release_batch(world, count);
+    const double t0 = world.time();
+    const bool last = released_ >= s_.pour.grains;
+    bool at_rest = false;
+    for (;;) {
+      for (std::int64_t k = 0; k < check_steps; ++k) world.step();
+      if (stop.load(std::memory_order_relaxed)) return false;
+      const double elapsed = world.time() - t0;
+      PileState st = inspect(world, elapsed >= s_.pour.min_settle_time);
+      progress.update(static_cast<double>(released_) / s_.pour.grains,
+                      "grains " + std::to_string(released_) + "/" + std::to_string(s_.pour.grains) + "  batch " +
+                          std::to_string(batch_) + "  t = " + std::to_string(static_cast<long>(world.time())));
+      if (s_.pour.interval > 0 && !last && elapsed >= s_.pour.interval) break;
+      if (elapsed >= s_.pour.min_settle_time && st.ke_per_grain < s_.pour.settle_ke) {
+        at_rest = true;
+        break;
+      }
+      if (elapsed >= s_.pour.max_batch_time) break;
+    }
+    BatchRecord rec = measure(world, stop, at_rest);
+    if (stop.load(std::memory_order_relaxed)) return false;
+    on_batch(rec, world);
+    char line[256];
+    std::snprintf(line, sizeof line, "batch %d: N = %zu, t = %.1f, L = %.2f, H = %.2f, theta = %.1f deg, kappa = %.3f%s",
+                  rec.batch, rec.N, rec.t, rec.shape.L, rec.shape.H, rec.shape.theta_deg, rec.stresses.kappa,
+                  rec.at_rest ? "" : " (not at rest)");
+    progress.milestone(static_cast<double>(released_) / s_.pour.grains, line);
+  }
+  return true;
+}
+
+}  // namespace hscell::dem

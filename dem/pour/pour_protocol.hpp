@@ -1,0 +1,67 @@
+#pragma once
+// The study's pour: batches released from a box at the top left of the cell, each left to come
+// to rest, then measured (wall forces averaged over a window, the pile's shape, the stresses).
+// Rest is decided on the pile (the largest contact cluster, ../README.md "Rest"), lone rollers
+// beyond the foot are removed and counted, and grains that leave the plate are removed.
+#include <atomic>
+#include <functional>
+
+#include "common/progress.hpp"
+#include "dem/pour/pile_geometry.hpp"
+#include "dem/pour/pile_stresses.hpp"
+#include "dem/pour/random_stream.hpp"
+#include "dem/scene.hpp"
+#include "dem/world.hpp"
+
+namespace hscell::dem {
+
+struct BatchRecord {
+  int batch = 0;
+  std::size_t N = 0;  // grains in the cell (moving grains; fixed bottom grains not counted)
+  double t = 0;
+  WallForces forces;
+  PileShape shape;
+  PileStresses stresses;
+  double ke_per_grain = 0;
+  double weight = 0;
+  double balance_residual = 0;  // (F_b + wall_friction_z - weight) / weight
+  double packing_fraction = 0;
+  bool at_rest = false;
+  std::size_t grains_off_plate = 0;
+  std::size_t rollers_removed = 0;
+  std::size_t grains_lost() const { return grains_off_plate + rollers_removed; }
+};
+
+class PourProtocol {
+ public:
+  using BatchCallback = std::function<void(const BatchRecord&, const World&)>;
+  explicit PourProtocol(const Scene& s);
+
+  // Pours until pour.grains are in and the last batch is measured, or until `stop` is set.
+  // Returns true when complete.
+  bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress);
+
+  // Lays the fixed grains of a rough bottom (pour.rough_bottom) into an empty world.
+  static void lay_rough_bottom(World& world, const Scene& s, RandomStream& rng);
+
+ private:
+  struct PileState {
+    std::vector<std::uint8_t> in_pile;  // largest contact cluster
+    double foot = 0;                    // L of the cluster
+    double top = 0;                     // highest grain top of the cluster
+    double ke_per_grain = 0;            // over every moving grain that is not a lone roller
+  };
+  void release_batch(World& world, int count);
+  PileState inspect(World& world, bool remove_rollers);
+  BatchRecord measure(World& world, const std::atomic<bool>& stop, bool at_rest);
+
+  Scene s_;
+  RandomStream rng_;
+  double g_;
+  int batch_ = 0;
+  std::int64_t released_ = 0;
+  std::size_t off_plate_ = 0, rollers_ = 0;
+  double pile_top_ = 0;
+};
+
+}  // namespace hscell::dem

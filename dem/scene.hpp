@@ -1,0 +1,82 @@
+#pragma once
+// Everything a run is made of, as one plain struct with the study's defaults (Table 1 of
+// ../shared/PHYSICS.md). Read and written by dem/io/scene_toml; checked by validate_scene.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dem/vec3.hpp"
+
+namespace hscell::dem {
+
+struct ContactSpec {
+  std::string model = "hooke";  // hooke | hertz (grain-grain and grain-wall alike)
+  double kn = 2000.0;
+  double kt = std::numeric_limits<double>::quiet_NaN();  // unset: 2/7 kn
+  double gamma_n = 50.0;
+  double gamma_t = 50.0;
+  double mu = 0.5;
+};
+
+struct PlaneSpec {
+  std::string name;
+  Vec3 point;
+  Vec3 normal;
+};
+
+struct ParticleSpec {
+  Vec3 x, v, omega;
+  double diameter = 1.0;
+  double mass = 1.0;
+};
+
+struct Scene {
+  std::string protocol = "pour";  // pour | free
+  Vec3 gravity{0.0, 0.0, -1.0};
+
+  struct Cell {
+    double w = 6.0;
+    double length = 60.0;
+    double height = 40.0;
+  } cell;
+
+  ContactSpec contact;
+  ContactSpec wall;
+
+  struct Run {
+    double dt = 0.002;
+    std::string integrator = "verlet";  // verlet | gear3
+    std::int64_t seed = 1;
+    double duration = 10.0;  // protocol free
+    double skin = 0.3;
+  } run;
+
+  struct Pour {
+    std::int64_t grains = 1500;
+    std::int64_t batch = 150;
+    double settle_ke = 1e-4;
+    double min_settle_time = 2.0;
+    double max_batch_time = 200.0;
+    std::string release = "follow";  // follow (a gap above the pile) | top (from cell.height)
+    double release_gap = 2.0;
+    double box_length = 8.0;
+    double interval = 0.0;  // > 0: continuous pouring, a batch every `interval`
+    double measure_window = 0.5;
+    double roller_distance = 3.0;  // lone grains this far beyond the foot are removed
+    bool rough_bottom = false;
+  } pour;
+
+  struct Output {
+    std::int64_t trajectory_every = 0;
+    std::int64_t walls_every = 0;
+    std::vector<std::int64_t> trajectory_ids;  // empty: all particles
+    std::int64_t snapshot_every = 0;           // batches between snapshots (pour)
+  } output;
+
+  std::string particles_from;
+  std::vector<ParticleSpec> particles;
+  std::vector<PlaneSpec> planes;
+};
+
+}  // namespace hscell::dem

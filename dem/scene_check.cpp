@@ -1,0 +1,170 @@
+#include "dem/scene_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/input_error.hpp"
+#include "dem/neighbor_list.hpp"
+
+namespace hscell::dem {
+namespace {
+
+[[noreturn]] void bad(const std::string& key, const std::string& why) { throw_input_error(key, why); }
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+void positive(const std::string& key, double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) bad(key, "must be positive and finite, is " + num(v));
+}
+void non_negative(const std::string& key, double v) {
+  if (!(v >= 0.0) || !std::isfinite(v)) bad(key, "must be zero or positive, is " + num(v));
+}
+
+void check_contact(const std::string& prefix, const ContactSpec& c) {
+  positive(prefix + ".kn", c.kn);
+  non_negative(prefix + ".kt", c.kt);
+  non_negative(prefix + ".gamma_n", c.gamma_n);
+  non_negative(prefix + ".gamma_t", c.gamma_t);
+  non_negative(prefix + ".mu", c.mu);
+  if (c.mu > 0.0 && c.gamma_t > 0.0 && !(c.kt > 0.0))
+    bad(prefix + ".kt", "must be positive when " + prefix + ".mu and " + prefix + ".gamma_t are (the Coulomb rescale divides by it)");
+}
+
+struct MassRange {
+  double min_mass, max_diameter, min_diameter;
+};
+
+MassRange mass_range(const Scene& s) {
+  MassRange r{1.0, 1.0, 1.0};
+  if (s.protocol == "free" && !s.particles.empty()) {
+    r = {s.particles[0].mass, s.particles[0].diameter, s.particles[0].diameter};
+    for (const auto& p : s.particles) {
+      r.min_mass = std::min(r.min_mass, p.mass);
+      r.max_diameter = std::max(r.max_diameter, p.diameter);
+      r.min_diameter = std::min(r.min_diameter, p.diameter);
+    }
+  }
+  return r;
+}
+
+// omega_0 of the stiffest contact. For Hertz the stiffness grows with overlap: the tangent
+// stiffness 1.5 kn sqrt(delta R_eff) is taken at an overlap of 5% of a diameter.
+double max_omega0(const Scene& s) {
+  MassRange m = mass_range(s);
+  double kpair = s.contact.kn, kwall = s.wall.kn;
+  if (s.contact.model == "hertz") {
+    double d = m.max_diameter;
+    kpair *= 1.5 * std::sqrt(0.05 * d * 0.25 * d);
+    kwall *= 1.5 * std::sqrt(0.05 * d * 0.5 * d);
+  }
+  return std::max(std::sqrt(kpair / (0.5 * m.min_mass)), std::sqrt(kwall / m.min_mass));
+}
+
+}  // namespace
+
+void resolve_defaults(Scene& s) {
+  if (std::isnan(s.contact.kt)) s.contact.kt = s.contact.kn * 2.0 / 7.0;
+  if (std::isnan(s.wall.kt)) s.wall.kt = s.wall.kn * 2.0 / 7.0;
+}
+
+double stability_limit_dt(const Scene& s) { return 2.0 / max_omega0(s); }
+
+double shortest_contact_time(const Scene& s) {
+  MassRange m = mass_range(s);
+  auto tc = [](double k, double meff, double g) {
+    double w2 = k / meff - g * g / 4.0;
+    return w2 > 0 ? std::numbers::pi / std::sqrt(w2) : INFINITY;
+  };
+  return std::min(tc(s.contact.kn, 0.5 * m.min_mass, s.contact.gamma_n), tc(s.wall.kn, m.min_mass, s.wall.gamma_n));
+}
+
+std::vector<std::string> validate_scene(const Scene& s) {
+  std::vector<std::string> warnings;
+  check_contact("contact", s.contact);
+  check_contact("wall", s.wall);
+  positive("run.dt", s.run.dt);
+  positive("run.skin", s.run.skin);
+  if (!std::isfinite(s.gravity.x) || !std::isfinite(s.gravity.y) || !std::isfinite(s.gravity.z))
+    bad("gravity", "must be finite");
+  if (s.output.trajectory_every < 0) bad("output.trajectory_every", "must be zero or positive");
+  if (s.output.walls_every < 0) bad("output.walls_every", "must be zero or positive");
+  if (s.output.snapshot_every < 0) bad("output.snapshot_every", "must be zero or positive");
+
+  const double dt_max = stability_limit_dt(s);
+  if (s.run.dt >= dt_max)
+    bad("run.dt", num(s.run.dt) + " is above the stability limit " + num(dt_max) +
+                      " (2/omega_0 of the stiffest contact)");
+  const double tc = shortest_contact_time(s);
+  if (s.run.dt > tc / 10.0)
+    warnings.push_back("run.dt = " + num(s.run.dt) + " resolves the shortest contact (t_c = " + num(tc) +
+                       ") with fewer than 10 steps");
+
+  if (s.protocol == "pour") {
+    positive("cell.w", s.cell.w);
+    positive("cell.length", s.cell.length);
+    positive("cell.height", s.cell.height);
+    if (s.cell.w <= 1.0) bad("cell.w", num(s.cell.w) + " is not wider than a grain (diameter 1)");
+    if (s.pour.grains <= 0) bad("pour.grains", "must be positive");
+    if (s.pour.batch <= 0) bad("pour.batch", "must be positive");
+    positive("pour.settle_ke", s.pour.settle_ke);
+    non_negative("pour.min_settle_time", s.pour.min_settle_time);
+    positive("pour.max_batch_time", s.pour.max_batch_time);
+    positive("pour.release_gap", s.pour.release_gap);
+    positive("pour.measure_window", s.pour.measure_window);
+    positive("pour.roller_distance", s.pour.roller_distance);
+    non_negative("pour.interval", s.pour.interval);
+    if (s.pour.box_length < 1.5 || s.pour.box_length > s.cell.length)
+      bad("pour.box_length", num(s.pour.box_length) + " must hold a grain and fit in the cell (1.5 to cell.length)");
+    if (!s.particles.empty()) bad("particle", "explicit particles need protocol = \"free\"");
+    if (!(s.gravity.z < 0.0)) bad("gravity", "a pour needs gravity pointing down (negative z)");
+    if (s.pour.release == "top" && s.cell.height < 6.0) bad("cell.height", "too low to hold the release box");
+  } else {
+    positive("run.duration", s.run.duration);
+    if (s.particles.empty() && s.particles_from.empty()) bad("particle", "a free run needs particles ([[particle]] or particles.from)");
+  }
+
+  for (std::size_t i = 0; i < s.planes.size(); ++i) {
+    const PlaneSpec& pl = s.planes[i];
+    if (norm(pl.normal) < 1e-12) bad("plane[" + std::to_string(i) + "].normal", "must not be zero");
+  }
+
+  Particles parts;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    const ParticleSpec& p = s.particles[i];
+    std::string key = "particle[" + std::to_string(i) + "]";
+    positive(key + ".diameter", p.diameter);
+    positive(key + ".mass", p.mass);
+    for (std::size_t k = 0; k < s.planes.size(); ++k) {
+      const PlaneSpec& pl = s.planes[k];
+      Vec3 n = pl.normal * (1.0 / norm(pl.normal));
+      double h = dot(p.x - pl.point, n);
+      if (h <= 0.0 || h < 0.5 * p.diameter * (1.0 - kMaxInitialOverlap))
+        bad(key + ".x", "lies outside the cell: behind or too deep in wall '" + pl.name + "'");
+    }
+    parts.add({p.x, p.v, p.omega, p.diameter, p.mass});
+  }
+  // Overlaps among explicit particles, through the neighbour list (a pile read from a file may
+  // hold tens of thousands).
+  if (parts.size() > 1) {
+    NeighborList nl(0.0);
+    nl.build(parts);
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+        std::uint32_t j = nl.partner()[k];
+        double r = norm(parts.x[i] - parts.x[j]);
+        double overlap = parts.radius[i] + parts.radius[j] - r;
+        double dmin = 2.0 * std::min(parts.radius[i], parts.radius[j]);
+        if (overlap > kMaxInitialOverlap * dmin)
+          bad("particle[" + std::to_string(i) + "]", "overlaps particle[" + std::to_string(j) + "] by " + num(overlap / dmin) +
+                                                         " of a diameter (at most " + num(kMaxInitialOverlap) + " allowed)");
+      }
+  }
+  return warnings;
+}
+
+}  // namespace hscell::dem

@@ -1,0 +1,26 @@
+#pragma once
+// Everything that is wrong with a scene, caught before anything runs: each problem is an
+// InputError naming the key and the reason. Warnings (legal but suspect) are returned.
+#include <string>
+#include <vector>
+
+#include "dem/scene.hpp"
+
+namespace hscell::dem {
+
+// Largest overlap, as a fraction of the smaller diameter, that explicit particles may have:
+// resting contacts overlap by ~ m g / k_n (5e-4 here), a pile read from a file by a little more.
+inline constexpr double kMaxInitialOverlap = 0.05;
+
+// Fills the defaults that depend on other keys (kt = 2/7 kn where unset).
+void resolve_defaults(Scene& s);
+
+// Throws InputError on the first problem; returns warnings (e.g. dt above t_c / 10).
+std::vector<std::string> validate_scene(const Scene& s);
+
+// The stability limit of velocity Verlet for the stiffest contact of the scene: 2 / omega_0.
+double stability_limit_dt(const Scene& s);
+// The shortest contact time of the scene (PHYSICS.md: pi / omega).
+double shortest_contact_time(const Scene& s);
+
+}  // namespace hscell::dem

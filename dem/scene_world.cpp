@@ -1,0 +1,40 @@
+#include "dem/scene_world.hpp"
+
+namespace hscell::dem {
+
+ContactParams contact_params(const ContactSpec& c) { return {c.kn, c.kt, c.gamma_n, c.gamma_t, c.mu}; }
+
+WorldConfig world_config(const Scene& s) {
+  WorldConfig cfg;
+  cfg.pair = contact_params(s.contact);
+  cfg.model = s.contact.model == "hertz" ? ContactModel::hertz : ContactModel::hooke;
+  cfg.dt = s.run.dt;
+  cfg.skin = s.run.skin;
+  cfg.gravity = s.gravity;
+  cfg.integrator = s.run.integrator == "gear3" ? IntegratorKind::gear3 : IntegratorKind::verlet;
+  return cfg;
+}
+
+std::vector<Wall> cell_walls(const Scene& s) {
+  const ContactParams p = contact_params(s.wall);
+  Wall bottom{"bottom", {0, 0, 0}, {0, 0, 1}, s.cell.length, p};
+  Wall front{"front", {0, 0, 0}, {0, 1, 0}, INFINITY, p};
+  Wall rear{"rear", {0, s.cell.w, 0}, {0, -1, 0}, INFINITY, p};
+  Wall spacer{"spacer", {0, 0, 0}, {1, 0, 0}, INFINITY, p};
+  return {bottom, front, rear, spacer};
+}
+
+std::vector<Wall> plane_walls(const Scene& s) {
+  std::vector<Wall> out;
+  const ContactParams p = contact_params(s.wall);
+  for (const PlaneSpec& pl : s.planes) out.push_back({pl.name, pl.point, pl.normal * (1.0 / norm(pl.normal)), INFINITY, p});
+  return out;
+}
+
+World make_world(const Scene& s) {
+  World w(world_config(s), s.protocol == "pour" ? cell_walls(s) : plane_walls(s));
+  for (const ParticleSpec& p : s.particles) w.add_particle({p.x, p.v, p.omega, p.diameter, p.mass});
+  return w;
+}
+
+}  // namespace hscell::dem

@@ -1,0 +1,25 @@
+#pragma once
+// From a validated Scene to the engine's World: parameters, walls, explicit particles.
+#include <vector>
+
+#include "dem/scene.hpp"
+#include "dem/world.hpp"
+
+namespace hscell::dem {
+
+ContactParams contact_params(const ContactSpec& c);
+WorldConfig world_config(const Scene& s);
+
+// The Hele-Shaw cell: bottom plate z = 0 (ending at cell.length), front wall y = 0, rear wall
+// y = w, spacer x = 0; open at +x and at the top.
+std::vector<Wall> cell_walls(const Scene& s);
+// The scene's [[plane]] walls, normals made unit.
+std::vector<Wall> plane_walls(const Scene& s);
+
+// A World with the walls of the protocol and the scene's explicit particles.
+World make_world(const Scene& s);
+
+// Indices of the cell walls in cell_walls() order.
+enum CellWall { kBottom = 0, kFront = 1, kRear = 2, kSpacer = 3 };
+
+}  // namespace hscell::dem
