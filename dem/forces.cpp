@@ -140,7 +140,8 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
 void add_gravity(Particles& p, Vec3 g) {
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) p.f[i] += g * p.mass[i];
+  for (std::size_t i = 0; i < n; ++i)
+    if (!p.fixed[i]) p.f[i] += g * p.mass[i];
 }
 
 }  // namespace hscell::dem

@@ -38,7 +38,7 @@ struct Scene {
   struct Cell {
     double w = 6.0;
     double length = 60.0;
-    double height = 40.0;
+    double height = 30.0;
   } cell;
 
   ContactSpec contact;
@@ -53,8 +53,8 @@ struct Scene {
   } run;
 
   struct Pour {
-    std::int64_t grains = 1500;
-    std::int64_t batch = 150;
+    std::int64_t grains = 2000;
+    std::int64_t batch = 200;
     double settle_ke = 1e-4;
     double min_settle_time = 2.0;
     double max_batch_time = 200.0;
@@ -64,7 +64,7 @@ struct Scene {
     double interval = 0.0;  // > 0: continuous pouring, a batch every `interval`
     double measure_window = 0.5;
     double roller_distance = 3.0;  // lone grains this far beyond the foot are removed
-    bool rough_bottom = false;
+    bool rough_bottom = true;  // the study's "fixed rough walls"; see README "The bottom"
   } pour;
 
   struct Output {

@@ -12,6 +12,7 @@ namespace hscell::dem {
 namespace {
 
 constexpr double kCheckInterval = 0.1;  // time between looks at the pile while it settles
+constexpr double kRollerSpeed = 0.01;   // sqrt(g d): slower lone grains are taken as at rest
 
 // `floor`: the height grains rest on (the plate, or the top of the rough layer).
 bool touches_bottom(const Particles& p, std::size_t i, double floor) { return p.x[i].z - floor < 1.5 * p.radius[i]; }
@@ -71,7 +72,11 @@ PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers)
       remove[i] = 1, any = true, ++off_plate_;
       continue;
     }
-    const bool roller = !st.in_pile[i] && p.x[i].z - floor < 2.5 * p.radius[i] && p.x[i].x > st.foot;
+    // A lone grain at rest beyond the foot is part of the heap's scatter and stays; one that
+    // still moves along a flat floor there is a roller and would roll on for ever. On a rough
+    // bottom lone grains stop by themselves and are waited for.
+    const bool roller = !s_.pour.rough_bottom && !st.in_pile[i] && p.x[i].z - floor < 2.5 * p.radius[i] && p.x[i].x > st.foot &&
+                        norm2(p.v[i]) > kRollerSpeed * kRollerSpeed;
     if (roller) {
       if (remove_rollers && p.x[i].x > st.foot + s_.pour.roller_distance) remove[i] = 1, any = true, ++rollers_;
       continue;
