@@ -1,1 +1,6 @@
-# tests of dem/ (one file per unit)
+hscell_test(test_dem_physics SOURCES
+  test_collisions.cpp
+  test_conservation.cpp
+  test_friction.cpp
+  test_neighbor_list.cpp
+  LIBS hscell_dem)
