@@ -12,6 +12,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HSCELL_NATIVE "Optimise for this CPU (-march=native)" ON)
 option(HSCELL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports -Wrestrict on std::string's operator+(const char*, std::string&&) at -O3: a
+# false positive in libstdc++ (GCC bug 105329), not in our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(HSCELL_NATIVE)
   add_compile_options(-march=native)
 endif()

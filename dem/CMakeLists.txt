@@ -18,6 +18,7 @@ target_sources(hscell_dem PRIVATE
   io/scene_toml.cpp
   io/run_writers.cpp
   io/free_run.cpp
+  io/lammps_files.cpp
 )
 
 # The study's pour protocol.

@@ -3,4 +3,5 @@ hscell_test(test_dem_physics SOURCES
   test_conservation.cpp
   test_friction.cpp
   test_neighbor_list.cpp
+  test_lammps_crosscheck.cpp
   LIBS hscell_dem)

@@ -1,0 +1,241 @@
+#include "dem/io/lammps_files.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "common/csv_table.hpp"
+#include "common/input_error.hpp"
+#include "dem/scene_world.hpp"
+
+namespace hscell::dem {
+namespace {
+
+std::string f17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string contact_args(const ContactSpec& c) {
+  return f17(c.kn) + " " + f17(c.kt) + " " + f17(c.gamma_n) + " " + f17(c.gamma_t) + " " + f17(c.mu) + " 1";
+}
+
+// "zplane 0.0 NULL" for a plane with normal +z through z = 0, etc.
+std::string wall_args(const Wall& w) {
+  const Vec3 n = w.normal;
+  const char* axis = nullptr;
+  double c = 0, sign = 0;
+  if (std::fabs(n.x) == 1.0 && n.y == 0 && n.z == 0) axis = "xplane", c = w.point.x, sign = n.x;
+  if (std::fabs(n.y) == 1.0 && n.x == 0 && n.z == 0) axis = "yplane", c = w.point.y, sign = n.y;
+  if (std::fabs(n.z) == 1.0 && n.x == 0 && n.y == 0) axis = "zplane", c = w.point.z, sign = n.z;
+  if (!axis) throw_input_error("plane '" + w.name + "'", "LAMMPS wall/gran takes axis-aligned planes only");
+  return std::string(axis) + (sign > 0 ? " " + f17(c) + " NULL" : " NULL " + f17(c));
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> w;
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+double number(const std::string& s, const std::string& where) {
+  try {
+    std::size_t used = 0;
+    double v = std::stod(s, &used);
+    if (used != s.size()) throw std::invalid_argument(s);
+    return v;
+  } catch (const std::exception&) {
+    throw_input_error(where, "'" + s + "' is not a number");
+  }
+}
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw_input_error(path.string(), "cannot open file");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run) {
+  std::vector<Wall> walls = s.protocol == "pour" ? cell_walls(s) : plane_walls(s);
+  // A box that holds every grain with room to move.
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const ParticleSpec& p : particles) {
+    lo = {std::min(lo.x, p.x.x), std::min(lo.y, p.x.y), std::min(lo.z, p.x.z)};
+    hi = {std::max(hi.x, p.x.x), std::max(hi.y, p.x.y), std::max(hi.z, p.x.z)};
+  }
+  if (particles.empty()) lo = hi = {};
+  const double pad = 50.0;
+  std::ostringstream d;
+  d << "LAMMPS data file written by hscell export-lammps\n\n"
+    << particles.size() << " atoms\n1 atom types\n\n"
+    << f17(lo.x - pad) << " " << f17(hi.x + pad) << " xlo xhi\n"
+    << f17(lo.y - pad) << " " << f17(hi.y + pad) << " ylo yhi\n"
+    << f17(lo.z - pad) << " " << f17(hi.z + pad) << " zlo zhi\n\nAtoms # sphere\n\n";
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const ParticleSpec& p = particles[i];
+    double density = p.mass / (std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter);
+    d << i + 1 << " 1 " << f17(p.diameter) << " " << f17(density) << " " << f17(p.x.x) << " " << f17(p.x.y) << " "
+      << f17(p.x.z) << "\n";
+  }
+  d << "\nVelocities\n\n";
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const ParticleSpec& p = particles[i];
+    d << i + 1 << " " << f17(p.v.x) << " " << f17(p.v.y) << " " << f17(p.v.z) << " " << f17(p.omega.x) << " "
+      << f17(p.omega.y) << " " << f17(p.omega.z) << "\n";
+  }
+
+  const std::int64_t steps = run.steps > 0 ? run.steps : std::llround(s.run.duration / s.run.dt);
+  const std::int64_t dump_every = run.dump_every > 0 ? run.dump_every : steps;
+  std::ostringstream in;
+  in << "# LAMMPS input written by hscell export-lammps: the same grains, contacts and walls\n"
+     << "units lj\natom_style sphere\ndimension 3\nboundary f f f\ncomm_modify vel yes\nnewton off\n"
+     << "atom_modify map array\n"
+     << "read_data " << run.data_file << "\n"
+     << "pair_style gran/" << (s.contact.model == "hertz" ? "hertz" : "hooke") << "/history " << contact_args(s.contact) << "\n"
+     << "pair_coeff * *\n"
+     << "neighbor " << f17(s.run.skin) << " bin\nneigh_modify delay 0 every 1 check yes\n"
+     << "timestep " << f17(s.run.dt) << "\n";
+  bool any_fixed = std::find(run.fixed.begin(), run.fixed.end(), 1) != run.fixed.end();
+  if (any_fixed) {
+    std::string ids;
+    for (std::size_t i = 0; i < run.fixed.size(); ++i)
+      if (run.fixed[i]) ids += " " + std::to_string(i + 1);
+    in << "group frozen id" << ids << "\ngroup mobile subtract all frozen\n"
+       << "fix integrate mobile nve/sphere\nfix hold frozen freeze\n";
+  } else {
+    in << "fix integrate all nve/sphere\n";
+  }
+  const double g = norm(s.gravity);
+  if (g > 0)
+    in << "fix gravity all gravity " << f17(g) << " vector " << f17(s.gravity.x / g) << " " << f17(s.gravity.y / g) << " "
+       << f17(s.gravity.z / g) << "\n";
+  for (std::size_t k = 0; k < walls.size(); ++k)
+    in << "fix wall" << k << " all wall/gran " << (s.contact.model == "hertz" ? "hertz" : "hooke") << "/history "
+       << contact_args(s.wall) << " " << wall_args(walls[k]) << "\n";
+  in << "thermo_modify lost ignore\nthermo " << std::max<std::int64_t>(1, steps / 10) << "\n"
+     << "dump out all custom " << dump_every << " " << run.dump_file
+     << " id x y z vx vy vz omegax omegay omegaz diameter mass\n"
+     << "dump_modify out format float %.17g sort id\n"
+     << "run " << steps << "\n";
+  return {d.str(), in.str()};
+}
+
+std::vector<ParticleSpec> read_lammps_data(const std::filesystem::path& path) {
+  std::istringstream in(slurp(path));
+  std::string line;
+  std::map<long, ParticleSpec> atoms;
+  std::string section;
+  std::size_t lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::string where = path.string() + ":" + std::to_string(lineno);
+    auto hash = line.find('#');
+    std::string body = line.substr(0, hash);
+    auto w = words(body);
+    if (w.empty()) continue;
+    if (w[0] == "Atoms" || w[0] == "Velocities" || w[0] == "Masses") {
+      section = w[0];
+      if (w[0] == "Atoms" && hash != std::string::npos && line.find("sphere", hash) == std::string::npos)
+        throw_input_error(where, "only atom_style sphere data files are read (Atoms # sphere)");
+      continue;
+    }
+    if (std::isalpha(static_cast<unsigned char>(w[0][0]))) {
+      section = "other";
+      continue;
+    }
+    if (section == "Atoms") {
+      if (w.size() < 7) throw_input_error(where, "an Atoms line needs id type diameter density x y z");
+      ParticleSpec p;
+      long id = std::lround(number(w[0], where));
+      p.diameter = number(w[2], where);
+      double density = number(w[3], where);
+      p.mass = density * std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;
+      p.x = {number(w[4], where), number(w[5], where), number(w[6], where)};
+      atoms[id] = p;
+    } else if (section == "Velocities") {
+      if (w.size() < 7) throw_input_error(where, "a Velocities line needs id vx vy vz wx wy wz");
+      long id = std::lround(number(w[0], where));
+      auto it = atoms.find(id);
+      if (it == atoms.end()) throw_input_error(where, "velocity for unknown atom " + w[0]);
+      it->second.v = {number(w[1], where), number(w[2], where), number(w[3], where)};
+      it->second.omega = {number(w[4], where), number(w[5], where), number(w[6], where)};
+    }
+  }
+  if (atoms.empty()) throw_input_error(path.string(), "no atoms found (expected an Atoms # sphere section)");
+  std::vector<ParticleSpec> out;
+  for (auto& [id, p] : atoms) out.push_back(p);
+  return out;
+}
+
+std::vector<ParticleSpec> read_lammps_dump(const std::filesystem::path& path) {
+  std::istringstream in(slurp(path));
+  std::string line;
+  std::vector<std::string> cols;
+  std::map<long, ParticleSpec> last, current;
+  std::size_t lineno = 0;
+  bool in_atoms = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.rfind("ITEM:", 0) == 0) {
+      in_atoms = line.rfind("ITEM: ATOMS", 0) == 0;
+      if (line.rfind("ITEM: TIMESTEP", 0) == 0 && !current.empty()) last.swap(current), current.clear();
+      if (in_atoms) {
+        cols = words(line.substr(11));
+        current.clear();
+      }
+      continue;
+    }
+    if (!in_atoms) continue;
+    std::string where = path.string() + ":" + std::to_string(lineno);
+    auto w = words(line);
+    if (w.empty()) continue;
+    if (w.size() != cols.size()) throw_input_error(where, "row has " + std::to_string(w.size()) + " values for " + std::to_string(cols.size()) + " columns");
+    ParticleSpec p;
+    long id = -1;
+    bool has_x = false;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const std::string& n = cols[c];
+      double v = number(w[c], where);
+      if (n == "id") id = std::lround(v);
+      else if (n == "x") p.x.x = v, has_x = true;
+      else if (n == "y") p.x.y = v;
+      else if (n == "z") p.x.z = v;
+      else if (n == "vx") p.v.x = v;
+      else if (n == "vy") p.v.y = v;
+      else if (n == "vz") p.v.z = v;
+      else if (n == "omegax") p.omega.x = v;
+      else if (n == "omegay") p.omega.y = v;
+      else if (n == "omegaz") p.omega.z = v;
+      else if (n == "diameter") p.diameter = v;
+      else if (n == "radius") p.diameter = 2 * v;
+      else if (n == "mass") p.mass = v;
+    }
+    if (id < 0 || !has_x) throw_input_error(where, "a dump needs the columns id x y z");
+    current[id] = p;
+  }
+  if (!current.empty()) last.swap(current);
+  if (last.empty()) throw_input_error(path.string(), "no ITEM: ATOMS snapshot found");
+  std::vector<ParticleSpec> out;
+  for (auto& [id, p] : last) out.push_back(p);
+  return out;
+}
+
+std::vector<ParticleSpec> read_lammps_particles(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  if (!f) throw_input_error(path.string(), "cannot open particles file");
+  std::string first;
+  std::getline(f, first);
+  if (first.rfind("ITEM:", 0) == 0) return read_lammps_dump(path);
+  return read_lammps_data(path);
+}
+
+}  // namespace hscell::dem

@@ -1,0 +1,39 @@
+#pragma once
+// LAMMPS interchange: an equivalent LAMMPS input (data file + input script) for a scene, and
+// particles read back from a LAMMPS data file (atom_style sphere) or text dump.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dem/scene.hpp"
+
+namespace hscell::dem {
+
+struct LammpsExport {
+  std::string data;   // the data file: atoms and velocities
+  std::string input;  // the input script that reads it and runs
+};
+
+struct LammpsRunSpec {
+  std::int64_t steps = 0;          // 0: run.duration / run.dt
+  std::int64_t dump_every = 0;     // 0: only the last step
+  std::string data_file = "data.lmp";
+  std::string dump_file = "dump.lmp";
+  std::vector<std::uint8_t> fixed;  // per particle: frozen (rough-bottom grains)
+};
+
+// The scene's particles (explicit or given), walls and contact law as LAMMPS commands:
+// pair gran/hooke/history (or hertz/history), fix wall/gran per wall, fix nve/sphere, gravity.
+// Walls must be axis-aligned planes (LAMMPS wall/gran xplane/yplane/zplane); a finite plate
+// (x_max) is exported as an infinite plane, which is exact as long as no grain passes its end.
+LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run);
+
+// Reads "Atoms # sphere" (id type diameter density x y z) and the optional Velocities section.
+std::vector<ParticleSpec> read_lammps_data(const std::filesystem::path& path);
+// Reads the last snapshot of a text dump with columns id x y z (and, where present, vx vy vz,
+// omegax omegay omegaz, diameter or radius, mass); rows sorted by id.
+std::vector<ParticleSpec> read_lammps_dump(const std::filesystem::path& path);
+// Either of the two, by content.
+std::vector<ParticleSpec> read_lammps_particles(const std::filesystem::path& path);
+
+}  // namespace hscell::dem
