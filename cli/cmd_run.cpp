@@ -13,6 +13,8 @@
 #include "common/progress.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
+#include "dem/io/scene_particles.hpp"
+#include "dem/io/snapshots.hpp"
 #include "dem/io/scene_toml.hpp"
 #include "dem/pour/pour_protocol.hpp"
 #include "dem/scene_check.hpp"
@@ -70,6 +72,8 @@ void print_pour_table(const BatchRecord& r, const nlohmann::json& engine) {
 
 int run_scene(const RunOptions& o) {
   Scene s = resolve_scene(o);
+  if (!s.particles_from.empty()) s.particles_from = fs::absolute(s.particles_from).string();
+  const std::vector<ParticleSpec> particles = scene_particles(s);
   fs::path dir = o.out.empty() ? fs::path("runs") / (o.scene_file.empty() ? "default" : fs::path(o.scene_file).stem())
                                : fs::path(o.out);
   std::error_code ec;
@@ -82,12 +86,11 @@ int run_scene(const RunOptions& o) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   Progress progress(Progress::detect(o.quiet));
-  World world = make_world(s);
+  World world = make_world(s, particles);
 
   if (s.protocol == "free") {
     nlohmann::json j = run_free(world, s, dir, g_stop, progress);
-    if (!o.quiet)
-      std::printf("free run: %zu particles, %llu steps, t = %g, %.1f ns per particle-step -> %s\n", world.particles().size(),
+    std::printf("free run: %zu particles, %llu steps, t = %g, %.1f ns per particle-step -> %s\n", world.particles().size(),
                   static_cast<unsigned long long>(world.steps()), world.time(), j.value("ns_per_particle_step", 0.0),
                   dir.c_str());
     return g_stop ? 130 : 0;
@@ -102,13 +105,22 @@ int run_scene(const RunOptions& o) {
       [&](const BatchRecord& r, const World& w) {
         outputs.add(r);
         outputs.write_summary(engine_summary(w, elapsed()), false);
+        if (s.output.snapshot_every > 0 && r.batch % s.output.snapshot_every == 0) {
+          fs::create_directories(dir / "snapshots");
+          char name[64];
+          std::snprintf(name, sizeof name, "batch_%05d", r.batch);
+          write_dump_snapshot(dir / "snapshots" / (std::string(name) + ".dump"), w);
+          write_vtk_snapshot(dir / "snapshots" / (std::string(name) + ".vtk"), w);
+        }
       },
       progress);
   progress.finish();
   nlohmann::json engine = engine_summary(world, elapsed());
   outputs.write_summary(engine, complete);
+  // The final pile, for a later scene to start from (particles.from) or for LAMMPS.
+  write_data_snapshot(dir / "final.data", world);
   if (!complete) std::cerr << "hscell: interrupted; " << dir.string() << " holds the batches measured so far\n";
-  if (!outputs.empty() && !o.quiet) {
+  if (!outputs.empty()) {
     print_pour_table(outputs.last(), engine);
     std::printf("\noutputs in %s\n", dir.c_str());
   }
@@ -124,7 +136,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--out", opts->out, "output folder (default runs/<scene name>)");
   sub->add_option("--set", opts->sets, "override a scene key: --set key=value (repeatable)");
   sub->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
-  sub->add_flag("--quiet", opts->quiet, "no progress display");
+  sub->add_flag("--quiet", opts->quiet, "no progress display (the result table is still printed)");
   sub->callback([opts, &exit_code] { exit_code = run_scene(*opts); });
 }
 

@@ -19,6 +19,8 @@ target_sources(hscell_dem PRIVATE
   io/run_writers.cpp
   io/free_run.cpp
   io/lammps_files.cpp
+  io/scene_particles.cpp
+  io/snapshots.cpp
 )
 
 # The study's pour protocol.

@@ -29,6 +29,7 @@ struct ParticleSpec {
   Vec3 x, v, omega;
   double diameter = 1.0;
   double mass = 1.0;
+  bool fixed = false;  // never moves (a rough bottom's grains)
 };
 
 struct Scene {

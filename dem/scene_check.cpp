@@ -133,10 +133,15 @@ std::vector<std::string> validate_scene(const Scene& s) {
     if (norm(pl.normal) < 1e-12) bad("plane[" + std::to_string(i) + "].normal", "must not be zero");
   }
 
+  validate_particles(s, s.particles, "particle");
+  return warnings;
+}
+
+void validate_particles(const Scene& s, const std::vector<ParticleSpec>& particles, const std::string& source) {
   Particles parts;
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    const ParticleSpec& p = s.particles[i];
-    std::string key = "particle[" + std::to_string(i) + "]";
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const ParticleSpec& p = particles[i];
+    std::string key = source + "[" + std::to_string(i) + "]";
     positive(key + ".diameter", p.diameter);
     positive(key + ".mass", p.mass);
     for (std::size_t k = 0; k < s.planes.size(); ++k) {
@@ -146,7 +151,7 @@ std::vector<std::string> validate_scene(const Scene& s) {
       if (h <= 0.0 || h < 0.5 * p.diameter * (1.0 - kMaxInitialOverlap))
         bad(key + ".x", "lies outside the cell: behind or too deep in wall '" + pl.name + "'");
     }
-    parts.add({p.x, p.v, p.omega, p.diameter, p.mass});
+    parts.add({p.x, p.v, p.omega, p.diameter, p.mass, p.fixed});
   }
   // Overlaps among explicit particles, through the neighbour list (a pile read from a file may
   // hold tens of thousands).
@@ -160,11 +165,10 @@ std::vector<std::string> validate_scene(const Scene& s) {
         double overlap = parts.radius[i] + parts.radius[j] - r;
         double dmin = 2.0 * std::min(parts.radius[i], parts.radius[j]);
         if (overlap > kMaxInitialOverlap * dmin)
-          bad("particle[" + std::to_string(i) + "]", "overlaps particle[" + std::to_string(j) + "] by " + num(overlap / dmin) +
+          bad(source + "[" + std::to_string(i) + "]", "overlaps " + source + "[" + std::to_string(j) + "] by " + num(overlap / dmin) +
                                                          " of a diameter (at most " + num(kMaxInitialOverlap) + " allowed)");
       }
   }
-  return warnings;
 }
 
 }  // namespace hscell::dem

@@ -17,6 +17,9 @@ void resolve_defaults(Scene& s);
 
 // Throws InputError on the first problem; returns warnings (e.g. dt above t_c / 10).
 std::vector<std::string> validate_scene(const Scene& s);
+// The checks on particles (sizes, masses, inside every plane, overlaps), for the scene's explicit
+// particles and for those read from particles.from. `source` names them in messages.
+void validate_particles(const Scene& s, const std::vector<ParticleSpec>& particles, const std::string& source);
 
 // The stability limit of velocity Verlet for the stiffest contact of the scene: 2 / omega_0.
 double stability_limit_dt(const Scene& s);

@@ -31,9 +31,9 @@ std::vector<Wall> plane_walls(const Scene& s) {
   return out;
 }
 
-World make_world(const Scene& s) {
+World make_world(const Scene& s, const std::vector<ParticleSpec>& particles) {
   World w(world_config(s), s.protocol == "pour" ? cell_walls(s) : plane_walls(s));
-  for (const ParticleSpec& p : s.particles) w.add_particle({p.x, p.v, p.omega, p.diameter, p.mass});
+  for (const ParticleSpec& p : particles) w.add_particle({p.x, p.v, p.omega, p.diameter, p.mass, p.fixed});
   return w;
 }
 

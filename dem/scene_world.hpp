@@ -16,8 +16,9 @@ std::vector<Wall> cell_walls(const Scene& s);
 // The scene's [[plane]] walls, normals made unit.
 std::vector<Wall> plane_walls(const Scene& s);
 
-// A World with the walls of the protocol and the scene's explicit particles.
-World make_world(const Scene& s);
+// A World with the walls of the protocol and the given particles (scene_particles()).
+World make_world(const Scene& s, const std::vector<ParticleSpec>& particles);
+inline World make_world(const Scene& s) { return make_world(s, s.particles); }
 
 // Indices of the cell walls in cell_walls() order.
 enum CellWall { kBottom = 0, kFront = 1, kRear = 2, kSpacer = 3 };

@@ -64,8 +64,7 @@ std::string slurp(const std::filesystem::path& path) {
 
 }  // namespace
 
-LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run) {
-  std::vector<Wall> walls = s.protocol == "pour" ? cell_walls(s) : plane_walls(s);
+std::string lammps_data(const std::vector<ParticleSpec>& particles) {
   // A box that holds every grain with room to move.
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const ParticleSpec& p : particles) {
@@ -76,14 +75,14 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
   const double pad = 50.0;
   std::ostringstream d;
   d << "LAMMPS data file written by hscell export-lammps\n\n"
-    << particles.size() << " atoms\n1 atom types\n\n"
+    << particles.size() << " atoms\n2 atom types\n\n"
     << f17(lo.x - pad) << " " << f17(hi.x + pad) << " xlo xhi\n"
     << f17(lo.y - pad) << " " << f17(hi.y + pad) << " ylo yhi\n"
     << f17(lo.z - pad) << " " << f17(hi.z + pad) << " zlo zhi\n\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const ParticleSpec& p = particles[i];
     double density = p.mass / (std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter);
-    d << i + 1 << " 1 " << f17(p.diameter) << " " << f17(density) << " " << f17(p.x.x) << " " << f17(p.x.y) << " "
+    d << i + 1 << (p.fixed ? " 2 " : " 1 ") << f17(p.diameter) << " " << f17(density) << " " << f17(p.x.x) << " " << f17(p.x.y) << " "
       << f17(p.x.z) << "\n";
   }
   d << "\nVelocities\n\n";
@@ -93,6 +92,12 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
       << f17(p.omega.y) << " " << f17(p.omega.z) << "\n";
   }
 
+  return d.str();
+}
+
+LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run) {
+  std::vector<Wall> walls = s.protocol == "pour" ? cell_walls(s) : plane_walls(s);
+  const std::string data = lammps_data(particles);
   const std::int64_t steps = run.steps > 0 ? run.steps : std::llround(s.run.duration / s.run.dt);
   const std::int64_t dump_every = run.dump_every > 0 ? run.dump_every : steps;
   std::ostringstream in;
@@ -104,12 +109,10 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
      << "pair_coeff * *\n"
      << "neighbor " << f17(s.run.skin) << " bin\nneigh_modify delay 0 every 1 check yes\n"
      << "timestep " << f17(s.run.dt) << "\n";
-  bool any_fixed = std::find(run.fixed.begin(), run.fixed.end(), 1) != run.fixed.end();
+  const bool any_fixed = std::any_of(particles.begin(), particles.end(), [](const ParticleSpec& p) { return p.fixed; });
   if (any_fixed) {
-    std::string ids;
-    for (std::size_t i = 0; i < run.fixed.size(); ++i)
-      if (run.fixed[i]) ids += " " + std::to_string(i + 1);
-    in << "group frozen id" << ids << "\ngroup mobile subtract all frozen\n"
+    // Type 2 grains are the fixed ones: frozen, and meff = the other grain's mass as in hscell.
+    in << "group frozen type 2\ngroup mobile type 1\n"
        << "fix integrate mobile nve/sphere\nfix hold frozen freeze\n";
   } else {
     in << "fix integrate all nve/sphere\n";
@@ -126,7 +129,7 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
      << " id x y z vx vy vz omegax omegay omegaz diameter mass\n"
      << "dump_modify out format float %.17g sort id\n"
      << "run " << steps << "\n";
-  return {d.str(), in.str()};
+  return {data, in.str()};
 }
 
 std::vector<ParticleSpec> read_lammps_data(const std::filesystem::path& path) {
@@ -156,6 +159,7 @@ std::vector<ParticleSpec> read_lammps_data(const std::filesystem::path& path) {
       if (w.size() < 7) throw_input_error(where, "an Atoms line needs id type diameter density x y z");
       ParticleSpec p;
       long id = std::lround(number(w[0], where));
+      p.fixed = number(w[1], where) == 2.0;
       p.diameter = number(w[2], where);
       double density = number(w[3], where);
       p.mass = density * std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;

@@ -19,7 +19,6 @@ struct LammpsRunSpec {
   std::int64_t dump_every = 0;     // 0: only the last step
   std::string data_file = "data.lmp";
   std::string dump_file = "dump.lmp";
-  std::vector<std::uint8_t> fixed;  // per particle: frozen (rough-bottom grains)
 };
 
 // The scene's particles (explicit or given), walls and contact law as LAMMPS commands:
@@ -28,6 +27,10 @@ struct LammpsRunSpec {
 // (x_max) is exported as an infinite plane, which is exact as long as no grain passes its end.
 LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run);
 
+// A data file (atom_style sphere, with velocities) of these particles; fixed ones are type 2.
+std::string lammps_data(const std::vector<ParticleSpec>& particles);
+
+// Fixed grains are atom type 2.
 // Reads "Atoms # sphere" (id type diameter density x y z) and the optional Velocities section.
 std::vector<ParticleSpec> read_lammps_data(const std::filesystem::path& path);
 // Reads the last snapshot of a text dump with columns id x y z (and, where present, vx vy vz,

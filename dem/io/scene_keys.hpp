@@ -29,7 +29,7 @@ const std::vector<SceneKey>& scene_keys();
 const SceneKey* find_scene_key(std::string_view name);
 std::vector<std::string> scene_key_names();
 // Names of the explicit-object arrays and their fields, for messages.
-inline constexpr std::string_view kParticleFields[] = {"x", "v", "omega", "diameter", "mass"};
+inline constexpr std::string_view kParticleFields[] = {"x", "v", "omega", "diameter", "mass", "fixed"};
 inline constexpr std::string_view kPlaneFields[] = {"name", "point", "normal"};
 
 }  // namespace hscell::dem

@@ -92,6 +92,11 @@ ParticleSpec read_particle(const toml::table& t, const std::string& source, std:
     else if (key == "omega") p.omega = as_vec3(v, where, what + ".omega");
     else if (key == "diameter") p.diameter = as_real(v, where, what + ".diameter");
     else if (key == "mass") p.mass = as_real(v, where, what + ".mass");
+    else if (key == "fixed") {
+      auto b = v.value_exact<bool>();
+      if (!b) throw_input_error(where, what + ".fixed must be true or false");
+      p.fixed = *b;
+    }
     else {
       std::vector<std::string> f(std::begin(kParticleFields), std::end(kParticleFields));
       throw_input_error(where, "unknown key '" + key + "' in " + what + did_you_mean(key, f));
@@ -280,7 +285,8 @@ std::string scene_to_toml(const Scene& scene_in) {
     out << "\n[[plane]]\nname = " << quoted(p.name) << "\npoint = " << vec_text(p.point) << "\nnormal = " << vec_text(p.normal) << "\n";
   for (const ParticleSpec& p : s.particles)
     out << "\n[[particle]]\nx = " << vec_text(p.x) << "\nv = " << vec_text(p.v) << "\nomega = " << vec_text(p.omega)
-        << "\ndiameter = " << real_text(p.diameter) << "\nmass = " << real_text(p.mass) << "\n";
+        << "\ndiameter = " << real_text(p.diameter) << "\nmass = " << real_text(p.mass)
+        << (p.fixed ? "\nfixed = true\n" : "\n");
   return out.str();
 }
 
