@@ -95,6 +95,11 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (s.output.walls_every < 0) bad("output.walls_every", "must be zero or positive");
   if (s.output.snapshot_every < 0) bad("output.snapshot_every", "must be zero or positive");
 
+  // Masses and sizes first: the stability limit below depends on them.
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    positive("particle[" + std::to_string(i) + "].diameter", s.particles[i].diameter);
+    positive("particle[" + std::to_string(i) + "].mass", s.particles[i].mass);
+  }
   const double dt_max = stability_limit_dt(s);
   if (s.run.dt >= dt_max)
     bad("run.dt", num(s.run.dt) + " is above the stability limit " + num(dt_max) +

@@ -1,1 +1,2 @@
-# tests of cli/ (one file per unit)
+hscell_test(test_run_cli SOURCES test_run_cli.cpp LIBS hscell_common nlohmann_json::nlohmann_json)
+add_dependencies(test_run_cli hscell)

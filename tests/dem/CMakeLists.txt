@@ -4,4 +4,7 @@ hscell_test(test_dem_physics SOURCES
   test_friction.cpp
   test_neighbor_list.cpp
   test_lammps_crosscheck.cpp
+  test_scene.cpp
+  test_pour_measures.cpp
+  test_pour.cpp
   LIBS hscell_dem)

@@ -1,0 +1,78 @@
+// Small pours of the base scene (w = 6, mu_p = mu_w = 0.5, rough bottom): the weight balance
+// after every batch, the pile's growth, the angle of repose, and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/pour/pile_geometry.hpp"
+#include "pour_runner.hpp"
+
+using namespace hscell::dem;
+using hscell::dem::testing::run_pour;
+using hscell::dem::testing::small_pour;
+
+namespace {
+
+const std::vector<BatchRecord>& base_pour() {
+  static const std::vector<BatchRecord> records = run_pour(small_pour(1000, 125, 1));
+  return records;
+}
+
+}  // namespace
+
+// At rest the bottom plus the walls' vertical friction carry the whole weight.
+TEST(Pour, WeightBalanceHoldsAfterEveryBatch) {
+  const auto& recs = base_pour();
+  ASSERT_EQ(recs.size(), 8u);
+  for (const BatchRecord& r : recs) {
+    EXPECT_TRUE(r.at_rest) << "batch " << r.batch;
+    EXPECT_LT(std::fabs(r.balance_residual), 0.01) << "batch " << r.batch;
+    EXPECT_NEAR(r.forces.F_b + r.forces.wall_friction_z, r.weight, 0.01 * r.weight);
+    EXPECT_EQ(r.weight, static_cast<double>(r.N));
+  }
+  EXPECT_EQ(recs.back().N, 1000u);
+  EXPECT_EQ(recs.back().grains_lost(), 0u);  // the cell is long enough
+}
+
+// A heap of fixed angle has L and H proportional to sqrt(N): log-log slopes near 1/2.
+TEST(Pour, LengthAndHeightGrowLikeSqrtN) {
+  const auto& recs = base_pour();
+  std::vector<double> lnN, lnL, lnH;
+  for (std::size_t k = 2; k < recs.size(); ++k) {  // the first batches are not yet a heap
+    lnN.push_back(std::log(static_cast<double>(recs[k].N)));
+    lnL.push_back(std::log(recs[k].shape.L));
+    lnH.push_back(std::log(recs[k].shape.H));
+  }
+  LineFit fl = fit_line(lnN, lnL), fh = fit_line(lnN, lnH);
+  std::printf("L ~ N^%.3f (+- %.3f), H ~ N^%.3f (+- %.3f), theta = %.1f +- %.1f deg, kappa = %.3f at N = %zu\n", fl.slope,
+              fl.slope_err, fh.slope, fh.slope_err, recs.back().shape.theta_deg, recs.back().shape.theta_err_deg,
+              recs.back().stresses.kappa, recs.back().N);
+  EXPECT_NEAR(fl.slope, 0.5, 0.15);
+  EXPECT_NEAR(fh.slope, 0.5, 0.15);
+}
+
+TEST(Pour, AngleOfReposeAndKappaArePhysical) {
+  const BatchRecord& r = base_pour().back();
+  // Frictional spheres (mu 0.5) between close walls: steeper than the ~22 deg of a free heap
+  // of such spheres, far below 45.
+  EXPECT_GT(r.shape.theta_deg, 18.0);
+  EXPECT_LT(r.shape.theta_deg, 35.0);
+  EXPECT_GT(r.stresses.kappa, 0.3);
+  EXPECT_LT(r.stresses.kappa, 0.8);
+  EXPECT_GT(r.packing_fraction, 0.45);
+  EXPECT_LT(r.packing_fraction, 0.64);
+}
+
+TEST(Pour, SameSeedSameResultBitForBit) {
+  auto a = run_pour(small_pour(200, 100, 7));
+  auto b = run_pour(small_pour(200, 100, 7));
+  auto c = run_pour(small_pour(200, 100, 8));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].forces.F_b, b[k].forces.F_b);
+    EXPECT_EQ(a[k].forces.F_v_front, b[k].forces.F_v_front);
+    EXPECT_EQ(a[k].shape.L, b[k].shape.L);
+    EXPECT_EQ(a[k].t, b[k].t);
+  }
+  EXPECT_NE(a.back().forces.F_v_front, c.back().forces.F_v_front);
+}
