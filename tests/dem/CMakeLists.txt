@@ -7,4 +7,5 @@ hscell_test(test_dem_physics SOURCES
   test_scene.cpp
   test_pour_measures.cpp
   test_pour.cpp
+  test_pour_release.cpp
   LIBS hscell_dem)
