@@ -1,5 +1,17 @@
+# Campaigns: sweeps of scenes run as child processes (locally, over MPI, or as a Slurm array),
+# their tables, post-processing and the figure driver.
 add_library(hscell_campaign
-  placeholder.cpp
+  campaign.cpp
+  runner.cpp
+  results.cpp
+  figures.cpp
+  mpi_runner.cpp
+  driver.cpp
 )
 target_include_directories(hscell_campaign PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hscell_campaign PUBLIC hscell_common hscell_dem hscell_fitting hscell_continuum)
+target_compile_definitions(hscell_campaign PRIVATE HSCELL_FIGURES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/figures")
+if(MPI_CXX_FOUND)
+  target_link_libraries(hscell_campaign PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(hscell_campaign PRIVATE HSCELL_HAVE_MPI=1)
+endif()

@@ -1,0 +1,333 @@
+#include "campaign/driver.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "campaign/figures.hpp"
+#include "campaign/mpi_runner.hpp"
+#include "campaign/results.hpp"
+#include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
+
+namespace hscell::campaign {
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+struct Part {
+  const CampaignSpec* spec;
+  fs::path dir;
+  std::vector<std::size_t> jobs;  // indices into the campaign's job list
+};
+
+void say(bool quiet, const std::string& s) {
+  if (!quiet) std::fprintf(stderr, "%s\n", s.c_str());
+}
+
+void write_campaign_json(const Part& p, const std::vector<CaseJob>& jobs, const CampaignOptions& o) {
+  nlohmann::json j;
+  j["name"] = p.spec->name;
+  j["scale"] = p.spec->scale;
+  j["file"] = fs::absolute(p.spec->file).string();
+  j["base"] = p.spec->base.empty() ? "" : fs::absolute(p.spec->base).string();
+  j["seeds"] = p.spec->seeds;
+  nlohmann::json cases = nlohmann::json::array();
+  for (std::size_t i : p.jobs) {
+    const CaseJob& c = jobs[i];
+    nlohmann::json cj;
+    cj["index"] = c.spec.index;
+    cj["point"] = c.spec.point;
+    cj["seed"] = c.spec.seed;
+    cj["folder"] = fs::relative(c.dir, p.dir).string();
+    nlohmann::json params = nlohmann::json::object();
+    for (const auto& a : c.spec.params) params[a.key] = a.value;
+    cj["params"] = params;
+    cases.push_back(cj);
+  }
+  j["cases"] = cases;
+  (void)o;
+  fs::create_directories(p.dir);
+  write_file_atomic(p.dir / "campaign.json", j.dump(2) + "\n");
+}
+
+// The column is usable as --yerr: present, finite and positive everywhere.
+bool usable_yerr(const fs::path& table, const std::string& col) {
+  try {
+    CsvTable t = CsvTable::read(table);
+    if (!t.has_column(col) || t.rows() == 0) return false;
+    for (double v : t.column(col))
+      if (!(std::isfinite(v) && v > 0)) return false;
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Fits and models of one part, each a child `hscell fit` / `hscell model`; logs beside them.
+std::vector<std::string> post_process(const Part& p, const std::vector<CaseJob>& jobs, const fs::path& exe,
+                                      bool quiet) {
+  std::vector<std::string> problems;
+  const CampaignSpec& s = *p.spec;
+  if (!s.fits.empty()) fs::create_directories(p.dir / "fits");
+  for (const FitSpec& f : s.fits) {
+    const fs::path table = p.dir / (f.table + ".csv");
+    const fs::path json = p.dir / "fits" / (f.name + ".json"), curve = p.dir / "fits" / (f.name + ".csv");
+    const fs::path log = p.dir / "fits" / (f.name + ".log");
+    std::error_code ec;
+    for (const auto& old : {json, curve, log}) fs::remove(old, ec);
+    std::vector<std::string> argv = {exe.string(), "fit", f.model, "--data", table.string(), "--x", f.x, "--y", f.y,
+                                     "--out", json.string(), "--curve", curve.string()};
+    std::string note;
+    if (!f.yerr.empty()) {
+      if (usable_yerr(table, f.yerr)) {
+        argv.push_back("--yerr");
+        argv.push_back(f.yerr);
+      } else {
+        note = " (without --yerr: '" + f.yerr + "' is not positive everywhere, e.g. one seed)";
+      }
+    }
+    int code = wait_child(spawn(argv, log));
+    if (code != 0) {
+      fs::remove(json, ec);
+      fs::remove(curve, ec);
+      problems.push_back(s.name + ": fit " + f.name + " failed (exit " + std::to_string(code) + ", see " + log.string() + ")");
+    } else {
+      say(quiet, "  fit " + f.name + ": " + f.model + " of " + f.y + " against " + f.x + note + " -> " + json.string());
+    }
+  }
+  if (!s.models.empty()) fs::create_directories(p.dir / "models");
+  for (const ModelSpec& m : s.models) {
+    const fs::path csv = p.dir / "models" / (m.name + ".csv"), log = p.dir / "models" / (m.name + ".log");
+    std::error_code ec;
+    fs::remove(csv, ec);
+    fs::remove(log, ec);
+    if (m.case_index >= p.jobs.size()) continue;
+    const CaseJob& c = jobs[p.jobs[m.case_index]];
+    if (case_state(c.dir, c.scene_text) != CaseState::done) {
+      problems.push_back(s.name + ": model " + m.name + " skipped (case " + c.spec.folder + " is not done)");
+      continue;
+    }
+    std::vector<std::string> argv = {exe.string(), "model", m.model, "--from-run", c.dir.string(), "--out", csv.string()};
+    argv.insert(argv.end(), m.args.begin(), m.args.end());
+    int code = wait_child(spawn(argv, log));
+    if (code != 0) {
+      fs::remove(csv, ec);
+      problems.push_back(s.name + ": model " + m.name + " failed (exit " + std::to_string(code) + ", see " + log.string() + ")");
+    } else {
+      say(quiet, "  model " + m.name + ": " + m.model + " --from-run " + c.spec.folder + " -> " + csv.string());
+    }
+  }
+  return problems;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector<CaseJob>& jobs,
+                const std::vector<std::size_t>& todo, const fs::path& exe) {
+  const fs::path dir = fs::absolute(out / "slurm");
+  fs::create_directories(dir / "logs");
+  std::string list;
+  for (std::size_t i : todo) {
+    prepare_case(jobs[i]);
+    list += fs::absolute(jobs[i].dir).string() + "\n";
+  }
+  write_file_atomic(dir / "cases.txt", list);
+  const std::string n = std::to_string(todo.size());
+  std::ostringstream a;
+  a << "#!/bin/bash\n"
+    << "# Written by `hscell campaign " << o.file.string() << " --scale " << o.scale << " --emit-slurm`:\n"
+    << "# one array task per case not yet done (" << n << " of " << jobs.size() << "), each `hscell run` in its folder.\n"
+    << "# Submit with scripts/slurm-campaign.sh (this array, then gather.sbatch after it), or by hand:\n"
+    << "#   sbatch " << (dir / "cases.sbatch").string() << "\n"
+    << "# Adjust --time to the scale (README: about 1 core-hour per 10 000 grains at N = 40 000 is a guess;\n"
+    << "# measure a medium case first) and the partition/account lines to your cluster.\n"
+    << "#SBATCH --job-name=hscell-" << o.file.stem().string() << "\n"
+    << "#SBATCH --array=1-" << n << "\n"
+    << "#SBATCH --ntasks=1\n"
+    << "#SBATCH --cpus-per-task=${HSCELL_CPUS:-1}\n"
+    << "#SBATCH --time=48:00:00\n"
+    << "#SBATCH --output=" << (dir / "logs" / "case-%A_%a.out").string() << "\n"
+    << "set -euo pipefail\n"
+    << "CASE_DIR=$(sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << shell_quote((dir / "cases.txt").string()) << ")\n"
+    << "exec " << shell_quote(exe.string()) << " run \"$CASE_DIR/input.toml\" --out \"$CASE_DIR\" --quiet --threads "
+    << "\"${SLURM_CPUS_PER_TASK:-1}\"\n";
+  write_file_atomic(dir / "cases.sbatch", a.str());
+  std::ostringstream g;
+  g << "#!/bin/bash\n"
+    << "# Gathers the tables, runs the fits and models and draws the figures once the array is over\n"
+    << "# (cases run nowhere here: --no-run; a failed case shows in the output and is rerun by\n"
+    << "# emitting again).\n"
+    << "#SBATCH --job-name=hscell-" << o.file.stem().string() << "-gather\n"
+    << "#SBATCH --ntasks=1\n"
+    << "#SBATCH --time=01:00:00\n"
+    << "#SBATCH --output=" << (dir / "logs" / "gather-%j.out").string() << "\n"
+    << "exec " << shell_quote(exe.string()) << " campaign " << shell_quote(fs::absolute(o.file).string()) << " --scale "
+    << shell_quote(o.scale) << " --out " << shell_quote(fs::absolute(out).string()) << " --no-run --quiet\n";
+  write_file_atomic(dir / "gather.sbatch", g.str());
+  fs::permissions(dir / "cases.sbatch", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  fs::permissions(dir / "gather.sbatch", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+}
+
+}  // namespace
+
+bool mpi_built() {
+#ifdef HSCELL_HAVE_MPI
+  return true;
+#else
+  return false;
+#endif
+}
+
+int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
+  std::unique_ptr<MpiSession> mpi;
+  if (o.mpi) mpi = std::make_unique<MpiSession>();
+  const bool root = !mpi || mpi->rank() == 0;
+  const bool quiet = o.quiet || !root;
+
+  const CampaignSpec spec = load_campaign(o.file, o.scale);
+  const fs::path out = o.out.empty() ? fs::path("runs") / (spec.name + (o.scale.empty() ? "" : "-" + o.scale)) : o.out;
+  std::error_code ec;
+  fs::path exe = o.hscell_exe.empty() ? fs::read_symlink("/proc/self/exe", ec) : o.hscell_exe;
+  if (exe.empty()) throw std::runtime_error("cannot find the hscell executable (/proc/self/exe)");
+
+  // Parts (a campaign of campaigns runs each in out/<name>) and the one list of jobs.
+  std::vector<Part> parts;
+  if (spec.parts.empty()) parts.push_back({&spec, out, {}});
+  for (const auto& p : spec.parts) parts.push_back({&p, out / p.name, {}});
+  std::vector<CaseJob> jobs;
+  for (Part& p : parts)
+    for (const CaseSpec& c : expand(*p.spec)) {
+      p.jobs.push_back(jobs.size());
+      jobs.push_back({c, p.dir / "cases" / c.folder, case_scene_text(*p.spec, c)});
+    }
+
+  std::vector<std::size_t> todo;
+  std::map<CaseState, int> count;
+  if (root) {
+    fs::create_directories(out);
+    for (const Part& p : parts) write_campaign_json(p, jobs, o);
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      CaseState st = case_state(jobs[i].dir, jobs[i].scene_text);
+      count[st]++;
+      if (st != CaseState::done) todo.push_back(i);
+    }
+    std::ostringstream m;
+    m << "campaign " << spec.name << (o.scale.empty() ? "" : " (scale " + o.scale + ")") << ": " << jobs.size()
+      << " cases in " << parts.size() << (parts.size() == 1 ? " group" : " groups") << ", " << count[CaseState::done]
+      << " done";
+    if (count[CaseState::partial]) m << ", " << count[CaseState::partial] << " half-written (rerun)";
+    if (count[CaseState::stale]) m << ", " << count[CaseState::stale] << " with another scene (rerun)";
+    m << "; " << todo.size() << " to run -> " << out.string();
+    say(quiet, m.str());
+  }
+
+  if (o.dry_run) {
+    if (root)
+      for (std::size_t i = 0; i < jobs.size(); ++i)
+        std::printf("%-8s %s\n", state_name(case_state(jobs[i].dir, jobs[i].scene_text)), jobs[i].dir.c_str());
+    return 0;
+  }
+  if (o.emit_slurm) {
+    if (!root) return 0;
+    emit_slurm(o, out, jobs, todo, exe);
+    std::printf("wrote %s/slurm/cases.sbatch (%zu array tasks) and gather.sbatch; submit with scripts/slurm-campaign.sh %s\n",
+                fs::absolute(out).c_str(), todo.size(), fs::absolute(out).c_str());
+    return 0;
+  }
+
+  // Run.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  RunReport report;
+  const auto t0 = clock_type::now();
+  if (o.run) {
+    const CaseCommand command = o.command ? o.command : hscell_run_command(exe);
+    CampaignProgress progress(Progress::detect(quiet), jobs.size(), jobs.size() - todo.size());
+    std::map<std::size_t, clock_type::time_point> started;
+    auto on_finished = [&](std::size_t j, int code, bool done) {
+      if (code == -1) {
+        started[j] = clock_type::now();
+        progress.started(jobs[j]);
+        return;
+      }
+      double secs = started.count(j) ? std::chrono::duration<double>(clock_type::now() - started[j]).count() : 0.0;
+      progress.finished(jobs[j], code, done, secs);
+    };
+    if (mpi) {
+      const int threads = o.threads > 0 ? o.threads : 1;
+      report = run_mpi(*mpi, jobs, todo, threads, command, on_finished, stop);
+      mpi->barrier();
+    } else if (!todo.empty()) {
+      std::vector<CaseJob> list;
+      for (std::size_t i : todo) list.push_back(jobs[i]);
+      LocalOptions lo;
+      lo.jobs = o.jobs > 0 ? o.jobs : cores;
+      lo.jobs = std::min<int>(lo.jobs, static_cast<int>(list.size()));
+      lo.threads = o.threads > 0 ? o.threads : (lo.jobs > 1 ? 1 : cores);
+      auto local_finished = [&](std::size_t j, int code, bool done) { on_finished(todo[j], code, done); };
+      report = run_local(list, lo, command, local_finished, stop);
+      for (auto& r : report.ran) r = todo[r];
+      for (auto& r : report.failed) r = todo[r];
+    }
+  }
+  if (!root) return 0;
+  const double run_s = std::chrono::duration<double>(clock_type::now() - t0).count();
+  if (o.run && !todo.empty()) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "ran %zu cases in %.1f s (%zu failed)%s", report.ran.size(), run_s,
+                  report.failed.size(), report.interrupted ? ", interrupted" : "");
+    say(quiet, buf);
+  }
+
+  // Gather, post-process, plot.
+  std::vector<std::string> problems;
+  for (const Part& p : parts) {
+    std::vector<CaseJob> list;
+    for (std::size_t i : p.jobs) list.push_back(jobs[i]);
+    Tables t = gather_tables(*p.spec, list);
+    t.results.write_atomic(p.dir / "results.csv");
+    t.curves.write_atomic(p.dir / "curves.csv");
+    say(quiet, p.spec->name + ": " + std::to_string(t.results.rows()) + " points in " + (p.dir / "results.csv").string() +
+                   ", " + std::to_string(t.curves.rows()) + " rows in curves.csv" +
+                   (t.points_without_data.empty() ? "" : " (" + std::to_string(t.points_without_data.size()) + " points without a complete case)"));
+    if (report.interrupted) continue;
+    auto pp = post_process(p, jobs, exe, quiet);
+    problems.insert(problems.end(), pp.begin(), pp.end());
+  }
+  if (!report.interrupted && o.plot) {
+    std::vector<std::string> figs = spec.figures;
+    for (const auto& p : spec.parts) figs.insert(figs.end(), p.figures.begin(), p.figures.end());
+    if (!figs.empty()) {
+      PlotOptions po;
+      po.data = out;
+      po.scripts = o.figures;
+      PlotReport pr = plot_figures(figs, po);
+      for (const auto& n : pr.notes) say(quiet, "plot: " + n);
+      for (const auto& s : pr.skipped) say(quiet, "plot: skipped " + s);
+      for (const auto& f : pr.failed) problems.push_back("plot: " + f);
+      say(quiet, "plot: " + std::to_string(pr.drawn.size()) + " figures drawn in " + (out / "figures").string());
+    }
+  }
+  for (const auto& pr : problems) std::fprintf(stderr, "hscell campaign: warning: %s\n", pr.c_str());
+  if (report.interrupted) {
+    std::fprintf(stderr, "hscell campaign: interrupted; run the same command again to finish the missing cases\n");
+    return 130;
+  }
+  return report.failed.empty() ? 0 : 1;
+}
+
+}  // namespace hscell::campaign

@@ -1,0 +1,298 @@
+#include "campaign/figures.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "campaign/runner.hpp"
+#include "common/csv_table.hpp"
+#include "common/did_you_mean.hpp"
+#include "common/input_error.hpp"
+
+#ifndef HSCELL_FIGURES_SOURCE_DIR
+#define HSCELL_FIGURES_SOURCE_DIR ""
+#endif
+
+namespace hscell::campaign {
+namespace {
+
+bool readable(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && fs::file_size(p, ec) > 0;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// gnuplot -e text: single-quoted strings, with ' doubled.
+std::string gp_string(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string gp_ident(const std::string& s) {
+  std::string out;
+  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return out;
+}
+
+std::string gp_number(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  std::string s = buf;
+  if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+// Numeric scalars of a fit or model JSON as gnuplot variables <stem>__<key>, params and
+// stderr as <stem>__p_<name> and <stem>__e_<name>.
+void json_vars(const fs::path& file, std::vector<std::string>& defs) {
+  nlohmann::json j = nlohmann::json::parse(read_all(file), nullptr, false);
+  if (!j.is_object()) return;
+  const std::string stem = gp_ident(file.stem().string());
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it->is_number()) defs.push_back(stem + "__" + gp_ident(it.key()) + " = " + gp_number(it->get<double>()));
+    if (it->is_boolean()) defs.push_back(stem + "__" + gp_ident(it.key()) + " = " + (it->get<bool>() ? "1" : "0"));
+  }
+  for (const auto& [obj, prefix] : {std::pair{"params", "p_"}, std::pair{"stderr", "e_"}}) {
+    auto o = j.find(obj);
+    if (o == j.end() || !o->is_object()) continue;
+    for (auto it = o->begin(); it != o->end(); ++it)
+      if (it->is_number())
+        defs.push_back(stem + "__" + prefix + gp_ident(it.key()) + " = " + gp_number(it->get<double>()));
+  }
+}
+
+// Distinct values of `column` in order of appearance, as "0.1 0.3 0.5".
+std::string family_values(const fs::path& csv, const std::string& column) {
+  CsvTable t = CsvTable::read(csv);
+  std::vector<double> seen;
+  std::string out;
+  for (double v : t.column(column)) {
+    bool dup = false;
+    for (double s : seen) dup = dup || std::abs(s - v) <= 1e-9 * std::max(1.0, std::abs(v));
+    if (dup || !std::isfinite(v)) continue;
+    seen.push_back(v);
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    out += (out.empty() ? "" : " ") + std::string(buf);
+  }
+  return out;
+}
+
+// Output of a short command (stdout and stderr), "" when it cannot run.
+std::string capture(const std::vector<std::string>& argv, const fs::path& tmp, int& code) {
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  try {
+    code = wait_child(spawn(argv, tmp));
+  } catch (const std::exception&) {
+    code = 127;
+    return {};
+  }
+  std::string out = read_all(tmp);
+  fs::remove(tmp, ec);
+  return out;
+}
+
+}  // namespace
+
+const std::vector<FigureDef>& figure_defs() {
+  static const std::vector<FigureDef> defs = {
+      {"fig01", "base", {"results.csv"}, "", "schematic of the simulation box (the base case's cell)"},
+      {"fig02", "base", {"results.csv"}, "", "geometry of the pile (L, H, theta) and the wall normal stresses"},
+      {"fig03", "base", {"curves.csv"}, "", "L and H against sqrt(N), w = 6"},
+      {"fig04", "base", {"curves.csv"}, "", "F_v, F_b, F_s against N, w = 6"},
+      {"fig05", "base", {"curves.csv"}, "", "sigma_v, sigma_b, sigma_s against N, w = 6"},
+      {"fig06", "base", {"curves.csv"}, "", "kappa = sigma_v / sigma_b against N, w = 6, mu_p = mu_w = 0.5"},
+      {"fig07", "mu_w", {"curves.csv"}, "wall.mu", "sigma_b against N for each mu_w"},
+      {"fig08", "mu_w", {"curves.csv"}, "wall.mu", "sigma_v against N for each mu_w"},
+      {"fig09", "mu_w", {"results.csv"}, "", "sigma_b against mu_w at the largest N"},
+      {"fig10", "mu_w", {"results.csv"}, "", "sigma_v against mu_w at the largest N"},
+      {"fig11", "mu_w", {"results.csv"}, "", "kappa against mu_w"},
+      {"fig12", "mu_p", {"curves.csv"}, "contact.mu", "sigma_b against N for each mu_p (mu_w = 0.5)"},
+      {"fig13", "mu_p", {"curves.csv"}, "contact.mu", "sigma_v against N for each mu_p (mu_w = 0.5)"},
+      {"fig14", "mu_p", {"results.csv"}, "wall.mu", "kappa against mu_p for each mu_w"},
+      {"fig15", "w", {"curves.csv"}, "cell.w", "sigma_b against N for each w"},
+      {"fig16", "w", {"curves.csv"}, "cell.w", "sigma_v against N for each w"},
+      {"fig17", "w", {"results.csv"}, "", "kappa and theta against w"},
+      {"cmp_janssen", "base",
+       {"curves.csv", "fits/janssen_sigma_b.json", "fits/janssen_sigma_b.csv", "models/heap.csv"}, "",
+       "DEM sigma_b(N) with the Janssen fit and the continuum heap model"},
+      {"cmp_theta_w", "w",
+       {"results.csv", "fits/theta_courrech.json", "fits/theta_courrech.csv", "fits/theta_exponential.json",
+        "fits/theta_exponential.csv"},
+       "", "theta(w) with Courrech's and the exponential law fitted, and their AIC"},
+      {"cmp_kappa_w", "w", {"results.csv"}, "", "kappa(w) against the study's claim (w dependence below ~8 d)"},
+  };
+  return defs;
+}
+
+const FigureDef* find_figure(const std::string& name) {
+  for (const auto& f : figure_defs())
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::vector<std::string> figure_names() {
+  std::vector<std::string> out;
+  for (const auto& f : figure_defs()) out.push_back(f.name);
+  return out;
+}
+
+fs::path figures_dir(const fs::path& explicit_dir) {
+  auto has_scripts = [](const fs::path& d) { return !d.empty() && fs::exists(d / "common.gp"); };
+  if (!explicit_dir.empty()) {
+    if (!has_scripts(explicit_dir)) throw_input_error("--scripts " + explicit_dir.string(), "no figures/common.gp there");
+    return explicit_dir;
+  }
+  if (const char* e = std::getenv("HSCELL_FIGURES_DIR"); e && has_scripts(e)) return e;
+  if (const char* e = std::getenv("HSCELL_SOURCE_DIR"); e && has_scripts(fs::path(e) / "figures"))
+    return fs::path(e) / "figures";
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    fs::path share = exe.parent_path().parent_path() / "share" / "hscell" / "figures";
+    if (has_scripts(share)) return share;
+  }
+  if (has_scripts(HSCELL_FIGURES_SOURCE_DIR)) return HSCELL_FIGURES_SOURCE_DIR;
+  throw InputError("cannot find the figure scripts (figures/common.gp); set HSCELL_FIGURES_DIR or use --scripts");
+}
+
+fs::path group_dir(const fs::path& data, const std::string& group) {
+  if (fs::exists(data / "campaign.json")) {
+    nlohmann::json j = nlohmann::json::parse(read_all(data / "campaign.json"), nullptr, false);
+    if (j.is_object() && j.value("name", std::string()) == group) return data;
+  }
+  return data / group;
+}
+
+bool is_png(const fs::path& p) {
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::ifstream in(p, std::ios::binary);
+  unsigned char buf[8] = {};
+  if (!in.read(reinterpret_cast<char*>(buf), 8)) return false;
+  for (int i = 0; i < 8; ++i)
+    if (buf[i] != sig[i]) return false;
+  char more;
+  return static_cast<bool>(in.read(&more, 1));
+}
+
+PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOptions& opts) {
+  PlotReport rep;
+  std::vector<std::string> names;
+  for (const auto& n : names_in) {
+    if (n == "all") {
+      for (const auto& f : figure_defs()) names.push_back(f.name);
+    } else if (!find_figure(n)) {
+      throw_input_error("figure '" + n + "'", "no such figure" + did_you_mean(n, figure_names()) +
+                                                  " (hscell plot --list shows them)");
+    } else {
+      names.push_back(n);
+    }
+  }
+  if (!fs::is_directory(opts.data)) throw_input_error("--data " + opts.data.string(), "not a folder");
+  const fs::path scripts = figures_dir(opts.scripts);
+  const fs::path out = opts.out.empty() ? opts.data / "figures" : opts.out;
+  fs::create_directories(out / "logs");
+
+  // Which terminals does this gnuplot have?
+  int code = 0;
+  const std::string terms = capture({opts.gnuplot, "-e", "set terminal"}, out / "logs" / ".terminals", code);
+  if (terms.empty() && code != 0) {
+    for (const auto& n : names) rep.skipped.push_back(n + ": gnuplot not found ('" + opts.gnuplot + "')");
+    return rep;
+  }
+  std::string png_term = "pngcairo";
+  if (terms.find("pngcairo") == std::string::npos) {
+    png_term = "png";
+    rep.notes.push_back("gnuplot has no pngcairo terminal; using 'png' (libgd)");
+  }
+  bool pdf = opts.pdf;
+  if (pdf && terms.find("pdfcairo") == std::string::npos) {
+    pdf = false;
+    rep.notes.push_back("gnuplot has no pdfcairo terminal; PDFs not drawn (PNG only)");
+  }
+
+  std::set<std::string> done;
+  for (const auto& name : names) {
+    if (!done.insert(name).second) continue;
+    const FigureDef& f = *find_figure(name);
+    const fs::path gdir = group_dir(opts.data, f.group);
+    std::string missing;
+    for (const auto& need : f.needs)
+      if (!readable(gdir / need)) missing += (missing.empty() ? "" : ", ") + (gdir / need).string();
+    if (!missing.empty()) {
+      rep.skipped.push_back(name + ": no data (" + missing + ")");
+      continue;
+    }
+    if (!fs::exists(scripts / (name + ".gp"))) {
+      rep.failed.push_back(name + ": no script " + (scripts / (name + ".gp")).string());
+      continue;
+    }
+    std::vector<std::string> defs = {"datadir = " + gp_string(gdir.string()), "figdir = " + gp_string(scripts.string())};
+    try {
+      if (!f.family.empty()) {
+        std::string fam;
+        for (const auto& need : f.needs)
+          if (need.size() > 4 && need.substr(need.size() - 4) == ".csv") {
+            CsvTable t = CsvTable::read(gdir / need);
+            if (t.has_column(f.family)) {
+              fam = family_values(gdir / need, f.family);
+              break;
+            }
+          }
+        defs.push_back("fam = " + gp_string(fam));
+      }
+      for (const auto& need : f.needs)
+        if (need.size() > 5 && need.substr(need.size() - 5) == ".json") json_vars(gdir / need, defs);
+    } catch (const std::exception& e) {
+      rep.failed.push_back(name + ": cannot read its data: " + e.what());
+      continue;
+    }
+    const fs::path log = out / "logs" / (name + ".log");
+    std::error_code ec;
+    fs::remove(log, ec);
+    bool ok = true;
+    std::string why;
+    std::vector<std::pair<std::string, std::string>> formats = {{png_term, "png"}};
+    if (pdf) formats.push_back({"pdfcairo", "pdf"});
+    for (const auto& [term, ext] : formats) {
+      const fs::path file = out / (name + "." + ext);
+      fs::remove(file, ec);
+      std::string e;
+      for (const auto& d : defs) e += d + "; ";
+      e += "term = " + gp_string(term) + "; outfile = " + gp_string(file.string());
+      int rc = 0;
+      try {
+        rc = wait_child(spawn({opts.gnuplot, "-e", e, (scripts / (name + ".gp")).string()}, log));
+      } catch (const std::exception& ex) {
+        rc = 127;
+        why = ex.what();
+      }
+      const bool good = rc == 0 && readable(file) && (ext != "png" || is_png(file));
+      if (!good) {
+        ok = false;
+        if (why.empty()) why = "gnuplot exit " + std::to_string(rc) + " for " + ext + ", see " + log.string();
+      }
+    }
+    if (ok) rep.drawn.push_back(name);
+    else rep.failed.push_back(name + ": " + why);
+  }
+  return rep;
+}
+
+}  // namespace hscell::campaign
