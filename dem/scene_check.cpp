@@ -153,7 +153,8 @@ void validate_particles(const Scene& s, const std::vector<ParticleSpec>& particl
       const PlaneSpec& pl = s.planes[k];
       Vec3 n = pl.normal * (1.0 / norm(pl.normal));
       double h = dot(p.x - pl.point, n);
-      if (h <= 0.0 || h < 0.5 * p.diameter * (1.0 - kMaxInitialOverlap))
+      // Fixed grains (a rough bottom) may sit in a wall; moving ones only touch it.
+      if (h <= 0.0 || (!p.fixed && h < 0.5 * p.diameter * (1.0 - kMaxInitialOverlap)))
         bad(key + ".x", "lies outside the cell: behind or too deep in wall '" + pl.name + "'");
     }
     parts.add({p.x, p.v, p.omega, p.diameter, p.mass, p.fixed});

@@ -1,1 +1,4 @@
-# DEM benchmarks
+# DEM benchmarks: see bench/README.md.
+add_executable(bench_dem_kernel bench_kernel.cpp)
+target_link_libraries(bench_dem_kernel PRIVATE hscell_dem benchmark::benchmark)
+target_compile_definitions(bench_dem_kernel PRIVATE HSCELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

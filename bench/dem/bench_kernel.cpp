@@ -1,0 +1,72 @@
+// Kernel benchmark: settled piles of the base scene stepped for a fixed number of steps.
+// Reports ns per particle-step, time per stage, contacts and neighbours per grain, and peak
+// resident memory per grain. Piles come from bench/dem/make_pile.sh (skipped when absent).
+#include <benchmark/benchmark.h>
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <map>
+
+#include "pile_world.hpp"
+
+using namespace hscell;
+
+namespace {
+
+const dem::World* cached_pile(int n) {
+  static std::map<int, std::optional<dem::World>> piles;
+  auto it = piles.find(n);
+  if (it == piles.end()) it = piles.emplace(n, bench::load_pile(n)).first;
+  return it->second ? &*it->second : nullptr;
+}
+
+void BM_SettledPileStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const dem::World* pile = cached_pile(n);
+  if (!pile) {
+    state.SkipWithError(("no pile: run bench/dem/make_pile.sh " + std::to_string(n)).c_str());
+    return;
+  }
+  omp_set_num_threads(threads);
+  dem::World w = *pile;
+  const int steps = 200;
+  double seconds = 0;
+  std::uint64_t ps = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) w.step();
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ps += static_cast<std::uint64_t>(steps) * w.particles().size();
+  }
+  const auto& p = w.particles();
+  std::size_t moving = 0, touching = 0, wall_contacts = 0;
+  for (auto f : p.fixed) moving += !f;
+  for (auto t : w.neighbors().touching()) touching += t;
+  for (const auto& L : w.wall_loads()) wall_contacts += L.contacts;
+  state.counters["ns_per_particle_step"] = 1e9 * seconds / static_cast<double>(ps);
+  state.counters["pairs_per_grain"] = static_cast<double>(w.neighbors().pairs()) / p.size();
+  state.counters["contacts_per_grain"] = static_cast<double>(touching) / p.size();
+  state.counters["wall_contacts_per_grain"] = static_cast<double>(wall_contacts) / p.size();
+  state.counters["moving"] = static_cast<double>(moving);
+  double total = 0;
+  for (int s = 0; s < static_cast<int>(dem::Stage::count); ++s) total += w.timers().seconds(static_cast<dem::Stage>(s));
+  for (int s = 0; s < static_cast<int>(dem::Stage::count); ++s) {
+    double t = w.timers().seconds(static_cast<dem::Stage>(s));
+    if (t > 0) state.counters[std::string("frac_") + dem::stage_name(static_cast<dem::Stage>(s))] = t / total;
+  }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  state.counters["peak_rss_bytes_per_grain"] = 1024.0 * ru.ru_maxrss / p.size();
+}
+
+}  // namespace
+
+BENCHMARK(BM_SettledPileStep)
+    ->ArgsProduct({{3000, 10000, 40000}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Side by side with LAMMPS on the same settled pile, in the same run: the pile of
+# bench/piles/pile_N.data stepped STEPS steps by hscell (free protocol, four planar walls) and by
+# lmp (the input hscell export-lammps writes: gran/hooke/history, four wall/gran, nve/sphere),
+# for each skin. Prints ns per particle-step of each code and the ratio.
+# Usage: bench/dem/compare_lammps.sh N [STEPS] [SKINS...]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+N=${1:?usage: compare_lammps.sh N [STEPS] [SKINS...]}
+STEPS=${2:-2000}
+shift 2 || shift $#
+SKINS=("${@:-0.3}")
+[ ${#SKINS[@]} -gt 0 ] || SKINS=(0.3)
+HSCELL=${HSCELL:-$PWD/build/cli/hscell}
+pile=$PWD/bench/piles/pile_$N.data
+[ -f "$pile" ] || { echo "no $pile: run bench/dem/make_pile.sh $N" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+printf "%-6s %-6s %14s %14s %8s\n" N skin "hscell ns/ps" "lammps ns/ps" ratio
+for skin in "${SKINS[@]}"; do
+  cat > "$work/pile.toml" <<TOML
+protocol = "free"
+[run]
+skin = $skin
+duration = $(python3 -c "print($STEPS * 0.002)")
+[particles]
+from = "$pile"
+[[plane]]
+name = "bottom"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+[[plane]]
+name = "front"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 1.0, 0.0]
+[[plane]]
+name = "rear"
+point = [0.0, 6.0, 0.0]
+normal = [0.0, -1.0, 0.0]
+[[plane]]
+name = "spacer"
+point = [0.0, 0.0, 0.0]
+normal = [1.0, 0.0, 0.0]
+TOML
+  "$HSCELL" run "$work/pile.toml" --out "$work/h" --threads 1 --quiet > /dev/null
+  ours=$(python3 -c "import json; print(json.load(open('$work/h/summary.json'))['ns_per_particle_step'])")
+  "$HSCELL" export-lammps "$work/pile.toml" --out "$work/l" --steps "$STEPS" > /dev/null
+  (cd "$work/l" && OMP_NUM_THREADS=1 lmp -in in.lmp -log log.lammps -screen none -nocite > /dev/null)
+  theirs=$(python3 - "$work/l/log.lammps" <<'PY'
+import re, sys
+m = re.search(r"Loop time of ([0-9.eE+-]+) on 1 procs for (\d+) steps with (\d+) atoms", open(sys.argv[1]).read())
+t, s, n = float(m.group(1)), int(m.group(2)), int(m.group(3))
+print(1e9 * t / (s * n))
+PY
+)
+  printf "%-6s %-6s %14.1f %14.1f %8.2f\n" "$N" "$skin" "$ours" "$theirs" "$(python3 -c "print($theirs / $ours)")"
+done
