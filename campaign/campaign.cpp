@@ -370,6 +370,7 @@ std::string folder_name(const std::vector<Assignment>& params, std::int64_t seed
       if (ok) r += c;
       else if (c != '"' && c != ' ' && (r.empty() || r.back() != '_')) r += '_';
     }
+    while (!r.empty() && r.back() == '_') r.pop_back();
     return r;
   };
   for (const Assignment& a : params) out += clean(a.key) + "-" + clean(a.value) + "_";

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -129,13 +130,12 @@ const std::vector<FigureDef>& figure_defs() {
       {"fig15", "w", {"curves.csv"}, "cell.w", "sigma_b against N for each w"},
       {"fig16", "w", {"curves.csv"}, "cell.w", "sigma_v against N for each w"},
       {"fig17", "w", {"results.csv"}, "", "kappa and theta against w"},
-      {"cmp_janssen", "base",
-       {"curves.csv", "fits/janssen_sigma_b.json", "fits/janssen_sigma_b.csv", "models/heap.csv"}, "",
-       "DEM sigma_b(N) with the Janssen fit and the continuum heap model"},
-      {"cmp_theta_w", "w",
-       {"results.csv", "fits/theta_courrech.json", "fits/theta_courrech.csv", "fits/theta_exponential.json",
-        "fits/theta_exponential.csv"},
-       "", "theta(w) with Courrech's and the exponential law fitted, and their AIC"},
+      {"cmp_janssen", "base", {"curves.csv"}, "", "DEM sigma_b(N) with the Janssen fit and the continuum heap model",
+       {"fits/janssen_sigma_b.json", "fits/janssen_sigma_b.csv", "models/heap.csv"}},
+      {"cmp_theta_w", "w", {"results.csv"}, "",
+       "theta(w) with Courrech's and the exponential law fitted, and their AIC",
+       {"fits/theta_courrech.json", "fits/theta_courrech.csv", "fits/theta_exponential.json",
+        "fits/theta_exponential.csv"}},
       {"cmp_kappa_w", "w", {"results.csv"}, "", "kappa(w) against the study's claim (w dependence below ~8 d)"},
   };
   return defs;
@@ -194,14 +194,17 @@ bool is_png(const fs::path& p) {
 PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOptions& opts) {
   PlotReport rep;
   std::vector<std::string> names;
+  auto add = [&names](const std::string& n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  };
   for (const auto& n : names_in) {
     if (n == "all") {
-      for (const auto& f : figure_defs()) names.push_back(f.name);
+      for (const auto& f : figure_defs()) add(f.name);
     } else if (!find_figure(n)) {
       throw_input_error("figure '" + n + "'", "no such figure" + did_you_mean(n, figure_names()) +
                                                   " (hscell plot --list shows them)");
     } else {
-      names.push_back(n);
+      add(n);
     }
   }
   if (!fs::is_directory(opts.data)) throw_input_error("--data " + opts.data.string(), "not a folder");
@@ -259,6 +262,19 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
       }
       for (const auto& need : f.needs)
         if (need.size() > 5 && need.substr(need.size() - 5) == ".json") json_vars(gdir / need, defs);
+      std::set<std::string> flagged;
+      for (const auto& opt : f.optional) {
+        const fs::path p = gdir / opt;
+        const std::string id = "has_" + gp_ident(p.stem().string());
+        const bool here = readable(p);
+        if (flagged.insert(id).second) {
+          bool all = true;  // has_<stem>: every optional file with that stem exists
+          for (const auto& o2 : f.optional)
+            if (fs::path(o2).stem() == p.stem()) all = all && readable(gdir / o2);
+          defs.push_back(id + " = " + (all ? "1" : "0"));
+        }
+        if (here && p.extension() == ".json") json_vars(p, defs);
+      }
     } catch (const std::exception& e) {
       rep.failed.push_back(name + ": cannot read its data: " + e.what());
       continue;

@@ -16,6 +16,9 @@ struct FigureDef {
   std::vector<std::string> needs;  // files, relative to the group folder, that must exist
   std::string family;   // column whose distinct values are the curves (passed as `fam`), or ""
   std::string what;     // one line: what it shows
+  // Files drawn when they exist (a fit that did not converge leaves none): the script gets
+  // has_<stem> = 1 or 0 for each, and the numbers of those that are JSON.
+  std::vector<std::string> optional = {};
 };
 
 const std::vector<FigureDef>& figure_defs();

@@ -17,7 +17,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Scene keys every row carries (when not swept), so a table says what it was made of.
 const std::vector<std::string>& descriptive_keys() {
   static const std::vector<std::string> k = {"cell.w", "cell.length", "cell.height", "contact.mu",
-                                             "wall.mu", "pour.grains", "pour.batch"};
+                                             "wall.mu", "pour.grains", "pour.batch", "pour.box_length"};
   return k;
 }
 

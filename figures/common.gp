@@ -1,0 +1,42 @@
+# Shared by every figure script. The driver (hscell plot / hscell campaign) passes:
+#   datadir  the campaign group folder (results.csv, curves.csv, fits/, models/)
+#   figdir   this folder
+#   term     pngcairo | pdfcairo | png
+#   outfile  the file to write
+#   fam      (figures with one curve per parameter value) the values, e.g. "0.1 0.3 0.5"
+#   <stem>__<key>, <stem>__p_<param>, <stem>__e_<param>: numbers from the fit JSONs it reads
+# Run by hand:  gnuplot -e "datadir='runs/study-quick/base'; figdir='figures'; term='pngcairo'; outfile='f.png'" figures/fig03.gp
+if (!exists("term")) term = 'pngcairo'
+if (!exists("outfile")) outfile = 'figure.png'
+if (!exists("datadir")) datadir = '.'
+set encoding utf8
+if (term eq 'pdfcairo') {
+  set terminal pdfcairo enhanced color size 5in,3.5in font 'Sans,9' linewidth 1.5
+} else {
+  if (term eq 'pngcairo') {
+    set terminal pngcairo enhanced color size 900,630 font 'Sans,12' linewidth 1.5
+  } else {
+    set terminal png size 900,630
+  }
+}
+set output outfile
+set datafile separator comma
+set datafile missing 'nan'
+set grid lc rgb '#dddddd'
+set key top left box opaque samplen 2 spacing 1.1
+set border lw 1
+set pointsize 1.3
+set errorbars small
+
+results = datadir.'/results.csv'
+curves = datadir.'/curves.csv'
+
+# The study's symbols, in the order of its captions: square, circle, up and down triangles,
+# plus, star, asterisk (open, as in the study).
+sym(i) = word("4 6 8 10 1 3 2 12 14", ((i - 1) % 9) + 1) + 0
+hue(i) = word("#0072b2 #d55e00 #009e73 #cc79a7 #e69f00 #56b4e9 #000000 #f0e442 #999999", ((i - 1) % 9) + 1)
+near(a, b) = abs(a - b) <= 1e-9 * (abs(b) > 1 ? abs(b) : 1)
+# Row filter: the y column where column `key` equals v, else undefined (not drawn).
+pick(key, v, y) = near(column(key), v) ? column(y) : NaN
+if (!exists("fam")) fam = ''
+nfam = words(fam)

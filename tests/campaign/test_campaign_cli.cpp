@@ -1,0 +1,270 @@
+// The `hscell campaign` and `hscell plot` binaries on a tiny study (60-90 grain pours, all four
+// figure groups): results, resume after Ctrl-C, MPI equal to the local run, Slurm scripts,
+// every figure a valid PNG, missing data skipped with a message.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "campaign/figures.hpp"
+#include "common/csv_table.hpp"
+
+using namespace hscell;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One folder for every test process (ctest runs each test alone): the tiny study runs in the
+// first and is resumed, with nothing left to run, by the others.
+const fs::path kRoot = fs::temp_directory_path() / ("hscell_campaign_cli_" + std::to_string(::getuid()));
+const std::string kBin = HSCELL_BINARY;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs a shell command line, output to `log`; returns the exit code.
+int sh(const std::string& cmd, const fs::path& log) {
+  int st = std::system((cmd + " > '" + log.string() + "' 2>&1").c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+}
+
+const char* kTiny = R"(
+[scale.tiny]
+set = {"pour.grains" = 90, "pour.batch" = 30, "pour.min_settle_time" = 0.5, "cell.length" = 30.0, "cell.height" = 20.0}
+)";
+
+void write_study(const fs::path& d) {
+  fs::create_directories(d);
+  std::ofstream(d / "base.toml") << "name = \"base\"\nseeds = 2\n"
+                                 << "[[fit]]\nname = \"janssen_sigma_b\"\nmodel = \"janssen-sqrt\"\ntable = \"curves\"\n"
+                                 << "x = \"N\"\ny = \"sigma_b\"\nyerr = \"sigma_b_err\"\n"
+                                 << "[[model]]\nname = \"heap\"\n" << kTiny;
+  std::ofstream(d / "mu_w.toml") << "name = \"mu_w\"\n[[sweep]]\n\"wall.mu\" = [0.1, 0.5]\n" << kTiny;
+  std::ofstream(d / "mu_p.toml") << "name = \"mu_p\"\n[[sweep]]\n\"wall.mu\" = [0.5, 1.0]\n[[sweep]]\n"
+                                 << "\"contact.mu\" = [0.1, 0.5]\n" << kTiny;
+  std::ofstream(d / "w.toml") << "name = \"w\"\n[[sweep]]\n\"cell.w\" = [4.0, 6.0, 8.0, 10.0]\n"
+                              << "[[fit]]\nname = \"theta_courrech\"\nmodel = \"courrech\"\nx = \"cell.w\"\ny = \"theta_deg\"\n"
+                              << "[[fit]]\nname = \"theta_exponential\"\nmodel = \"exponential\"\nx = \"cell.w\"\ny = \"theta_deg\"\n"
+                              << kTiny;
+  std::ofstream(d / "study.toml") << "name = \"study\"\ninclude = [\"base.toml\", \"mu_w.toml\", \"mu_p.toml\", \"w.toml\"]\n"
+                                  << "figures = \"all\"\n";
+}
+
+// Two tables equal in every value (NaN equal to NaN) but the timing columns, which differ
+// from run to run.
+void expect_same_untimed(const fs::path& a, const fs::path& b) {
+  CsvTable ta = CsvTable::read(a), tb = CsvTable::read(b);
+  ASSERT_EQ(ta.columns(), tb.columns());
+  ASSERT_EQ(ta.rows(), tb.rows());
+  for (const auto& c : ta.columns()) {
+    if (c.rfind("wall_time_s", 0) == 0 || c.rfind("ns_per_particle_step", 0) == 0) continue;
+    auto x = ta.column(c), y = tb.column(c);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      EXPECT_TRUE(x[i] == y[i] || (std::isnan(x[i]) && std::isnan(y[i]))) << a << " " << c << " row " << i << ": " << x[i] << " vs " << y[i];
+  }
+}
+
+class TinyStudy : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    write_study(kRoot / "campaigns");
+    const auto t0 = std::chrono::steady_clock::now();
+    code_ = sh(kBin + " campaign " + (kRoot / "campaigns" / "study.toml").string() + " --scale tiny --out " +
+                   (kRoot / "local").string() + " --jobs 2 --no-plot",
+               kRoot / "local.log");
+    seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  static inline int code_ = -1;
+  static inline double seconds_ = 0;
+};
+
+}  // namespace
+
+TEST_F(TinyStudy, RunsEveryGroupAndWritesTables) {
+  ASSERT_EQ(code_, 0) << slurp(kRoot / "local.log");
+  EXPECT_LT(seconds_, 60.0);
+  struct G {
+    const char* name;
+    std::size_t points, cases;
+  };
+  for (G g : {G{"base", 1, 2}, G{"mu_w", 2, 2}, G{"mu_p", 4, 4}, G{"w", 4, 4}}) {
+    const fs::path d = kRoot / "local" / g.name;
+    CsvTable r = CsvTable::read(d / "results.csv");
+    EXPECT_EQ(r.rows(), g.points) << g.name;
+    std::size_t cases = 0;
+    for (auto& e : fs::directory_iterator(d / "cases")) cases += fs::exists(e.path() / "summary.json");
+    EXPECT_EQ(cases, g.cases) << g.name;
+    for (double n : r.column("N")) EXPECT_EQ(n, 90.0) << g.name;
+    CsvTable c = CsvTable::read(d / "curves.csv");
+    EXPECT_EQ(c.rows(), 3 * g.points) << g.name;  // three batches of 30
+  }
+  CsvTable base = CsvTable::read(kRoot / "local" / "base" / "results.csv");
+  EXPECT_EQ(base.column("seeds")[0], 2.0);
+  EXPECT_GT(base.column("kappa_err")[0], 0.0);  // two seeds give an error estimate
+  EXPECT_TRUE(fs::exists(kRoot / "local" / "base" / "models" / "heap.csv"));
+  CsvTable mu_p = CsvTable::read(kRoot / "local" / "mu_p" / "results.csv");
+  EXPECT_EQ(mu_p.column("wall.mu"), (std::vector<double>{0.5, 0.5, 1.0, 1.0}));
+  EXPECT_EQ(mu_p.column("contact.mu"), (std::vector<double>{0.1, 0.5, 0.1, 0.5}));
+}
+
+TEST_F(TinyStudy, SecondRunRunsNothing) {
+  ASSERT_EQ(code_, 0);
+  const fs::path s = kRoot / "local" / "w" / "cases" / "cell.w-4.0_seed-1" / "summary.json";
+  const auto before = fs::last_write_time(s);
+  ASSERT_EQ(sh(kBin + " campaign " + (kRoot / "campaigns" / "study.toml").string() + " --scale tiny --out " +
+                   (kRoot / "local").string() + " --no-plot",
+               kRoot / "again.log"),
+            0);
+  EXPECT_NE(slurp(kRoot / "again.log").find("12 done; 0 to run"), std::string::npos) << slurp(kRoot / "again.log");
+  EXPECT_EQ(fs::last_write_time(s), before);
+}
+
+TEST_F(TinyStudy, EveryFigureIsAValidPng) {
+  ASSERT_EQ(code_, 0);
+  const fs::path figs = kRoot / "local" / "figures";
+  fs::remove_all(figs);
+  // The campaign's own plot step (the study file says figures = "all").
+  ASSERT_EQ(sh(kBin + " campaign " + (kRoot / "campaigns" / "study.toml").string() + " --scale tiny --out " +
+                   (kRoot / "local").string(),
+               kRoot / "plotted.log"),
+            0)
+      << slurp(kRoot / "plotted.log");
+  EXPECT_NE(slurp(kRoot / "plotted.log").find("plot: 20 figures drawn"), std::string::npos) << slurp(kRoot / "plotted.log");
+  for (const auto& name : campaign::figure_names()) {
+    EXPECT_TRUE(campaign::is_png(figs / (name + ".png"))) << name << ": " << slurp(figs / "logs" / (name + ".log"));
+    EXPECT_GT(fs::exists(figs / (name + ".pdf")) ? fs::file_size(figs / (name + ".pdf")) : 0u, 1000u) << name;
+  }
+  // hscell plot draws them again from the tables alone.
+  ASSERT_EQ(sh(kBin + " plot all --data " + (kRoot / "local").string() + " --out " + (kRoot / "replot").string() +
+                   " --no-pdf",
+               kRoot / "plot.log"),
+            0)
+      << slurp(kRoot / "plot.log");
+  EXPECT_NE(slurp(kRoot / "plot.log").find("20 drawn, 0 skipped, 0 failed"), std::string::npos) << slurp(kRoot / "plot.log");
+  EXPECT_TRUE(campaign::is_png(kRoot / "replot" / "fig17.png"));
+}
+
+TEST_F(TinyStudy, MissingDataIsSkippedWithAMessage) {
+  ASSERT_EQ(code_, 0);
+  // Only one group's folder: its figures are drawn, the others skipped, naming the file.
+  ASSERT_EQ(sh(kBin + " plot all --data " + (kRoot / "local" / "mu_w").string() + " --out " +
+                   (kRoot / "only_mu_w").string() + " --no-pdf",
+               kRoot / "partial.log"),
+            0)
+      << slurp(kRoot / "partial.log");
+  const std::string log = slurp(kRoot / "partial.log");
+  EXPECT_NE(log.find("5 drawn, 15 skipped, 0 failed"), std::string::npos) << log;
+  EXPECT_NE(log.find("skipped fig03: no data"), std::string::npos) << log;
+  EXPECT_NE(log.find("curves.csv"), std::string::npos) << log;
+  EXPECT_TRUE(campaign::is_png(kRoot / "only_mu_w" / "fig07.png"));
+  EXPECT_FALSE(fs::exists(kRoot / "only_mu_w" / "fig03.png"));
+  // An empty folder: everything skipped, still success.
+  fs::create_directories(kRoot / "empty");
+  ASSERT_EQ(sh(kBin + " plot fig14 --data " + (kRoot / "empty").string(), kRoot / "empty.log"), 0);
+  EXPECT_NE(slurp(kRoot / "empty.log").find("skipped fig14: no data"), std::string::npos);
+  // A figure that does not exist is bad input.
+  EXPECT_EQ(sh(kBin + " plot fig7 --data " + (kRoot / "empty").string(), kRoot / "bad.log"), 2);
+  EXPECT_NE(slurp(kRoot / "bad.log").find("did you mean"), std::string::npos) << slurp(kRoot / "bad.log");
+}
+
+TEST_F(TinyStudy, MpiRunEqualsLocalRun) {
+  ASSERT_EQ(code_, 0);
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 ";
+  const fs::path out = kRoot / "mpi";
+  fs::remove_all(out);
+  ASSERT_EQ(sh(env + "mpirun -np 2 " + kBin + " campaign " + (kRoot / "campaigns" / "mu_p.toml").string() +
+                   " --scale tiny --out " + out.string() + " --mpi",
+               kRoot / "mpi.log"),
+            0)
+      << slurp(kRoot / "mpi.log");
+  expect_same_untimed(out / "results.csv", kRoot / "local" / "mu_p" / "results.csv");
+  expect_same_untimed(out / "curves.csv", kRoot / "local" / "mu_p" / "curves.csv");
+  // Both ranks ran cases (dynamic distribution): every case has a log, 4 complete summaries.
+  int complete = 0;
+  for (auto& e : fs::directory_iterator(out / "cases"))
+    complete += slurp(e.path() / "summary.json").find("\"complete\": true") != std::string::npos;
+  EXPECT_EQ(complete, 4);
+}
+
+TEST_F(TinyStudy, EmitsASlurmJobArray) {
+  ASSERT_EQ(code_, 0);
+  const fs::path out = kRoot / "slurm_out";
+  fs::remove_all(out);
+  ASSERT_EQ(sh(kBin + " campaign " + (kRoot / "campaigns" / "w.toml").string() + " --scale tiny --out " + out.string() +
+                   " --emit-slurm",
+               kRoot / "slurm.log"),
+            0)
+      << slurp(kRoot / "slurm.log");
+  const std::string array = slurp(out / "slurm" / "cases.sbatch");
+  EXPECT_NE(array.find("#SBATCH --array=1-4\n"), std::string::npos) << array;
+  EXPECT_NE(array.find(" run \"$CASE_DIR/input.toml\" --out \"$CASE_DIR\""), std::string::npos);
+  std::istringstream list(slurp(out / "slurm" / "cases.txt"));
+  std::string line;
+  int n = 0;
+  while (std::getline(list, line)) {
+    ++n;
+    EXPECT_TRUE(fs::exists(fs::path(line) / "input.toml")) << line;
+  }
+  EXPECT_EQ(n, 4);
+  EXPECT_NE(slurp(out / "slurm" / "gather.sbatch").find("--no-run"), std::string::npos);
+  EXPECT_EQ(sh("bash -n " + (out / "slurm" / "cases.sbatch").string() + " && bash -n " +
+                   (out / "slurm" / "gather.sbatch").string(),
+               kRoot / "bashn.log"),
+            0);
+  // An array task runs one case exactly as the campaign would: afterwards the campaign sees it done.
+  ASSERT_EQ(sh("SLURM_ARRAY_TASK_ID=2 bash " + (out / "slurm" / "cases.sbatch").string(), kRoot / "task.log"), 0)
+      << slurp(kRoot / "task.log");
+  ASSERT_EQ(sh(kBin + " campaign " + (kRoot / "campaigns" / "w.toml").string() + " --scale tiny --out " + out.string() +
+                   " --dry-run",
+               kRoot / "dry.log"),
+            0);
+  EXPECT_NE(slurp(kRoot / "dry.log").find("1 done; 3 to run"), std::string::npos) << slurp(kRoot / "dry.log");
+}
+
+TEST(CampaignCli, CtrlCThenRerunFinishesOnlyTheMissingCases) {
+  const fs::path d = kRoot / "interrupt";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "c.toml") << "name = \"i\"\nseeds = 4\n"
+                              << "[set]\n\"pour.grains\" = 60\n\"pour.batch\" = 30\n\"pour.min_settle_time\" = 0.5\n"
+                              << "\"cell.length\" = 30.0\n\"cell.height\" = 20.0\n";
+  const std::string out = (d / "out").string();
+  pid_t pid = fork();
+  if (pid == 0) {
+    execl(kBin.c_str(), kBin.c_str(), "campaign", (d / "c.toml").c_str(), "--scale", "", "--out", out.c_str(), "--jobs",
+          "1", "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path first = d / "out" / "cases" / "seed-1" / "summary.json";
+  for (int i = 0; i < 3000 && slurp(first).find("\"complete\": true") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGINT);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 130);
+  int done = 0;
+  for (int s = 1; s <= 4; ++s)
+    done += slurp(d / "out" / "cases" / ("seed-" + std::to_string(s)) / "summary.json").find("\"complete\": true") !=
+            std::string::npos;
+  ASSERT_GE(done, 1);
+  ASSERT_LT(done, 4) << "the interrupt came too late to test anything";
+  const auto t1 = fs::last_write_time(first);
+  ASSERT_EQ(sh(kBin + " campaign " + (d / "c.toml").string() + " --scale '' --out " + out + " --jobs 1", d / "rerun.log"), 0);
+  EXPECT_NE(slurp(d / "rerun.log").find(std::to_string(done) + " done"), std::string::npos) << slurp(d / "rerun.log");
+  EXPECT_NE(slurp(d / "rerun.log").find(std::to_string(4 - done) + " to run"), std::string::npos);
+  EXPECT_EQ(fs::last_write_time(first), t1);
+  EXPECT_EQ(CsvTable::read(d / "out" / "results.csv").column("seeds")[0], 4.0);
+}
