@@ -155,7 +155,7 @@ void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector
     << "# Submit with scripts/slurm-campaign.sh (this array, then gather.sbatch after it), or by hand:\n"
     << "#   sbatch " << (dir / "cases.sbatch").string() << "\n"
     << "# --time: a full-scale case (N = 40 000) is estimated at 2-3 core-hours (campaigns/README.md);\n"
-    << "# measure a medium case first) and the partition/account lines to your cluster; options given to\n"
+    << "# measure one case first) and the partition/account lines to your cluster; options given to\n"
     << "# sbatch on its command line (e.g. --cpus-per-task=4, used as the case's threads) override these.\n"
     << "#SBATCH --job-name=hscell-" << o.file.stem().string() << "\n"
     << "#SBATCH --array=1-" << n << "\n"
