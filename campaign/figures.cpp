@@ -236,8 +236,17 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
     const FigureDef& f = *find_figure(name);
     const fs::path gdir = group_dir(opts.data, f.group);
     std::string missing;
-    for (const auto& need : f.needs)
-      if (!readable(gdir / need)) missing += (missing.empty() ? "" : ", ") + (gdir / need).string();
+    for (const auto& need : f.needs) {
+      bool ok = readable(gdir / need);
+      if (ok && fs::path(need).extension() == ".csv") {  // a table with its header only is no data
+        try {
+          ok = CsvTable::read(gdir / need).rows() > 0;
+        } catch (const std::exception&) {
+          ok = false;
+        }
+      }
+      if (!ok) missing += (missing.empty() ? "" : ", ") + (gdir / need).string();
+    }
     if (!missing.empty()) {
       rep.skipped.push_back(name + ": no data (" + missing + ")");
       continue;

@@ -173,6 +173,13 @@ TEST_F(TinyStudy, MissingDataIsSkippedWithAMessage) {
   fs::create_directories(kRoot / "empty");
   ASSERT_EQ(sh(kBin + " plot fig14 --data " + (kRoot / "empty").string(), kRoot / "empty.log"), 0);
   EXPECT_NE(slurp(kRoot / "empty.log").find("skipped fig14: no data"), std::string::npos);
+  // A group whose cases all failed: results.csv has its header only, which is no data either.
+  fs::create_directories(kRoot / "header_only");
+  std::ofstream(kRoot / "header_only" / "campaign.json") << "{\"name\": \"w\"}";
+  std::ofstream(kRoot / "header_only" / "results.csv") << "point,cell.w,kappa,kappa_err\n";
+  ASSERT_EQ(sh(kBin + " plot fig17 --data " + (kRoot / "header_only").string(), kRoot / "header.log"), 0)
+      << slurp(kRoot / "header.log");
+  EXPECT_NE(slurp(kRoot / "header.log").find("skipped fig17: no data"), std::string::npos) << slurp(kRoot / "header.log");
   // A figure that does not exist is bad input.
   EXPECT_EQ(sh(kBin + " plot fig7 --data " + (kRoot / "empty").string(), kRoot / "bad.log"), 2);
   EXPECT_NE(slurp(kRoot / "bad.log").find("did you mean"), std::string::npos) << slurp(kRoot / "bad.log");
