@@ -20,6 +20,13 @@ endif()
 if(HSCELL_NATIVE)
   add_compile_options(-march=native)
 endif()
+# No fused multiply-adds behind our back: a*b + c contracted in one place and not in another
+# makes two formulations of the same law differ in the last bit, and the results depend on the
+# CPU. With contraction off the arithmetic is that of the source (and of LAMMPS).
+add_compile_options(-ffp-contract=off)
+# sqrt is correctly rounded either way; without errno it is one instruction and the contact
+# loops vectorise (nothing here reads errno).
+add_compile_options(-fno-math-errno)
 if(HSCELL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -91,4 +91,57 @@ inline ContactResult contact_law(const ContactParams& p, double dt, bool update_
   }
 }
 
+// The same law for a step that advances the history (update_history = true), written without
+// branches so that a loop over contacts vectorises: the Coulomb rescale becomes a blend, and
+// LAMMPS's "shrmag != 0" test is dropped because, after the history has been advanced by
+// v_s dt, |u| = 0 implies v_s = 0 and hence F_t = 0, which never exceeds the limit. The
+// results are bit for bit those of contact_law<true, Hertz>(..., true, ...) (a test checks it).
+template <bool Hertz>
+inline void contact_law_advance(const ContactParams& p, double dt, double dx, double dy, double dz, double rsq,
+                                double radsum, double reff, double vrx, double vry, double vrz, double wsx,
+                                double wsy, double wsz, double meff, double& ux, double& uy, double& uz,
+                                double& fx, double& fy, double& fz, double& tx, double& ty, double& tz) {
+  const double r = std::sqrt(rsq);
+  const double rinv = 1.0 / r;
+  const double rsqinv = 1.0 / rsq;
+  const double vnnr = vrx * dx + vry * dy + vrz * dz;
+  const double damp = meff * p.gamma_n * vnnr * rsqinv;
+  double ccel = p.kn * (radsum - r) * rinv - damp;
+  double polyhertz = 1.0;
+  if constexpr (Hertz) {
+    polyhertz = std::sqrt((radsum - r) * reff);
+    ccel *= polyhertz;
+  }
+  const double vtx = vrx - dx * vnnr * rsqinv, vty = vry - dy * vnnr * rsqinv, vtz = vrz - dz * vnnr * rsqinv;
+  const double wrx = wsx * rinv, wry = wsy * rinv, wrz = wsz * rinv;
+  const double vtrx = vtx - (dz * wry - dy * wrz);
+  const double vtry = vty - (dx * wrz - dz * wrx);
+  const double vtrz = vtz - (dy * wrx - dx * wry);
+  double sx = ux + vtrx * dt, sy = uy + vtry * dt, sz = uz + vtrz * dt;
+  const double rsht = (sx * dx + sy * dy + sz * dz) * rsqinv;
+  sx -= rsht * dx;
+  sy -= rsht * dy;
+  sz -= rsht * dz;
+  const double mg = meff * p.gamma_t;
+  double fsx = -polyhertz * (p.kt * sx + mg * vtrx);
+  double fsy = -polyhertz * (p.kt * sy + mg * vtry);
+  double fsz = -polyhertz * (p.kt * sz + mg * vtrz);
+  const double fsmag = std::sqrt(fsx * fsx + fsy * fsy + fsz * fsz);
+  const double fn = p.mu * std::fabs(ccel * r);
+  const bool slip = fsmag > fn;
+  const double scale = slip ? fn / fsmag : 1.0;
+  ux = slip ? scale * (sx + mg * vtrx / p.kt) - mg * vtrx / p.kt : sx;
+  uy = slip ? scale * (sy + mg * vtry / p.kt) - mg * vtry / p.kt : sy;
+  uz = slip ? scale * (sz + mg * vtrz / p.kt) - mg * vtrz / p.kt : sz;
+  fsx *= scale;
+  fsy *= scale;
+  fsz *= scale;
+  fx = dx * ccel + fsx;
+  fy = dy * ccel + fsy;
+  fz = dz * ccel + fsz;
+  tx = rinv * (dy * fsz - dz * fsy);
+  ty = rinv * (dz * fsx - dx * fsz);
+  tz = rinv * (dx * fsy - dy * fsx);
+}
+
 }  // namespace hscell::dem

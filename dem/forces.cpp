@@ -2,6 +2,7 @@
 #include "dem/parallel.hpp"
 
 #include <algorithm>
+#include <omp.h>
 
 #include "dem/contact_law.hpp"
 
@@ -14,12 +15,12 @@ inline double effective_mass(const Particles& p, std::size_t i, std::size_t j) {
   return p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
 }
 
+// The set-up evaluation (history not advanced) and scenes without friction: one pass, one
+// pair at a time.
 template <bool Friction, bool Hertz>
-void pair_kernel(const Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
-                 PairForceBuffer& buf) {
+void pair_kernel_scalar(const Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
+                        PairForceBuffer& buf) {
   const std::size_t n = p.size();
-  buf.force.resize(nl.pairs());
-  buf.torque.resize(nl.pairs());
   const auto& partner = nl.partner();
   auto& shear = nl.shear();
   auto& touch = nl.touching();
@@ -49,26 +50,131 @@ void pair_kernel(const Particles& p, NeighborList& nl, const ContactParams& prm,
   }
 }
 
+// A step with friction, in two passes per thread: find the pairs in contact (and clear the
+// others), then run the branch-free law over that compact list, a loop the compiler vectorises.
+template <bool Hertz>
+void pair_kernel_frictional_step(const Particles& p, NeighborList& nl, const ContactParams& prm,
+                                 const StepContext& ctx, PairForceBuffer& buf) {
+  const std::size_t n = p.size();
+  const std::uint32_t* partner = nl.partner().data();
+  const std::uint32_t* owner = nl.owner().data();
+  Vec3* shear = nl.shear().data();
+  std::uint8_t* touch = nl.touching().data();
+  Vec3* force = buf.force.data();
+  Vec3* torque = buf.torque.data();
+  const Vec3* x = p.x.data();
+  const Vec3* v = p.v.data();
+  const Vec3* w = p.omega.data();
+  const double* rad = p.radius.data();
+  const double* mass = p.mass.data();
+  const std::uint8_t* fixed = p.fixed.data();
+  const double dt = ctx.dt;
+#pragma omp parallel if (n > kParallelMin)
+  {
+    std::vector<std::uint32_t>& contacts = buf.scratch_for_thread();
+    contacts.clear();
+    ContactBlock& blk = buf.block_for_thread();
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 xi = x[i];
+      const double ri = rad[i];
+      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+        const std::uint32_t j = partner[k];
+        const double dx = xi.x - x[j].x, dy = xi.y - x[j].y, dz = xi.z - x[j].z;
+        const double radsum = ri + rad[j];
+        if (dx * dx + dy * dy + dz * dz < radsum * radsum) {
+          touch[k] = 1;
+          contacts.push_back(k);
+        } else {
+          touch[k] = 0;
+          shear[k] = {};
+          force[k] = {};
+          torque[k] = {};
+        }
+      }
+    }
+    // The law runs over blocks of contacts staged as structure of arrays: gathering by index is
+    // slow (and not generated) on this CPU, contiguous lanes are not.
+    const std::size_t nc = contacts.size();
+    for (std::size_t b0 = 0; b0 < nc; b0 += ContactBlock::kSize) {
+      const std::size_t nb = std::min(ContactBlock::kSize, nc - b0);
+      for (std::size_t m = 0; m < nb; ++m) {
+        const std::uint32_t k = contacts[b0 + m];
+        const std::uint32_t i = owner[k], j = partner[k];
+        const double ri = rad[i], rj = rad[j];
+        blk.dx[m] = x[i].x - x[j].x;
+        blk.dy[m] = x[i].y - x[j].y;
+        blk.dz[m] = x[i].z - x[j].z;
+        blk.ri[m] = ri;
+        blk.rj[m] = rj;
+        blk.vx[m] = v[i].x - v[j].x;
+        blk.vy[m] = v[i].y - v[j].y;
+        blk.vz[m] = v[i].z - v[j].z;
+        blk.wx[m] = w[i].x * ri + w[j].x * rj;
+        blk.wy[m] = w[i].y * ri + w[j].y * rj;
+        blk.wz[m] = w[i].z * ri + w[j].z * rj;
+        const double mi = mass[i], mj = mass[j];
+        blk.meff[m] = fixed[i] ? mj : fixed[j] ? mi : mi * mj / (mi + mj);
+        blk.ux[m] = shear[k].x;
+        blk.uy[m] = shear[k].y;
+        blk.uz[m] = shear[k].z;
+      }
+#pragma omp simd
+      for (std::size_t m = 0; m < nb; ++m) {
+        const double rsq = blk.dx[m] * blk.dx[m] + blk.dy[m] * blk.dy[m] + blk.dz[m] * blk.dz[m];
+        const double radsum = blk.ri[m] + blk.rj[m];
+        contact_law_advance<Hertz>(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], rsq, radsum, blk.ri[m] * blk.rj[m] / radsum,
+                                   blk.vx[m], blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], blk.meff[m],
+                                   blk.ux[m], blk.uy[m], blk.uz[m], blk.fx[m], blk.fy[m], blk.fz[m], blk.tx[m],
+                                   blk.ty[m], blk.tz[m]);
+      }
+      for (std::size_t m = 0; m < nb; ++m) {
+        const std::uint32_t k = contacts[b0 + m];
+        shear[k] = {blk.ux[m], blk.uy[m], blk.uz[m]};
+        force[k] = {blk.fx[m], blk.fy[m], blk.fz[m]};
+        torque[k] = {blk.tx[m], blk.ty[m], blk.tz[m]};
+      }
+    }
+  }
+}
+
+template <bool Friction, bool Hertz>
+void pair_kernel(const Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
+                 PairForceBuffer& buf) {
+  buf.force.resize(nl.pairs());
+  buf.torque.resize(nl.pairs());
+  if constexpr (Friction) {
+    if (ctx.update_history) return pair_kernel_frictional_step<Hertz>(p, nl, prm, ctx, buf);
+  }
+  pair_kernel_scalar<Friction, Hertz>(p, nl, prm, ctx, buf);
+}
+
 // Wall loads are summed per fixed chunk of particles and the chunks then in order, so the sums
 // do not depend on the number of threads.
 constexpr std::size_t kWallChunk = 512;
 
 template <bool Friction, bool Hertz>
-void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallHistory& hist, const StepContext& ctx,
-                 std::vector<WallLoad>& loads) {
-  const std::size_t n = p.size();
+void wall_kernel(Particles& p, const std::vector<Wall>& walls, const WallCandidates& cand, WallHistory& hist,
+                 const StepContext& ctx, std::vector<WallLoad>& loads) {
   const std::size_t nw = walls.size();
-  const std::size_t chunks = (n + kWallChunk - 1) / kWallChunk;
-  std::vector<WallLoad> partial(chunks * nw);
+  loads.assign(nw, WallLoad{});
+  // Walls one after the other, so that each grain adds its wall forces in wall order whatever
+  // the candidate lists (the same sums as a loop over grains and then walls).
+  for (std::size_t w = 0; w < nw; ++w) {
+    const Wall& wall = walls[w];
+    const std::vector<std::uint32_t>& list = cand.of_wall[w];
+    const std::size_t n = list.size();
+    const std::size_t chunks = (n + kWallChunk - 1) / kWallChunk;
+    cand.partial.assign(chunks, WallLoad{});
+    std::vector<Vec3>& shear_w = hist.shear[w];
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t c = 0; c < chunks; ++c) {
-    const std::size_t end = std::min(n, (c + 1) * kWallChunk);
-    for (std::size_t i = c * kWallChunk; i < end; ++i) {
-      if (p.fixed[i]) continue;
-      const double ri = p.radius[i];
-      for (std::size_t w = 0; w < nw; ++w) {
-        const Wall& wall = walls[w];
-        Vec3& shear = hist.shear[w][i];
+    for (std::size_t c = 0; c < chunks; ++c) {
+      WallLoad& L = cand.partial[c];
+      const std::size_t end = std::min(n, (c + 1) * kWallChunk);
+      for (std::size_t m = c * kWallChunk; m < end; ++m) {
+        const std::uint32_t i = list[m];
+        const double ri = p.radius[i];
+        Vec3& shear = shear_w[i];
         const double h = dot(p.x[i] - wall.point, wall.normal);
         if (h >= ri || p.x[i].x > wall.x_max) {
           shear = {};
@@ -79,24 +185,33 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallHistory& hist
         ContactResult r = contact_law<Friction, Hertz>(wall.params, ctx.dt, ctx.update_history, g, kin, shear);
         p.f[i] += r.force;
         p.torque[i] -= r.torque * ri;
-        WallLoad& L = partial[c * nw + w];
         const Vec3 fn = wall.normal * dot(r.force, wall.normal);
         L.normal += fn;
         L.tangential += r.force - fn;
         ++L.contacts;
       }
     }
-  }
-  loads.assign(nw, WallLoad{});
-  for (std::size_t c = 0; c < chunks; ++c)
-    for (std::size_t w = 0; w < nw; ++w) {
-      loads[w].normal += partial[c * nw + w].normal;
-      loads[w].tangential += partial[c * nw + w].tangential;
-      loads[w].contacts += partial[c * nw + w].contacts;
+    for (const WallLoad& L : cand.partial) {
+      loads[w].normal += L.normal;
+      loads[w].tangential += L.tangential;
+      loads[w].contacts += L.contacts;
     }
+  }
 }
 
 }  // namespace
+
+std::vector<std::uint32_t>& PairForceBuffer::scratch_for_thread() {
+#pragma omp single
+  if (contacts.size() < static_cast<std::size_t>(omp_get_num_threads())) contacts.resize(omp_get_num_threads());
+  return contacts[omp_get_thread_num()];
+}
+
+ContactBlock& PairForceBuffer::block_for_thread() {
+#pragma omp single
+  while (blocks.size() < static_cast<std::size_t>(omp_get_num_threads())) blocks.push_back(std::make_unique<ContactBlock>());
+  return *blocks[omp_get_thread_num()];
+}
 
 void WallHistory::resize(std::size_t walls, std::size_t particles) {
   shear.resize(walls);
@@ -105,6 +220,20 @@ void WallHistory::resize(std::size_t walls, std::size_t particles) {
 
 void WallHistory::permute(const std::vector<std::uint32_t>& order) {
   for (auto& s : shear) permute_array(s, order);
+}
+
+void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, double skin) {
+  of_wall.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Wall& wall = walls[w];
+    auto& list = of_wall[w];
+    list.clear();
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      if (p.fixed[i]) continue;
+      const double h = dot(p.x[i] - wall.point, wall.normal);
+      if (h < p.radius[i] + skin && p.x[i].x <= wall.x_max + skin) list.push_back(i);
+    }
+  }
 }
 
 PairKernel select_pair_kernel(ContactModel model, bool friction) {

@@ -3,6 +3,7 @@
 // particles in a fixed order, so no two threads write the same particle and the result is the
 // same for any number of threads. Each kernel is a template on what the scene uses (friction,
 // Hertz), chosen once per run: no run-time feature test per contact.
+#include <memory>
 #include <vector>
 
 #include "dem/contact_params.hpp"
@@ -12,9 +13,31 @@
 
 namespace hscell::dem {
 
+// A block of contacts as structure of arrays, the input and output of the vectorised law.
+struct ContactBlock {
+  static constexpr std::size_t kSize = 128;
+  alignas(64) double dx[kSize], dy[kSize], dz[kSize], ri[kSize], rj[kSize];
+  alignas(64) double vx[kSize], vy[kSize], vz[kSize], wx[kSize], wy[kSize], wz[kSize], meff[kSize];
+  alignas(64) double ux[kSize], uy[kSize], uz[kSize];
+  alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize];
+};
+
 struct PairForceBuffer {
   std::vector<Vec3> force;   // on the pair's first particle
   std::vector<Vec3> torque;  // n x F_t (see contact_law.hpp)
+  // Per-thread lists of the pairs in contact, kept between steps to avoid allocation.
+  std::vector<std::vector<std::uint32_t>> contacts;
+  std::vector<std::unique_ptr<ContactBlock>> blocks;
+  // Both called by every thread of a team (the team's size is known only inside it).
+  std::vector<std::uint32_t>& scratch_for_thread();
+  ContactBlock& block_for_thread();
+  PairForceBuffer() = default;
+  PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque) {}
+  PairForceBuffer& operator=(const PairForceBuffer& o) {
+    force = o.force;
+    torque = o.torque;
+    return *this;
+  }
 };
 
 // Per wall, per particle tangential history (zero where the grain does not touch the wall).
@@ -24,6 +47,14 @@ struct WallHistory {
   void permute(const std::vector<std::uint32_t>& order);
 };
 
+// For each wall, the grains that can touch it before the next neighbour rebuild: those within
+// the skin of it at the rebuild (no grain moves more than half the skin between rebuilds).
+struct WallCandidates {
+  std::vector<std::vector<std::uint32_t>> of_wall;
+  mutable std::vector<WallLoad> partial;  // scratch for the per-chunk sums, kept to avoid allocation
+  void build(const Particles& p, const std::vector<Wall>& walls, double skin);
+};
+
 struct StepContext {
   double dt;
   bool update_history;
@@ -31,8 +62,8 @@ struct StepContext {
 
 using PairKernel = void (*)(const Particles&, NeighborList&, const ContactParams&, const StepContext&,
                             PairForceBuffer&);
-using WallKernel = void (*)(Particles&, const std::vector<Wall>&, WallHistory&, const StepContext&,
-                            std::vector<WallLoad>&);
+using WallKernel = void (*)(Particles&, const std::vector<Wall>&, const WallCandidates&, WallHistory&,
+                            const StepContext&, std::vector<WallLoad>&);
 
 PairKernel select_pair_kernel(ContactModel model, bool friction);
 WallKernel select_wall_kernel(ContactModel model, bool friction);

@@ -78,6 +78,10 @@ void NeighborList::build(const Particles& p) {
     start_[i + 1] = static_cast<std::uint32_t>(j_.size());
   }
 
+  i_.resize(j_.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
+
   // Carry the histories of touching pairs over, by id.
   shear_.assign(j_.size(), Vec3{});
   touch_.assign(j_.size(), 0);

@@ -29,6 +29,8 @@ class NeighborList {
   std::uint32_t begin(std::size_t i) const { return start_[i]; }
   std::uint32_t end(std::size_t i) const { return start_[i + 1]; }
   const std::vector<std::uint32_t>& partner() const { return j_; }
+  // The particle whose list holds pair k (the inverse of begin/end).
+  const std::vector<std::uint32_t>& owner() const { return i_; }
   // Pairs in which particle i is the partner, for the gather of pair forces in a fixed order.
   std::uint32_t rbegin(std::size_t i) const { return rstart_[i]; }
   std::uint32_t rend(std::size_t i) const { return rstart_[i + 1]; }
@@ -56,7 +58,7 @@ class NeighborList {
   void save_history_from(const Particles& p);
 
   double skin_;
-  std::vector<std::uint32_t> start_, j_, rstart_, rpair_;
+  std::vector<std::uint32_t> start_, i_, j_, rstart_, rpair_;
   std::vector<Vec3> shear_;
   std::vector<std::uint8_t> touch_;
   std::vector<Vec3> x_at_build_;

@@ -8,6 +8,8 @@ namespace hscell::dem {
 struct Vec3 {
   double x = 0, y = 0, z = 0;
 };
+// Hot loops read arrays of Vec3 as flat arrays of doubles.
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 
 inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }

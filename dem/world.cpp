@@ -52,6 +52,7 @@ void World::reorder(const std::vector<std::uint32_t>& order) {
 void World::rebuild_neighbors() {
   StageScope s(timers_, Stage::neighbors);
   nl_.build(p_);
+  wall_candidates_.build(p_, walls_, cfg_.skin);
 }
 
 void World::compute_forces(bool update_history) {
@@ -66,7 +67,7 @@ void World::compute_forces(bool update_history) {
     add_gravity(p_, cfg_.gravity);
   }
   StageScope s(timers_, Stage::walls);
-  wall_kernel_(p_, walls_, wall_hist_, ctx, loads_);
+  wall_kernel_(p_, walls_, wall_candidates_, wall_hist_, ctx, loads_);
 }
 
 void World::setup() {
@@ -83,7 +84,12 @@ void World::step() {
     StageScope s(timers_, Stage::integrate);
     integrator_.before_forces(p_, cfg_.dt);
   }
-  if (nl_.needs_rebuild(p_)) rebuild_neighbors();
+  bool rebuild;
+  {
+    StageScope s(timers_, Stage::neighbors);
+    rebuild = nl_.needs_rebuild(p_);
+  }
+  if (rebuild) rebuild_neighbors();
   compute_forces(true);
   {
     StageScope s(timers_, Stage::integrate);

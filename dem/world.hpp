@@ -64,6 +64,7 @@ class World {
   Particles p_;
   NeighborList nl_;
   WallHistory wall_hist_;
+  WallCandidates wall_candidates_;
   Integrator integrator_;
   PairKernel pair_kernel_;
   WallKernel wall_kernel_;

@@ -12,36 +12,11 @@ shift 2 || shift $#
 SKINS=("${@:-0.3}")
 [ ${#SKINS[@]} -gt 0 ] || SKINS=(0.3)
 HSCELL=${HSCELL:-$PWD/build/cli/hscell}
-pile=$PWD/bench/piles/pile_$N.data
-[ -f "$pile" ] || { echo "no $pile: run bench/dem/make_pile.sh $N" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 printf "%-6s %-6s %14s %14s %8s\n" N skin "hscell ns/ps" "lammps ns/ps" ratio
 for skin in "${SKINS[@]}"; do
-  cat > "$work/pile.toml" <<TOML
-protocol = "free"
-[run]
-skin = $skin
-duration = $(python3 -c "print($STEPS * 0.002)")
-[particles]
-from = "$pile"
-[[plane]]
-name = "bottom"
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-[[plane]]
-name = "front"
-point = [0.0, 0.0, 0.0]
-normal = [0.0, 1.0, 0.0]
-[[plane]]
-name = "rear"
-point = [0.0, 6.0, 0.0]
-normal = [0.0, -1.0, 0.0]
-[[plane]]
-name = "spacer"
-point = [0.0, 0.0, 0.0]
-normal = [1.0, 0.0, 0.0]
-TOML
+  bench/dem/pile_scene.sh "$N" "$skin" "$STEPS" > "$work/pile.toml"
   "$HSCELL" run "$work/pile.toml" --out "$work/h" --threads 1 --quiet > /dev/null
   ours=$(python3 -c "import json; print(json.load(open('$work/h/summary.json'))['ns_per_particle_step'])")
   "$HSCELL" export-lammps "$work/pile.toml" --out "$work/l" --steps "$STEPS" > /dev/null

@@ -163,3 +163,37 @@ TEST(Friction, SlidingSphereStartsRollingAtFiveSevenths) {
   EXPECT_LT(coulomb_end, t_star);
   EXPECT_GT(coulomb_end, 0.94 * t_star);
 }
+
+// The branch-free law of the stepping kernel is the LAMMPS law bit for bit, sticking and slipping.
+TEST(ContactLaw, BranchFreeStepLawIsBitForBitTheLammpsLaw) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int slipping = 0;
+  for (bool hertz : {false, true})
+    for (int trial = 0; trial < 20000; ++trial) {
+      ContactParams p;
+      p.mu = 0.5 * (1 + u(rng));
+      Vec3 n = unit({u(rng), u(rng), u(rng)});
+      double r = 1.0 - 0.02 * (0.5 + 0.5 * u(rng));
+      ContactGeometry g{n * r, dot(n * r, n * r), 1.0, 0.25};
+      ContactKinematics k{{2 * u(rng), 2 * u(rng), 2 * u(rng)}, {u(rng), u(rng), u(rng)}, 0.5};
+      Vec3 s1{0.01 * u(rng), 0.01 * u(rng), 0.01 * u(rng)}, s2 = s1;
+      ContactResult a = hertz ? contact_law<true, true>(p, 0.002, true, g, k, s1)
+                              : contact_law<true, false>(p, 0.002, true, g, k, s1);
+      Vec3 f, t;
+      (hertz ? contact_law_advance<true> : contact_law_advance<false>)(
+          p, 0.002, g.del.x, g.del.y, g.del.z, g.rsq, g.radsum, g.reff, k.vr.x, k.vr.y, k.vr.z, k.wsum.x, k.wsum.y,
+          k.wsum.z, k.meff, s2.x, s2.y, s2.z, f.x, f.y, f.z, t.x, t.y, t.z);
+      ASSERT_EQ(a.force.x, f.x);
+      ASSERT_EQ(a.force.y, f.y);
+      ASSERT_EQ(a.force.z, f.z);
+      ASSERT_EQ(a.torque.x, t.x);
+      ASSERT_EQ(a.torque.z, t.z);
+      ASSERT_EQ(s1.x, s2.x);
+      ASSERT_EQ(s1.y, s2.y);
+      ASSERT_EQ(s1.z, s2.z);
+      double fn = dot(a.force, n);
+      if (norm(a.force - n * fn) > p.mu * std::fabs(fn) * (1 - 1e-9)) ++slipping;
+    }
+  EXPECT_GT(slipping, 2000);
+}
