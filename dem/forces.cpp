@@ -18,7 +18,7 @@ inline double effective_mass(const Particles& p, std::size_t i, std::size_t j) {
 // The set-up evaluation (history not advanced) and scenes without friction: one pass, one
 // pair at a time.
 template <bool Friction, bool Hertz>
-void pair_kernel_scalar(const Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
+void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
                         PairForceBuffer& buf) {
   const std::size_t n = p.size();
   const auto& partner = nl.partner();
@@ -28,6 +28,7 @@ void pair_kernel_scalar(const Particles& p, NeighborList& nl, const ContactParam
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
+    Vec3 fi{}, ti{};
     for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
       const std::uint32_t j = partner[k];
       const Vec3 del = xi - p.x[j];
@@ -46,14 +47,18 @@ void pair_kernel_scalar(const Particles& p, NeighborList& nl, const ContactParam
       ContactResult r = contact_law<Friction, Hertz>(prm, ctx.dt, ctx.update_history, g, kin, shear[k]);
       buf.force[k] = r.force;
       buf.torque[k] = r.torque;
+      fi += r.force;
+      ti += r.torque;
     }
+    p.f[i] = fi;
+    p.torque[i] = ti;
   }
 }
 
 // A step with friction, in two passes per thread: find the pairs in contact (and clear the
 // others), then run the branch-free law over that compact list, a loop the compiler vectorises.
 template <bool Hertz>
-void pair_kernel_frictional_step(const Particles& p, NeighborList& nl, const ContactParams& prm,
+void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactParams& prm,
                                  const StepContext& ctx, PairForceBuffer& buf) {
   const std::size_t n = p.size();
   const std::uint32_t* partner = nl.partner().data();
@@ -68,6 +73,8 @@ void pair_kernel_frictional_step(const Particles& p, NeighborList& nl, const Con
   const double* rad = p.radius.data();
   const double* mass = p.mass.data();
   const std::uint8_t* fixed = p.fixed.data();
+  Vec3* f = p.f.data();
+  Vec3* t = p.torque.data();
   const double dt = ctx.dt;
 #pragma omp parallel if (n > kParallelMin)
   {
@@ -78,6 +85,8 @@ void pair_kernel_frictional_step(const Particles& p, NeighborList& nl, const Con
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 xi = x[i];
       const double ri = rad[i];
+      f[i] = {};
+      t[i] = {};
       for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
         const std::uint32_t j = partner[k];
         const double dx = xi.x - x[j].x, dy = xi.y - x[j].y, dz = xi.z - x[j].z;
@@ -128,18 +137,23 @@ void pair_kernel_frictional_step(const Particles& p, NeighborList& nl, const Con
                                    blk.ux[m], blk.uy[m], blk.uz[m], blk.fx[m], blk.fy[m], blk.fz[m], blk.tx[m],
                                    blk.ty[m], blk.tz[m]);
       }
+      // Each pair's owner was handled by this thread, so its sums are this thread's to write;
+      // contacts come in pair order, the order of the owner's own list.
       for (std::size_t m = 0; m < nb; ++m) {
         const std::uint32_t k = contacts[b0 + m];
+        const std::uint32_t i = owner[k];
         shear[k] = {blk.ux[m], blk.uy[m], blk.uz[m]};
         force[k] = {blk.fx[m], blk.fy[m], blk.fz[m]};
         torque[k] = {blk.tx[m], blk.ty[m], blk.tz[m]};
+        f[i] += force[k];
+        t[i] += torque[k];
       }
     }
   }
 }
 
 template <bool Friction, bool Hertz>
-void pair_kernel(const Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
+void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
                  PairForceBuffer& buf) {
   buf.force.resize(nl.pairs());
   buf.torque.resize(nl.pairs());
@@ -251,11 +265,7 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
   const auto& rpair = nl.rpair();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f{}, t{};
-    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
-      f += buf.force[k];
-      t += buf.torque[k];
-    }
+    Vec3 f = p.f[i], t = p.torque[i];  // the sums over i's own pairs, from the pair kernel
     for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) {
       const std::uint32_t k = rpair[m];
       f -= buf.force[k];

@@ -60,7 +60,10 @@ struct StepContext {
   bool update_history;
 };
 
-using PairKernel = void (*)(const Particles&, NeighborList&, const ContactParams&, const StepContext&,
+// A pair kernel fills the per-pair buffer and sets f and torque of each particle to the sums over
+// its own pairs (torque as the sum of n x F_t); gather_pair_forces adds the pairs in which the
+// particle is the partner and turns the torque sum into the torque.
+using PairKernel = void (*)(Particles&, NeighborList&, const ContactParams&, const StepContext&,
                             PairForceBuffer&);
 using WallKernel = void (*)(Particles&, const std::vector<Wall>&, const WallCandidates&, WallHistory&,
                             const StepContext&, std::vector<WallLoad>&);
@@ -68,7 +71,7 @@ using WallKernel = void (*)(Particles&, const std::vector<Wall>&, const WallCand
 PairKernel select_pair_kernel(ContactModel model, bool friction);
 WallKernel select_wall_kernel(ContactModel model, bool friction);
 
-// Sets f and torque of every particle to the sum of its pair forces (overwrites).
+// Completes f and torque of every particle with the pairs in which it is the partner.
 void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf);
 
 void add_gravity(Particles& p, Vec3 g);

@@ -154,7 +154,7 @@ void validate_particles(const Scene& s, const std::vector<ParticleSpec>& particl
       Vec3 n = pl.normal * (1.0 / norm(pl.normal));
       double h = dot(p.x - pl.point, n);
       // Fixed grains (a rough bottom) may sit in a wall; moving ones only touch it.
-      if (h <= 0.0 || (!p.fixed && h < 0.5 * p.diameter * (1.0 - kMaxInitialOverlap)))
+      if (h <= 0.0 || (!p.fixed && 0.5 * p.diameter - h > kMaxInitialOverlap * p.diameter))
         bad(key + ".x", "lies outside the cell: behind or too deep in wall '" + pl.name + "'");
     }
     parts.add({p.x, p.v, p.omega, p.diameter, p.mass, p.fixed});
