@@ -21,9 +21,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One folder for every test process (ctest runs each test alone): the tiny study runs in the
-// first and is resumed, with nothing left to run, by the others.
-const fs::path kRoot = fs::temp_directory_path() / ("hscell_campaign_cli_" + std::to_string(::getuid()));
+// One folder for every test process (ctest runs them one at a time and empties it first, see
+// CMakeLists.txt): the tiny study runs in the first and is resumed, with nothing left to run, by
+// the others.
+const fs::path kRoot = std::getenv("HSCELL_CAMPAIGN_TEST_DIR")
+                           ? fs::path(std::getenv("HSCELL_CAMPAIGN_TEST_DIR"))
+                           : fs::temp_directory_path() / ("hscell_campaign_cli_" + std::to_string(::getpid()));
 const std::string kBin = HSCELL_BINARY;
 
 std::string slurp(const fs::path& p) {
