@@ -11,6 +11,7 @@
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "common/progress.hpp"
+#include "dem/io/checkpoint.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
 #include "dem/io/scene_particles.hpp"
@@ -32,6 +33,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct RunOptions {
+  std::string resume_dir;
+  double checkpoint_seconds = 120.0;
   std::string scene_file;
   std::string out;
   std::vector<std::string> sets;
@@ -71,15 +74,27 @@ void print_pour_table(const BatchRecord& r, const nlohmann::json& engine) {
 }
 
 int run_scene(const RunOptions& o) {
-  Scene s = resolve_scene(o);
+  const bool resuming = !o.resume_dir.empty();
+  if (resuming && (!o.scene_file.empty() || !o.sets.empty() || !o.out.empty()))
+    throw_input_error("--resume", "continues a run folder as it is: give no scene, --set or --out with it");
+  if (resuming && !fs::exists(fs::path(o.resume_dir) / "scene.toml"))
+    throw_input_error("--resume " + o.resume_dir, "not a run folder (no scene.toml)");
+  RunOptions so = o;
+  if (resuming) so.scene_file = (fs::path(o.resume_dir) / "scene.toml").string();
+  Scene s = resolve_scene(so);
   if (!s.particles_from.empty()) s.particles_from = fs::absolute(s.particles_from).string();
   const std::vector<ParticleSpec> particles = scene_particles(s);
-  fs::path dir = o.out.empty() ? fs::path("runs") / (o.scene_file.empty() ? "default" : fs::path(o.scene_file).stem())
-                               : fs::path(o.out);
+  fs::path dir = resuming      ? fs::path(o.resume_dir)
+                 : o.out.empty() ? fs::path("runs") / (o.scene_file.empty() ? "default" : fs::path(o.scene_file).stem())
+                                 : fs::path(o.out);
+  if (resuming && s.protocol != "pour") throw_input_error("--resume", "only pours are checkpointed; run a free scene again");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw_input_error("--out " + dir.string(), "cannot create the folder: " + ec.message());
-  write_file_atomic(dir / "scene.toml", scene_to_toml(s));
+  if (!resuming) {
+    write_file_atomic(dir / "scene.toml", scene_to_toml(s));
+    fs::remove(dir / kCheckpointFile, ec);
+  }
   if (o.threads > 0) omp_set_num_threads(o.threads);
 
   g_stop = false;
@@ -98,8 +113,23 @@ int run_scene(const RunOptions& o) {
 
   PourOutputs outputs(dir);
   PourProtocol pour(s);
+  const fs::path ck = dir / kCheckpointFile;
+  if (resuming && fs::exists(ck)) {
+    CheckpointProgress cp = read_checkpoint(ck, s, world, pour);
+    outputs.resume(cp.batch_rows, cp.last);
+    std::cerr << "hscell: resuming " << dir.string() << " at t = " << world.time() << " after " << cp.batch_rows
+              << " batches\n";
+  } else if (resuming) {
+    std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
+  }
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  double last_checkpoint = 0.0;
+  auto on_checkpoint = [&](const World& w, const PourProtocol& pp, bool batch_end, bool stopping) {
+    if (!batch_end && !stopping && elapsed() - last_checkpoint < o.checkpoint_seconds) return;
+    write_checkpoint(ck, s, w, pp, {outputs.rows(), outputs.last_record()});
+    last_checkpoint = elapsed();
+  };
   bool complete = pour.run(
       world, g_stop,
       [&](const BatchRecord& r, const World& w) {
@@ -113,7 +143,7 @@ int run_scene(const RunOptions& o) {
           write_vtk_snapshot(dir / "snapshots" / (std::string(name) + ".vtk"), w);
         }
       },
-      progress);
+      progress, on_checkpoint);
   progress.finish();
   nlohmann::json engine = engine_summary(world, elapsed());
   outputs.write_summary(engine, complete);
@@ -133,6 +163,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RunOptions>();
   auto* sub = app.add_subcommand("run", "Run a scene (default: the built-in pour) and write its outputs");
   sub->add_option("scene", opts->scene_file, "scene file (TOML); none: the built-in default pour");
+  sub->add_option("--resume", opts->resume_dir, "continue the interrupted pour in this run folder from its checkpoint");
+  sub->add_option("--checkpoint-every", opts->checkpoint_seconds,
+                  "seconds of wall time between checkpoints within a batch (one is written after every batch too)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--out", opts->out, "output folder (default runs/<scene name>)");
   sub->add_option("--set", opts->sets, "override a scene key: --set key=value (repeatable)");
   sub->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);

@@ -6,6 +6,7 @@ add_library(hscell_dem
   forces.cpp
   integrator.cpp
   world.cpp
+  watchdog.cpp
 )
 target_include_directories(hscell_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hscell_dem PUBLIC hscell_common Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
@@ -21,6 +22,7 @@ target_sources(hscell_dem PRIVATE
   io/lammps_files.cpp
   io/scene_particles.cpp
   io/snapshots.cpp
+  io/checkpoint.cpp
 )
 
 # The study's pour protocol.

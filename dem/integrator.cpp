@@ -20,6 +20,20 @@ void Integrator::resize(std::size_t n) {
   w2_.resize(n);
 }
 
+void Integrator::save(BinaryWriter& out) const {
+  out.vec(r2_);
+  out.vec(r3_);
+  out.vec(w1_);
+  out.vec(w2_);
+}
+
+void Integrator::load(BinaryReader& in) {
+  in.vec(r2_);
+  in.vec(r3_);
+  in.vec(w1_);
+  in.vec(w2_);
+}
+
 void Integrator::permute(const std::vector<std::uint32_t>& order) {
   if (kind_ != IntegratorKind::gear3) return;
   permute_array(r2_, order);

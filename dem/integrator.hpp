@@ -5,6 +5,7 @@
 // equation with two derivatives).
 #include <vector>
 
+#include "common/binary_io.hpp"
 #include "dem/particles.hpp"
 
 namespace hscell::dem {
@@ -27,6 +28,8 @@ class Integrator {
   // in the higher derivatives.
   void permute(const std::vector<std::uint32_t>& order);
   void resize(std::size_t n);
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
  private:
   IntegratorKind kind_;

@@ -1,6 +1,7 @@
 #include "dem/neighbor_list.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "dem/cell_grid.hpp"
 
@@ -112,6 +113,42 @@ void NeighborList::build(const Particles& p) {
   for (std::uint32_t k = 0; k < j_.size(); ++k) rpair_[fill[j_[k]]++] = k;
 
   x_at_build_ = p.x;
+}
+
+void NeighborList::save(BinaryWriter& out) const {
+  if (saved_valid_) throw std::logic_error("NeighborList::save between a permutation and a rebuild");
+  out.pod(skin_);
+  out.vec(start_);
+  out.vec(i_);
+  out.vec(j_);
+  out.vec(rstart_);
+  out.vec(rpair_);
+  out.vec(shear_);
+  out.vec(touch_);
+  out.vec(x_at_build_);
+  out.pod<std::uint64_t>(builds_);
+}
+
+void NeighborList::load(BinaryReader& in) {
+  in.pod(skin_);
+  in.vec(start_);
+  in.vec(i_);
+  in.vec(j_);
+  in.vec(rstart_);
+  in.vec(rpair_);
+  in.vec(shear_);
+  in.vec(touch_);
+  in.vec(x_at_build_);
+  builds_ = in.pod<std::uint64_t>();
+  saved_valid_ = false;
+  const std::size_t n = x_at_build_.size();
+  if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || shear_.size() != j_.size() ||
+      touch_.size() != j_.size() || rpair_.size() != j_.size() || (n && start_[n] != j_.size()))
+    in.fail("inconsistent neighbour list");
+  for (std::uint32_t j : j_)
+    if (j >= n) in.fail("neighbour index out of range");
+  for (std::uint32_t k : rpair_)
+    if (k >= j_.size()) in.fail("neighbour index out of range");
 }
 
 std::vector<std::uint32_t> NeighborList::cell_order(const Particles& p) const {

@@ -47,6 +47,11 @@ class NeighborList {
   // may follow one another before the rebuild.
   void save_history(const Particles& p);
 
+  // Exact binary image (the list itself, not what rebuilds it: a rebuild could list the pairs in
+  // another order and sum forces in another order).
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
+
   // The order of particles by grid cell, for sorting the arrays for locality.
   std::vector<std::uint32_t> cell_order(const Particles& p) const;
 

@@ -15,6 +15,36 @@ std::uint64_t Particles::add(const ParticleInit& p) {
   return next_id++;
 }
 
+void Particles::save(BinaryWriter& out) const {
+  out.vec(id);
+  out.vec(x);
+  out.vec(v);
+  out.vec(omega);
+  out.vec(f);
+  out.vec(torque);
+  out.vec(radius);
+  out.vec(mass);
+  out.vec(fixed);
+  out.pod(next_id);
+}
+
+void Particles::load(BinaryReader& in) {
+  in.vec(id);
+  in.vec(x);
+  in.vec(v);
+  in.vec(omega);
+  in.vec(f);
+  in.vec(torque);
+  in.vec(radius);
+  in.vec(mass);
+  in.vec(fixed);
+  in.pod(next_id);
+  const std::size_t n = id.size();
+  if (x.size() != n || v.size() != n || omega.size() != n || f.size() != n || torque.size() != n || radius.size() != n ||
+      mass.size() != n || fixed.size() != n)
+    in.fail("particle arrays of different lengths");
+}
+
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   permute_array(id, order);
   permute_array(x, order);

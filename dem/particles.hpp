@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/binary_io.hpp"
 #include "dem/vec3.hpp"
 
 namespace hscell::dem {
@@ -29,6 +30,10 @@ struct Particles {
 
   // Keeps particle order[k] at index k, for k < order.size(): sorting and removal in one.
   void permute(const std::vector<std::uint32_t>& order);
+
+  // Exact binary image, for checkpoints.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
   // Solid sphere: I = 2/5 m R^2.
   double inertia(std::size_t i) const { return 0.4 * mass[i] * radius[i] * radius[i]; }

@@ -100,6 +100,45 @@ void World::step() {
   time_ += cfg_.dt;
 }
 
+void World::save(BinaryWriter& out) const {
+  out.pod<std::uint64_t>(walls_.size());
+  out.pod(cfg_.dt);
+  p_.save(out);
+  nl_.save(out);
+  for (const auto& s : wall_hist_.shear) out.vec(s);
+  for (const auto& c : wall_candidates_.of_wall) out.vec(c);
+  integrator_.save(out);
+  out.pod(ready_);
+  out.pod<std::uint64_t>(unstarted_from_);
+  out.pod(step_);
+  out.pod(particle_steps_);
+  out.pod(time_);
+}
+
+void World::load(BinaryReader& in) {
+  if (in.pod<std::uint64_t>() != walls_.size()) in.fail("made for another scene (number of walls)");
+  if (in.pod<double>() != cfg_.dt) in.fail("made for another scene (run.dt)");
+  p_.load(in);
+  nl_.load(in);
+  wall_hist_.shear.assign(walls_.size(), {});
+  for (auto& s : wall_hist_.shear) {
+    in.vec(s);
+    if (s.size() != p_.size()) in.fail("wall history of the wrong length");
+  }
+  wall_candidates_.of_wall.assign(walls_.size(), {});
+  for (auto& c : wall_candidates_.of_wall) {
+    in.vec(c);
+    for (auto i : c)
+      if (i >= p_.size()) in.fail("wall candidate out of range");
+  }
+  integrator_.load(in);
+  in.pod(ready_);
+  unstarted_from_ = in.pod<std::uint64_t>();
+  in.pod(step_);
+  in.pod(particle_steps_);
+  in.pod(time_);
+}
+
 double World::kinetic_energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) {

@@ -52,6 +52,12 @@ class World {
   void setup();
   void step();
 
+  // The whole state needed to continue exactly: particles, neighbour list with its histories,
+  // wall histories and candidates, integrator state, counters. The configuration and walls are
+  // the scene's and must be the same when loading (checked where it can be).
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
+
   // Total kinetic energy, translational plus rotational.
   double kinetic_energy() const;
 

@@ -1,11 +1,13 @@
 #include "dem/io/free_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
 
 #include "common/atomic_file.hpp"
 #include "dem/io/run_writers.hpp"
+#include "dem/watchdog.hpp"
 
 namespace hscell::dem {
 
@@ -41,6 +43,20 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   const auto start = std::chrono::steady_clock::now();
   const auto steps = static_cast<std::uint64_t>(std::llround(s.run.duration / s.run.dt));
   world.setup();
+  // Contacts only dissipate (or, undamped, conserve): the kinetic energy can never exceed the
+  // initial kinetic plus potential energy (measured from the lowest grain) by much.
+  WatchdogLimits limits;
+  {
+    const Particles& p = world.particles();
+    double e = world.kinetic_energy(), lowest = 1e300;
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i]) lowest = std::min(lowest, -dot(s.gravity, p.x[i])), ++moving;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i]) e += p.mass[i] * (-dot(s.gravity, p.x[i]) - lowest);
+    if (moving) limits.max_ke_per_grain = 2.0 * e / moving + 1.0;
+  }
+  check_world(world, limits);
   if (traj) traj->write(world);
   bool interrupted = false;
   for (std::uint64_t n = 1; n <= steps; ++n) {
@@ -49,6 +65,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
       break;
     }
     world.step();
+    if (n % 100 == 0) check_world(world, limits);
     if (traj && n % s.output.trajectory_every == 0) traj->write(world);
     if (walls && n % s.output.walls_every == 0) walls->write(world);
     progress.update(static_cast<double>(n) / steps, "t = " + std::to_string(world.time()));

@@ -1,6 +1,7 @@
 #include "dem/io/pour_outputs.hpp"
 
 #include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
 
 namespace hscell::dem {
 
@@ -35,6 +36,20 @@ nlohmann::json batch_json(const BatchRecord& r) {
   j["grains_off_plate"] = r.grains_off_plate;
   j["rollers_removed"] = r.rollers_removed;
   return j;
+}
+
+void PourOutputs::resume(std::size_t rows, const std::optional<BatchRecord>& last) {
+  table_ = CsvTable(batch_columns());
+  last_ = last;
+  if (rows == 0) return;
+  CsvTable old = CsvTable::read(dir_ / "batches.csv");
+  if (old.columns() != batch_columns() || old.rows() < rows)
+    throw_input_error((dir_ / "batches.csv").string(), "does not hold the " + std::to_string(rows) + " rows the checkpoint counts");
+  std::vector<double> row(old.columns().size());
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t j = 0; j < row.size(); ++j) row[j] = old.at(i, j);
+    table_.add_row(row);
+  }
 }
 
 void PourOutputs::add(const BatchRecord& r) {

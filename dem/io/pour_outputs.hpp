@@ -19,6 +19,11 @@ nlohmann::json batch_json(const BatchRecord& r);
 class PourOutputs {
  public:
   explicit PourOutputs(std::filesystem::path dir) : dir_(std::move(dir)), table_(batch_columns()) {}
+  // Continues a run folder: the first `rows` rows of its batches.csv (a later row was written
+  // after the checkpoint and will be measured again), and the last of them.
+  void resume(std::size_t rows, const std::optional<BatchRecord>& last);
+  std::size_t rows() const { return table_.rows(); }
+  const std::optional<BatchRecord>& last_record() const { return last_; }
   void add(const BatchRecord& r);
   // summary.json: the last batch, the engine's counters, completion.
   void write_summary(const nlohmann::json& engine, bool complete) const;

@@ -7,6 +7,7 @@
 #include "dem/pour/contact_clusters.hpp"
 #include "dem/pour/release_box.hpp"
 #include "dem/scene_world.hpp"
+#include "dem/watchdog.hpp"
 
 namespace hscell::dem {
 namespace {
@@ -20,9 +21,14 @@ bool touches_bottom(const Particles& p, std::size_t i, double floor) { return p.
 }  // namespace
 
 PourProtocol::PourProtocol(const Scene& s)
-    : s_(s), rng_(static_cast<std::uint64_t>(s.run.seed)), g_(norm(s.gravity)) {}
+    : s_(s), rng_(static_cast<std::uint64_t>(s.run.seed)), g_(norm(s.gravity)) {
+  // No grain can gain more than a fall from the top of the cell gives it; ten times that is
+  // energy from nowhere.
+  limits_.max_ke_per_grain = 10.0 * g_ * (s.cell.height + 10.0);
+}
 
 void PourProtocol::lay_rough_bottom(World& world, const Scene& s, RandomStream& rng) {
+  if (world.particles().size() != 0) return;  // a scene that starts from particles has its own bottom
   // A square lattice of touching grains resting on the plate, jittered along z by a tenth of a
   // diameter so that the surface is rough at the grain scale.
   for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
@@ -147,19 +153,49 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
   return rec;
 }
 
-bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress) {
-  if (s_.pour.rough_bottom && world.particles().size() == 0) lay_rough_bottom(world, s_, rng_);
+void PourProtocol::save(BinaryWriter& out) const {
+  out.str(rng_.state());
+  out.pod(batch_);
+  out.pod(released_);
+  out.pod<std::uint64_t>(off_plate_);
+  out.pod<std::uint64_t>(rollers_);
+  out.pod(pile_top_);
+  out.pod(bottom_laid_);
+  out.pod(settling_);
+  out.pod(batch_t0_);
+}
+
+void PourProtocol::load(BinaryReader& in) {
+  rng_.set_state(in.str());
+  in.pod(batch_);
+  in.pod(released_);
+  off_plate_ = in.pod<std::uint64_t>();
+  rollers_ = in.pod<std::uint64_t>();
+  in.pod(pile_top_);
+  in.pod(bottom_laid_);
+  in.pod(settling_);
+  in.pod(batch_t0_);
+  if (released_ < 0 || released_ > s_.pour.grains) in.fail("made for another scene (pour.grains)");
+}
+
+bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
+                       const CheckpointCallback& on_checkpoint) {
+  if (s_.pour.rough_bottom && !bottom_laid_) lay_rough_bottom(world, s_, rng_);
+  bottom_laid_ = true;
   const auto check_steps = std::max<std::int64_t>(1, std::llround(kCheckInterval / s_.run.dt));
-  while (released_ < s_.pour.grains) {
-    const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
-    release_batch(world, count);
-    const double t0 = world.time();
+  while (released_ < s_.pour.grains || settling_) {
+    if (!settling_) {
+      const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
+      release_batch(world, count);
+      batch_t0_ = world.time();
+      settling_ = true;
+    }
     const bool last = released_ >= s_.pour.grains;
     bool at_rest = false;
     for (;;) {
       for (std::int64_t k = 0; k < check_steps; ++k) world.step();
-      if (stop.load(std::memory_order_relaxed)) return false;
-      const double elapsed = world.time() - t0;
+      const double elapsed = world.time() - batch_t0_;
+      check_world(world, limits_);
       PileState st = inspect(world, elapsed >= s_.pour.min_settle_time);
       progress.update(static_cast<double>(released_) / s_.pour.grains,
                       "grains " + std::to_string(released_) + "/" + std::to_string(s_.pour.grains) + "  batch " +
@@ -170,10 +206,17 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
         break;
       }
       if (elapsed >= s_.pour.max_batch_time) break;
+      // A stop lands here, where a resumed run picks up exactly: the next look at the pile.
+      const bool stopping = stop.load(std::memory_order_relaxed);
+      if (on_checkpoint) on_checkpoint(world, *this, false, stopping);
+      if (stopping) return false;
     }
     BatchRecord rec = measure(world, stop, at_rest);
     if (stop.load(std::memory_order_relaxed)) return false;
+    check_world(world, limits_);
+    settling_ = false;
     on_batch(rec, world);
+    if (on_checkpoint) on_checkpoint(world, *this, true, false);
     char line[256];
     std::snprintf(line, sizeof line, "batch %d: N = %zu, t = %.1f, L = %.2f, H = %.2f, theta = %.1f deg, kappa = %.3f%s",
                   rec.batch, rec.N, rec.t, rec.shape.L, rec.shape.H, rec.shape.theta_deg, rec.stresses.kappa,

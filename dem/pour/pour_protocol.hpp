@@ -11,10 +11,12 @@
 #include "dem/pour/pile_stresses.hpp"
 #include "dem/pour/random_stream.hpp"
 #include "dem/scene.hpp"
+#include "dem/watchdog.hpp"
 #include "dem/world.hpp"
 
 namespace hscell::dem {
 
+// Plain data (trivially copyable): checkpoints store it as it is.
 struct BatchRecord {
   int batch = 0;
   std::size_t N = 0;  // grains in the cell (moving grains; fixed bottom grains not counted)
@@ -35,11 +37,20 @@ struct BatchRecord {
 class PourProtocol {
  public:
   using BatchCallback = std::function<void(const BatchRecord&, const World&)>;
+  // Called where the run may be checkpointed: after each batch (batch_end) and at every look
+  // at a settling pile (the callee decides by wall time whether to write one).
+  // `stopping`: the run stops right after (Ctrl-C), so this is the last chance to write one.
+  using CheckpointCallback = std::function<void(const World&, const PourProtocol&, bool batch_end, bool stopping)>;
   explicit PourProtocol(const Scene& s);
 
   // Pours until pour.grains are in and the last batch is measured, or until `stop` is set.
-  // Returns true when complete.
-  bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress);
+  // Returns true when complete. A protocol loaded from a checkpoint continues where it was.
+  bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
+           const CheckpointCallback& on_checkpoint = {});
+
+  // The protocol's position and random state, for checkpoints.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
   // Lays the fixed grains of a rough bottom (pour.rough_bottom) into an empty world.
   static void lay_rough_bottom(World& world, const Scene& s, RandomStream& rng);
@@ -62,6 +73,10 @@ class PourProtocol {
   std::int64_t released_ = 0;
   std::size_t off_plate_ = 0, rollers_ = 0;
   double pile_top_ = 0;
+  bool bottom_laid_ = false;
+  bool settling_ = false;  // a batch is released and not yet measured
+  double batch_t0_ = 0;    // when it was released
+  WatchdogLimits limits_;
 };
 
 }  // namespace hscell::dem

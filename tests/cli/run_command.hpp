@@ -1,6 +1,7 @@
 #pragma once
 // Runs the hscell binary in a shell and captures what it prints and its exit code.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>

@@ -1,0 +1,76 @@
+#include "dem/io/checkpoint.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "common/atomic_file.hpp"
+#include "common/binary_io.hpp"
+#include "common/input_error.hpp"
+#include "dem/io/scene_toml.hpp"
+
+namespace hscell::dem {
+namespace {
+
+constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
+constexpr std::uint32_t kVersion = 1;
+
+std::uint64_t scene_hash(const Scene& s) {
+  const std::string text = scene_to_toml(s);
+  return fnv1a64(text.data(), text.size());
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const PourProtocol& pour,
+                      const CheckpointProgress& progress) {
+  BinaryWriter body;
+  body.pod(scene_hash(s));
+  body.pod<std::uint64_t>(progress.batch_rows);
+  body.pod(progress.last.has_value());
+  body.pod(progress.last.value_or(BatchRecord{}));
+  w.save(body);
+  pour.save(body);
+  BinaryWriter head;
+  head.pod(kMagic);
+  head.pod(kVersion);
+  head.pod<std::uint64_t>(body.bytes().size());
+  head.pod(fnv1a64(body.bytes().data(), body.bytes().size()));
+  write_file_atomic(path, head.bytes() + body.bytes());
+}
+
+CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, PourProtocol& pour) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw_input_error(path.string(), "cannot open checkpoint");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  const std::string bytes = ss.str();
+  const std::string where = path.string();
+  BinaryReader head(bytes, where);
+  char magic[8];
+  for (char& c : magic) c = head.pod<char>();
+  if (std::string(magic, 8) != std::string(kMagic, 8)) throw_input_error(where, "not an hscell checkpoint");
+  const auto version = head.pod<std::uint32_t>();
+  if (version != kVersion)
+    throw_input_error(where, "checkpoint version " + std::to_string(version) + ", this hscell reads version " +
+                                 std::to_string(kVersion));
+  const auto size = head.pod<std::uint64_t>();
+  const auto sum = head.pod<std::uint64_t>();
+  const std::size_t header = sizeof(kMagic) + sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t);
+  if (bytes.size() - header != size) throw_input_error(where, "truncated checkpoint");
+  const std::string body_bytes = bytes.substr(header);
+  if (fnv1a64(body_bytes.data(), body_bytes.size()) != sum) throw_input_error(where, "checkpoint is damaged (checksum)");
+  BinaryReader body(body_bytes, where);
+  if (body.pod<std::uint64_t>() != scene_hash(s))
+    throw_input_error(where, "checkpoint was written for another scene than " + (path.parent_path() / "scene.toml").string());
+  CheckpointProgress p;
+  p.batch_rows = body.pod<std::uint64_t>();
+  const bool has_last = body.pod<bool>();
+  const BatchRecord last = body.pod<BatchRecord>();
+  if (has_last) p.last = last;
+  w.load(body);
+  pour.load(body);
+  if (!body.at_end()) throw_input_error(where, "checkpoint has trailing data");
+  return p;
+}
+
+}  // namespace hscell::dem

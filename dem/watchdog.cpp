@@ -1,0 +1,67 @@
+#include "dem/watchdog.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace hscell::dem {
+namespace {
+
+bool finite(Vec3 a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
+
+std::string vec(Vec3 a) {
+  std::ostringstream s;
+  s << "(" << a.x << ", " << a.y << ", " << a.z << ")";
+  return s.str();
+}
+
+[[noreturn]] void fail(const World& w, const std::string& what) {
+  std::ostringstream s;
+  s << "watchdog: at step " << w.steps() << " (t = " << w.time() << "): " << what
+    << "; the run is stopped, results and the last checkpoint hold only what came before";
+  throw SimulationError(s.str());
+}
+
+}  // namespace
+
+void check_world(const World& w, const WatchdogLimits& limits) {
+  const Particles& p = w.particles();
+  double ke = 0;
+  std::size_t moving = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!finite(p.x[i]) || !finite(p.v[i]) || !finite(p.omega[i]) || !finite(p.f[i]))
+      fail(w, "particle " + std::to_string(p.id[i]) + " is not finite: x " + vec(p.x[i]) + ", v " + vec(p.v[i]) +
+                  ", omega " + vec(p.omega[i]) + ", f " + vec(p.f[i]));
+    if (p.fixed[i]) continue;
+    ++moving;
+    ke += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]);
+  }
+  const NeighborList& nl = w.neighbors();
+  if (nl.pairs() && nl.owner().size() == nl.pairs()) {
+    for (std::size_t k = 0; k < nl.pairs(); ++k) {
+      const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
+      if (!nl.touching()[k] || i >= p.size() || j >= p.size()) continue;
+      const double overlap = p.radius[i] + p.radius[j] - norm(p.x[i] - p.x[j]);
+      const double d = 2 * std::min(p.radius[i], p.radius[j]);
+      if (overlap > limits.max_overlap * d) {
+        std::ostringstream s;
+        s << "particles " << p.id[i] << " and " << p.id[j] << " overlap by " << overlap / d << " of a diameter (at x "
+          << vec(p.x[i]) << " and " << vec(p.x[j]) << ", v " << vec(p.v[i]) << " and " << vec(p.v[j])
+          << "): the time step is too large for these velocities or stiffness";
+        fail(w, s.str());
+      }
+    }
+  }
+  for (const Wall& wall : w.walls())
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.fixed[i] || p.x[i].x > wall.x_max) continue;
+      const double overlap = p.radius[i] - dot(p.x[i] - wall.point, wall.normal);
+      if (overlap > limits.max_overlap * 2 * p.radius[i])
+        fail(w, "particle " + std::to_string(p.id[i]) + " is " + std::to_string(overlap / (2 * p.radius[i])) +
+                    " of a diameter deep in wall '" + wall.name + "' (x " + vec(p.x[i]) + ", v " + vec(p.v[i]) + ")");
+    }
+  if (moving && ke / moving > limits.max_ke_per_grain)
+    fail(w, "kinetic energy per grain " + std::to_string(ke / moving) + " exceeds " +
+                std::to_string(limits.max_ke_per_grain) + ", more than the scene can give (no source): unstable");
+}
+
+}  // namespace hscell::dem
