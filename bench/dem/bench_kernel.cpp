@@ -14,6 +14,14 @@ using namespace hscell;
 
 namespace {
 
+long rss_kb() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss;
+}
+// Peak resident memory before any pile is loaded: the program and its libraries.
+const long kBaselineKb = rss_kb();
+
 const dem::World* cached_pile(int n) {
   static std::map<int, std::optional<dem::World>> piles;
   auto it = piles.find(n);
@@ -56,9 +64,10 @@ void BM_SettledPileStep(benchmark::State& state) {
     double t = w.timers().seconds(static_cast<dem::Stage>(s));
     if (t > 0) state.counters[std::string("frac_") + dem::stage_name(static_cast<dem::Stage>(s))] = t / total;
   }
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  state.counters["peak_rss_bytes_per_grain"] = 1024.0 * ru.ru_maxrss / p.size();
+  // Run one N per process (--benchmark_filter=N:40000/) for this to be that pile's alone: the
+  // peak over the baseline holds the cached pile and the copy being stepped, so half of it is
+  // one World (particles, neighbour list with histories, per-pair forces, wall histories).
+  state.counters["bytes_per_grain"] = 1024.0 * (rss_kb() - kBaselineKb) / 2.0 / p.size();
 }
 
 }  // namespace

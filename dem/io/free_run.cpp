@@ -40,7 +40,6 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   std::optional<WallsWriter> walls;
   if (s.output.trajectory_every > 0) traj.emplace(dir / "trajectory.csv", s.output.trajectory_ids);
   if (s.output.walls_every > 0) walls.emplace(dir / "walls.csv");
-  const auto start = std::chrono::steady_clock::now();
   const auto steps = static_cast<std::uint64_t>(std::llround(s.run.duration / s.run.dt));
   world.setup();
   // Contacts only dissipate (or, undamped, conserve): the kinetic energy can never exceed the
@@ -58,6 +57,8 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   }
   check_world(world, limits);
   if (traj) traj->write(world);
+  // The loop alone, as LAMMPS's "Loop time": the set-up is not a particle-step.
+  const auto start = std::chrono::steady_clock::now();
   bool interrupted = false;
   for (std::uint64_t n = 1; n <= steps; ++n) {
     if (stop.load(std::memory_order_relaxed)) {
