@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HSCELL_NATIVE "Optimise for this CPU (-march=native)" ON)
 option(HSCELL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HSCELL_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see fuzz/README.md)" OFF)
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports -Wrestrict on std::string's operator+(const char*, std::string&&) at -O3: a
 # false positive in libstdc++ (GCC bug 105329), not in our code.
@@ -53,3 +54,6 @@ add_subdirectory(cli)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(HSCELL_FUZZ)
+  add_subdirectory(fuzz)
+endif()
