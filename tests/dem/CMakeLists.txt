@@ -8,4 +8,5 @@ hscell_test(test_dem_physics SOURCES
   test_pour_measures.cpp
   test_pour.cpp
   test_pour_release.cpp
+  test_threads.cpp
   LIBS hscell_dem)

@@ -1,0 +1,58 @@
+// Results do not depend on the number of threads: pair forces are computed per pair and summed
+// in a fixed order, wall loads per fixed chunk. A world large enough to run in parallel
+// (above kParallelMin) is stepped with one and with two threads and must agree bit for bit.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "dem/parallel.hpp"
+#include "dem/pour/random_stream.hpp"
+#include "dem/world.hpp"
+
+using namespace hscell::dem;
+
+namespace {
+
+World settling_box(std::size_t n) {
+  WorldConfig cfg;
+  ContactParams wp;
+  const double Lx = 30, Ly = 6;
+  std::vector<Wall> walls = {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, wp},
+                             {"front", {0, 0, 0}, {0, 1, 0}, INFINITY, wp},
+                             {"rear", {0, Ly, 0}, {0, -1, 0}, INFINITY, wp},
+                             {"left", {0, 0, 0}, {1, 0, 0}, INFINITY, wp},
+                             {"right", {Lx, 0, 0}, {-1, 0, 0}, INFINITY, wp}};
+  World w(cfg, walls);
+  RandomStream rng(3);
+  std::size_t k = 0;
+  for (int z = 0; k < n; ++z)
+    for (int y = 0; y < 5 && k < n; ++y)
+      for (int x = 0; x < 28 && k < n; ++x, ++k)
+        w.add_particle({{0.6 + x * 1.03 + 0.02 * rng.uniform(), 0.6 + y * 1.1, 0.55 + z * 1.02},
+                        {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 0)},
+                        {},
+                        1.0,
+                        1.0});
+  return w;
+}
+
+}  // namespace
+
+TEST(Threads, OneAndTwoThreadsAgreeBitForBit) {
+  const std::size_t n = 3 * kParallelMin / 2;
+  World a = settling_box(n), b = settling_box(n);
+  omp_set_num_threads(1);
+  for (int s = 0; s < 300; ++s) a.step();
+  omp_set_num_threads(2);
+  for (int s = 0; s < 300; ++s) b.step();
+  omp_set_num_threads(1);
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  std::size_t touching = 0;
+  for (auto t : a.neighbors().touching()) touching += t;
+  EXPECT_GT(touching, n / 4);  // colliding and settling: the kernels did real work
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(a.particles().x[i].x, b.particles().x[i].x) << i;
+    ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
+    ASSERT_EQ(a.particles().omega[i].y, b.particles().omega[i].y) << i;
+  }
+  for (std::size_t k = 0; k < a.wall_loads().size(); ++k) EXPECT_EQ(a.wall_loads()[k].normal.z, b.wall_loads()[k].normal.z);
+}
