@@ -1,0 +1,170 @@
+// Every input the program reads, malformed: a scene, a campaign file, a CSV table for `hscell
+// fit`, a LAMMPS data file given as particles.from. Each must be refused with exit code 2, a
+// message naming the place (file:line, key or column) and the reason, and no output folder or
+// file created. (Checkpoints: tests/cli/test_resume.cpp, BadCheckpointsAreRefused.)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "run_command.hpp"
+
+using namespace hscell::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Case {
+  std::string name;      // what is wrong
+  std::string text;      // the file's content
+  std::vector<std::string> expect;  // each must appear in the message
+};
+
+// A private folder per test, removed at the end.
+class BadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir(std::string("reliability_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  // Runs `hscell ARGS`, expects exit 2, every expected piece in the message, and none of
+  // `must_not_exist` on disk.
+  void expect_refused(const std::string& what, const std::string& args, const std::vector<std::string>& expect,
+                      const std::vector<fs::path>& must_not_exist) {
+    auto r = run_hscell(args);
+    EXPECT_EQ(r.exit_code, 2) << what << ": hscell " << args << "\n" << r.output;
+    for (const std::string& e : expect)
+      EXPECT_NE(r.output.find(e), std::string::npos) << what << ": message lacks '" << e << "':\n" << r.output;
+    for (const fs::path& p : must_not_exist) EXPECT_FALSE(fs::exists(p)) << what << ": " << p << " was created";
+  }
+  static std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(BadInput, ScenesAreRefusedWithFileLineAndKey) {
+  for (const Case& c : std::vector<Case>{
+           {"syntax error", "protocol = \"pour\"\n[cell\nw = 6.0\n", {"bad.toml:2"}},
+           {"unterminated string", "[contact]\nmodel = \"hooke\n", {"bad.toml:2"}},
+           {"wrong type", "[cell]\nlength = 60.0\nw = \"six\"\n", {"bad.toml:3", "'cell.w' must be a number"}},
+           {"integer expected", "[pour]\ngrains = 2.5\n", {"bad.toml:2", "'pour.grains' must be an integer"}},
+           {"unknown key", "[wall]\nmuu = 0.3\n", {"bad.toml:2", "unknown key 'wall.muu'", "did you mean 'wall.mu'"}},
+           {"unknown table", "[walls]\nmu = 0.3\n", {"bad.toml:1", "unknown key 'walls'"}},
+           {"bad choice", "[contact]\nmodel = \"hookes\"\n", {"bad.toml:2", "contact.model", "hooke|hertz"}},
+           {"bad value", "[contact]\nkn = -5.0\n", {"contact.kn", "must be positive"}},
+           {"particle field", "protocol = \"free\"\n[[particle]]\nx = [0.0, 0.0]\n", {"bad.toml:3", "particle[0].x"}},
+       }) {
+    fs::path scene = write("bad.toml", c.text);
+    fs::path out = dir_ / "out";
+    expect_refused("scene: " + c.name, "run " + q(scene) + " --out " + q(out) + " --quiet", c.expect, {out});
+  }
+}
+
+TEST_F(BadInput, CampaignsAreRefusedWithFileLineAndKey) {
+  write("base.toml", "[pour]\ngrains = 60\nbatch = 30\n[cell]\nlength = 20.0\nheight = 15.0\n");
+  for (const Case& c : std::vector<Case>{
+           {"syntax error", "name = \"c\"\n[[sweep]\n", {"camp.toml:2"}},
+           {"unknown campaign key", "name = \"c\"\nsweeep = 1\n", {"camp.toml:2", "unknown campaign key 'sweeep'", "did you mean 'sweep'"}},
+           {"unknown scene key", "name = \"c\"\n[set]\n\"wall.muu\" = 0.3\n", {"camp.toml:3", "unknown scene key 'wall.muu'"}},
+           {"wrong type in a case", "name = \"c\"\nbase = \"base.toml\"\n[[sweep]]\n\"wall.mu\" = [0.1, \"x\"]\n",
+            {"camp.toml", "wall.mu"}},
+           {"bad value in a case", "name = \"c\"\nbase = \"base.toml\"\n[[sweep]]\n\"contact.kn\" = [2000.0, -1.0]\n",
+            {"camp.toml", "contact.kn", "must be positive"}},
+           {"zipped lengths differ", "name = \"c\"\n[[sweep]]\n\"wall.mu\" = [0.1, 0.2]\n\"contact.mu\" = [0.1]\n",
+            {"camp.toml:3", "wall.mu", "zipped"}},
+           {"bad range", "name = \"c\"\n[[sweep]]\n\"wall.mu\" = {from = 0.1, to = 0.5, step = -0.1}\n", {"camp.toml:3", "wall.mu", "step"}},
+           {"missing base", "name = \"c\"\nbase = \"nowhere.toml\"\n", {"camp.toml:2", "nowhere.toml", "does not exist"}},
+           {"unknown scale", "name = \"c\"\n[scale.full]\nseeds = 1\n", {"camp.toml", "no scale 'quick'"}},
+       }) {
+    fs::path camp = write("camp.toml", c.text);
+    fs::path out = dir_ / "out";
+    expect_refused("campaign: " + c.name, "campaign " + q(camp) + " --scale quick --out " + q(out) + " --quiet", c.expect, {out});
+  }
+}
+
+// A campaign that includes itself recurses without end in parse_campaign (campaign.cpp: the
+// "one level only" check runs after the included file is loaded): a stack overflow, exit 139.
+// Enable when fixed (fuzz/README.md, bug 6).
+TEST_F(BadInput, DISABLED_CampaignIncludingItselfIsRefused) {
+  fs::path camp = write("camp.toml", "name = \"c\"\ninclude = [\"camp.toml\"]\n");
+  fs::path out = dir_ / "out";
+  expect_refused("campaign including itself", "campaign " + q(camp) + " --out " + q(out) + " --quiet", {"camp.toml", "include"}, {out});
+}
+
+TEST_F(BadInput, FitTablesAreRefusedWithFileLineAndColumn) {
+  const std::string good_rows = "200,1.2\n400,2.1\n600,2.8\n800,3.3\n1000,3.6\n";
+  for (const Case& c : std::vector<Case>{
+           {"bad cell", "N,sigma_b\n200,1.2\n400,abc\n600,2.8\n", {"data.csv:3", "column 'sigma_b'", "'abc' is not a number"}},
+           {"empty cell", "N,sigma_b\n200,1.2\n400,\n600,2.8\n", {"data.csv:3", "column 'sigma_b'"}},
+           {"ragged row", "N,sigma_b\n200,1.2\n400\n600,2.8\n", {"data.csv:3", "1 fields, header has 2"}},
+           {"long row", "N,sigma_b\n200,1.2,7\n", {"data.csv:2", "3 fields, header has 2"}},
+           {"empty file", "", {"data.csv", "empty CSV file"}},
+           {"only comments", "# nothing\n\n", {"data.csv", "empty CSV file"}},
+           {"empty column name", "N,,sigma_b\n" + good_rows, {"data.csv:1", "empty column name"}},
+           {"missing column", "N,sigma_v\n" + good_rows, {"data.csv", "no column 'sigma_b'", "did you mean 'sigma_v'"}},
+           {"non-finite value", "N,sigma_b\n200,1.2\n400,nan\n600,2.8\n800,3.3\n", {"data.csv", "sigma_b", "NaN"}},
+       }) {
+    fs::path data = write("data.csv", c.text);
+    fs::path out = dir_ / "fit.json", curve = dir_ / "curve.csv";
+    expect_refused("fit table: " + c.name,
+                   "fit janssen-sqrt --data " + q(data) + " --x N --y sigma_b --out " + q(out) + " --curve " + q(curve),
+                   c.expect, {out, curve});
+  }
+}
+
+TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
+  const std::string head =
+      "LAMMPS data file\n\n2 atoms\n2 atom types\n\n-50 50 xlo xhi\n-50 50 ylo yhi\n-50 50 zlo zhi\n\n";
+  for (const Case& c : std::vector<Case>{
+           {"truncated Atoms line", head + "Atoms # sphere\n\n1 1 1 1.9098593171027443 0 0 0.5\n2 1 1 1.90985",
+            {"grains.data:13", "an Atoms line needs id type diameter density x y z"}},
+           {"cut before the atoms", head, {"grains.data", "no atoms found"}},
+           {"wrong atom style", head + "Atoms # atomic\n\n1 1 0 0 0.5\n2 1 1.5 0 0.5\n",
+            {"grains.data:10", "only atom_style sphere"}},
+           {"not a number", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 1 1 1.9 1.5 zero 0.5\n",
+            {"grains.data:13", "'zero' is not a number"}},
+           {"velocity of no atom", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n\nVelocities\n\n7 0 0 0 0 0 0\n",
+            {"grains.data:16", "velocity for unknown atom 7"}},
+           {"grain below the floor", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 -2.0\n",
+            {"particles.from", "grains.data", "outside the cell"}},
+           {"overlapping grains", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 1 1 1.9 0.2 0 0.5\n",
+            {"particles.from", "grains.data", "overlaps"}},
+       }) {
+    fs::path data = write("grains.data", c.text);
+    fs::path scene = write("scene.toml",
+                           "protocol = \"free\"\nparticles.from = \"" + data.string() +
+                               "\"\n[run]\nduration = 0.01\n[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\n"
+                               "normal = [0.0, 0.0, 1.0]\n");
+    fs::path out = dir_ / "out";
+    expect_refused("particles.from: " + c.name, "run " + q(scene) + " --out " + q(out) + " --quiet", c.expect, {out});
+  }
+}
+
+// The good versions of the same inputs run, so the refusals above are about what is wrong.
+TEST_F(BadInput, TheGoodVersionsAreAccepted) {
+  fs::path data = write("grains.data",
+                        "LAMMPS data file\n\n2 atoms\n2 atom types\n\n-50 50 xlo xhi\n-50 50 ylo yhi\n-50 50 zlo zhi\n\n"
+                        "Atoms # sphere\n\n1 1 1 1.9098593171027443 0 0 0.5\n2 1 1 1.9098593171027443 1.5 0 0.5\n");
+  fs::path scene = write("scene.toml", "protocol = \"free\"\nparticles.from = \"" + data.string() +
+                                           "\"\n[run]\nduration = 0.01\n[[plane]]\nname = \"floor\"\n"
+                                           "point = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n");
+  auto r = run_hscell("run " + q(scene) + " --out " + q(dir_ / "out") + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "scene.toml"));
+
+  fs::path csv = write("data.csv", "N,sigma_b\n200,1.2\n400,2.1\n600,2.8\n800,3.3\n1000,3.6\n1200,3.8\n");
+  auto f = run_hscell("fit janssen --data " + q(csv) + " --x N --y sigma_b --out " + q(dir_ / "fit.json") + " --quiet");
+  EXPECT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_TRUE(fs::exists(dir_ / "fit.json"));
+}
