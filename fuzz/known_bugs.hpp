@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,22 @@
 
 namespace hscell::fuzz {
 
+// HSCELL_FUZZ_NO_GUARDS=1 turns every guard off: to see a bug with its reproduction
+// (HSCELL_FUZZ_NO_GUARDS=1 scripts/fuzz --repro fuzz/repro/FILE TARGET), or to check a fix.
+inline bool guards_on() {
+  static const bool on = [] {
+    const char* e = std::getenv("HSCELL_FUZZ_NO_GUARDS");
+    return !(e && *e && std::string(e) != "0");
+  }();
+  return on;
+}
+
 // Bug 1 (dem/cell_grid.cpp, CellGrid::fill; dem/scene_check.cpp, validate_particles):
 // explicit particles with a non-finite position, or so far apart for their size that the cell
 // count along an axis exceeds INT_MAX, make `static_cast<int>(std::floor(ext / size))` undefined
 // behaviour (UBSan: "nan/inf/1e+300 is outside the range of representable values of type int").
 inline bool hits_cell_grid_overflow(const dem::Scene& s) {
+  if (!guards_on()) return false;
   if (s.particles.size() < 2) return false;
   for (const dem::ParticleSpec& p : s.particles)
     if (!(p.diameter > 0.0 && std::isfinite(p.diameter))) return false;  // refused before the grid
@@ -45,6 +57,7 @@ inline bool hits_cell_grid_overflow(const dem::Scene& s) {
 // particles.from) is written raw and the resolved scene.toml no longer loads ("unescaped control
 // characters ... are explicitly prohibited").
 inline bool hits_unescaped_control(const dem::Scene& s) {
+  if (!guards_on()) return false;
   auto bad = [](const std::string& t) {
     for (unsigned char c : t)
       if ((c < 0x20 && c != '\t') || c == 0x7f) return true;
@@ -63,6 +76,7 @@ inline bool hits_unescaped_control(const dem::Scene& s) {
 // type_error 316 ("invalid UTF-8 byte") for a name that is not UTF-8 (a Latin-1 header):
 // exit code 1 and no JSON instead of exit code 2 naming the column.
 inline bool hits_non_utf8_name(const std::string& name) {
+  if (!guards_on()) return false;
   try {
     (void)nlohmann::json(name).dump();
     return false;
@@ -75,6 +89,7 @@ inline bool hits_non_utf8_name(const std::string& name) {
 // a w so small that 1e-2 w underflows to 0 (w = 1e-322) throws std::invalid_argument: `hscell
 // fit courrech` says "failed: log_grid: need 0 < lo < hi" with exit code 1, not 2.
 inline bool hits_courrech_grid(const std::string& model, const std::vector<double>& x) {
+  if (!guards_on()) return false;
   if (model != "courrech" || x.empty()) return false;
   const double lo = 1e-2 * *std::min_element(x.begin(), x.end());
   const double hi = 1e3 * *std::max_element(x.begin(), x.end());
@@ -87,6 +102,7 @@ inline bool hits_courrech_grid(const std::string& model, const std::vector<doubl
 // exhaust memory (the product of group sizes can also overflow size_t).
 // Estimates the case count from the TOML without the campaign loader.
 inline bool hits_campaign_size_bug(const std::string& text) {
+  if (!guards_on()) return false;
   toml::table root;
   try {
     root = toml::parse(text);
