@@ -89,6 +89,8 @@ std::vector<std::string> range_values(const toml::table& r, const std::string& k
   };
   auto from = num("from"), to = num("to"), step = num("step"), count = num("count");
   if (!from || !to) throw_input_error(where, "range of '" + key + "' needs 'from' and 'to'");
+  for (const auto& b : {from, to, step, count})
+    if (b && !std::isfinite(*b)) throw_input_error(where, "range of '" + key + "': bounds must be finite numbers");
   if (step.has_value() == count.has_value())
     throw_input_error(where, "range of '" + key + "' needs exactly one of 'step' and 'count'");
   const bool integral = r.get("from")->is_integer() && r.get("to")->is_integer() &&
@@ -98,7 +100,7 @@ std::vector<std::string> range_values(const toml::table& r, const std::string& k
     if (*step == 0.0 || (*to - *from) / *step < 0)
       throw_input_error(where, "range of '" + key + "': step must be nonzero and go from 'from' towards 'to'");
     const double n = std::floor((*to - *from) / *step + 1e-9);
-    if (n > 10000) throw_input_error(where, "range of '" + key + "' has more than 10000 values");
+    if (!(n <= 10000)) throw_input_error(where, "range of '" + key + "' has more than 10000 values");
     for (int i = 0; i <= static_cast<int>(n); ++i) v.push_back(tidy(*from + i * *step));
   } else {
     if (*count < 1 || *count != std::floor(*count) || *count > 10000)
@@ -229,8 +231,19 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
     for (const auto& e : *a) {
       auto p = e.value<std::string>();
       if (!p) throw_input_error(place(source, e), "'include' entries must be file names");
+      // One level only: a part that includes is refused before it is loaded (a file that
+      // includes itself would otherwise recurse for ever).
+      std::ifstream part_in(dir / *p);
+      if (!part_in) throw_input_error(place(source, e), "cannot read the campaign file '" + *p + "'");
+      std::stringstream part_text;
+      part_text << part_in.rdbuf();
+      try {
+        if (toml::parse(part_text.str(), (dir / *p).string()).contains("include"))
+          throw_input_error(place(source, e), "'" + *p + "' includes campaigns itself (one level only)");
+      } catch (const toml::parse_error&) {
+        // load_campaign below reports the syntax error with its place.
+      }
       CampaignSpec part = load_campaign(dir / *p, scale);
-      if (!part.parts.empty()) throw_input_error(place(source, e), "'" + *p + "' includes campaigns itself (one level only)");
       if (!names.insert(part.name).second)
         throw_input_error(place(source, e), "two included campaigns are named '" + part.name + "'");
       spec.parts.push_back(std::move(part));
@@ -336,6 +349,14 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
     for (const auto& g : spec.sweep)
       for (const auto& k : g.keys)
         if (!swept.insert(k).second) throw_input_error(source, "scene key '" + k + "' is swept twice");
+    // Refuse a campaign too large to hold before building its list (and before size_t wraps).
+    constexpr std::size_t kMaxCases = 100000;
+    std::size_t total = std::max<std::size_t>(1, spec.seeds.size());
+    for (const auto& g : spec.sweep) {
+      if (g.size() != 0 && total > kMaxCases / g.size())
+        throw_input_error(source, "campaign has more than " + std::to_string(kMaxCases) + " cases");
+      total *= g.size();
+    }
     auto cases = expand(spec);
     for (const auto& m : spec.models)
       if (m.case_index >= cases.size())

@@ -33,6 +33,19 @@ std::vector<std::string> split_fields(const std::string& line) {
   return out;
 }
 
+// Column names end up as JSON keys and in messages: they must be valid UTF-8.
+bool valid_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+    i += n;
+  }
+  return true;
+}
+
 bool parse_double(const std::string& s, double& v) {
   if (s.empty()) return false;
   const char* b = s.data();
@@ -124,8 +137,10 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
     auto fields = split_fields(line);
     std::string where = source + ":" + std::to_string(lineno);
     if (!have_header) {
-      for (const auto& f : fields)
-        if (f.empty()) throw_input_error(where, "empty column name in header");
+      for (std::size_t k = 0; k < fields.size(); ++k) {
+        if (fields[k].empty()) throw_input_error(where, "empty column name in header");
+        if (!valid_utf8(fields[k])) throw_input_error(where, "column " + std::to_string(k + 1) + ": name is not valid UTF-8");
+      }
       t.columns_ = fields;
       have_header = true;
       continue;

@@ -20,7 +20,10 @@ void CellGrid::fill(const std::vector<Vec3>& x, double cell_size) {
   for (;;) {
     for (int d = 0; d < 3; ++d) {
       double ext = (d == 0 ? hi.x - lo.x : d == 1 ? hi.y - lo.y : hi.z - lo.z);
-      n_[d] = std::max(1, static_cast<int>(std::floor(ext / size)) + 1);
+      // Capped before the cast: a huge or non-finite extent must not overflow an int; the loop
+      // then coarsens the cells.
+      const double cells = std::isfinite(ext) ? std::floor(ext / size) + 1.0 : 1.0;
+      n_[d] = std::max(1, static_cast<int>(std::min(cells, max_cells + 1.0)));
     }
     if (static_cast<double>(n_[0]) * n_[1] * n_[2] <= max_cells) break;
     size *= 1.5;

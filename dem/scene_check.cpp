@@ -149,6 +149,10 @@ void validate_particles(const Scene& s, const std::vector<ParticleSpec>& particl
     std::string key = source + "[" + std::to_string(i) + "]";
     positive(key + ".diameter", p.diameter);
     positive(key + ".mass", p.mass);
+    for (auto [name, v] : {std::pair{".x", p.x}, std::pair{".v", p.v}, std::pair{".omega", p.omega}})
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) bad(key + name, "must be finite");
+    if (std::fabs(p.x.x) > 1e9 || std::fabs(p.x.y) > 1e9 || std::fabs(p.x.z) > 1e9)
+      bad(key + ".x", "is more than 1e9 diameters from the origin");
     for (std::size_t k = 0; k < s.planes.size(); ++k) {
       const PlaneSpec& pl = s.planes[k];
       Vec3 n = pl.normal * (1.0 / norm(pl.normal));

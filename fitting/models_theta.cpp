@@ -23,9 +23,11 @@ void check_angles(const FitData& d) {
 
 void check_widths(const FitData& d) {
   for (std::size_t i = 0; i < d.size(); ++i)
-    if (!(d.x[i] > 0.0))
+    // Thicknesses are a few to a few hundred diameters; far outside that the starting-guess
+    // grid (which spans 1e-3 to 1e3 times the data's scale) leaves the doubles.
+    if (!(d.x[i] >= 1e-100 && d.x[i] <= 1e100))
       throw InputError(d.x_name + " at point " + std::to_string(i + 1) + " is " + std::to_string(d.x[i]) +
-                       ": cell thicknesses must be > 0");
+                       ": cell thicknesses must be > 0 (and between 1e-100 and 1e100)");
 }
 
 }  // namespace

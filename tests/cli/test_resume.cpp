@@ -60,11 +60,14 @@ TEST(Resume, KilledAtRandomMomentsAndResumedEqualsUninterrupted) {
     // Resume, killed again now and then, until it completes.
     for (int attempt = 0; attempt < 20; ++attempt) {
       if (fs::exists(d / "checkpoint.bin")) ++resumed_from_checkpoint;
+      // Killed before it even wrote its scene: nothing to resume, the run is started again.
+      const std::string cmd = fs::exists(d / "scene.toml") ? "run --resume '" + d.string() + "' --quiet"
+                                                           : "run --out '" + d.string() + "'" + kPour;
       if (attempt % 2 == 0) {
-        run_and_kill("run --resume '" + d.string() + "' --quiet", when(rng));
+        run_and_kill(cmd, when(rng));
         continue;
       }
-      auto r = run_hscell("run --resume '" + d.string() + "' --quiet");
+      auto r = run_hscell(cmd);
       ASSERT_EQ(r.exit_code, 0) << r.output;
       break;
     }

@@ -96,7 +96,7 @@ TEST_F(BadInput, CampaignsAreRefusedWithFileLineAndKey) {
 // A campaign that includes itself recurses without end in parse_campaign (campaign.cpp: the
 // "one level only" check runs after the included file is loaded): a stack overflow, exit 139.
 // Enable when fixed (fuzz/README.md, bug 6).
-TEST_F(BadInput, DISABLED_CampaignIncludingItselfIsRefused) {
+TEST_F(BadInput, CampaignIncludingItselfIsRefused) {
   fs::path camp = write("camp.toml", "name = \"c\"\ninclude = [\"camp.toml\"]\n");
   fs::path out = dir_ / "out";
   expect_refused("campaign including itself", "campaign " + q(camp) + " --out " + q(out) + " --quiet", {"camp.toml", "include"}, {out});
