@@ -18,7 +18,6 @@
 #include "common/input_error.hpp"
 #include "dem/io/scene_toml.hpp"
 #include "fuzz_common.hpp"
-#include "known_bugs.hpp"
 
 using namespace hscell;
 namespace fs = std::filesystem;
@@ -56,7 +55,6 @@ void check(const campaign::CampaignSpec& spec) {
     try {
       (void)dem::load_scene_text(text, c.folder + "/scene.toml");
     } catch (const InputError& e) {
-      if (std::string(e.what()).find("control characters") != std::string::npos) continue;  // known bug 3
       fuzz::fail("fuzz_campaign", "case " + c.folder + ": its scene text does not load: " + e.what());
     }
   }
@@ -67,7 +65,6 @@ void check(const campaign::CampaignSpec& spec) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > fuzz::kMaxInput) return -1;
   const std::string text = fuzz::as_text(data, size);
-  if (fuzz::hits_campaign_size_bug(text)) return -1;  // known bug 2 (known_bugs.hpp)
   for (const char* scale : {"", "quick"}) {
     campaign::CampaignSpec spec;
     try {

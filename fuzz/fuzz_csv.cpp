@@ -16,7 +16,6 @@
 #include "fitting/fit_report.hpp"
 #include "fitting/models.hpp"
 #include "fuzz_common.hpp"
-#include "known_bugs.hpp"
 
 using namespace hscell;
 
@@ -53,7 +52,6 @@ void fit_columns(const CsvTable& t, bool with_errors) {
     d.yerr = t.column(d.yerr_name);
   }
   for (const std::string& name : fitting::model_names()) {
-    if (fuzz::hits_courrech_grid(name, d.x)) continue;  // known bug 5 (known_bugs.hpp)
     fitting::Model model = fitting::model_by_name(name);
     fitting::FitOptions options;
     options.solver.max_iterations = 200;
@@ -64,9 +62,7 @@ void fit_columns(const CsvTable& t, bool with_errors) {
       continue;  // bad data for this law: the normal refusal
     }
     (void)fitting::format_report(outcome, model, d, "fuzz.csv");
-    if (!fuzz::hits_non_utf8_name(d.x_name) && !fuzz::hits_non_utf8_name(d.y_name) &&
-        !fuzz::hits_non_utf8_name(d.yerr_name))  // known bug 4 (known_bugs.hpp)
-      (void)fitting::to_json(outcome, model, d).dump(2);
+    (void)fitting::to_json(outcome, model, d).dump(2);
     if (!outcome.ok()) continue;
     for (double v : outcome.result->values)
       if (!std::isfinite(v)) fuzz::fail("fuzz_csv", "fit '" + name + "' succeeded with a non-finite parameter");

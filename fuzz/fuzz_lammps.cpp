@@ -14,7 +14,6 @@
 #include "dem/io/lammps_files.hpp"
 #include "dem/scene_check.hpp"
 #include "fuzz_common.hpp"
-#include "known_bugs.hpp"
 
 using namespace hscell;
 namespace fs = std::filesystem;
@@ -66,8 +65,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   dem::Scene scene;
   scene.protocol = "free";
   scene.planes.push_back({"floor", {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}});
-  scene.particles = particles;  // only for the known-bug guard
-  if (fuzz::hits_cell_grid_overflow(scene)) return -1;  // known bug 1 (known_bugs.hpp)
   try {
     dem::validate_particles(scene, particles, "particles.from fuzz.data: atom");
   } catch (const InputError&) {

@@ -10,7 +10,6 @@
 #include "dem/io/scene_toml.hpp"
 #include "dem/scene_check.hpp"
 #include "fuzz_common.hpp"
-#include "known_bugs.hpp"
 
 using namespace hscell;
 
@@ -25,7 +24,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   // The resolved scene reads back to itself.
-  if (fuzz::hits_unescaped_control(scene)) return -1;  // known bug 3 (known_bugs.hpp)
   const std::string resolved = dem::scene_to_toml(scene);
   dem::Scene again;
   try {
@@ -36,7 +34,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (dem::scene_to_toml(again) != resolved)
     fuzz::fail("fuzz_scene", "scene_to_toml(load(scene_to_toml(s))) differs from scene_to_toml(s):\n" + resolved);
 
-  if (fuzz::hits_cell_grid_overflow(scene)) return -1;  // known bug 1 (known_bugs.hpp)
   try {
     (void)dem::validate_scene(scene);
   } catch (const InputError&) {
