@@ -93,9 +93,8 @@ TEST_F(BadInput, CampaignsAreRefusedWithFileLineAndKey) {
   }
 }
 
-// A campaign that includes itself recurses without end in parse_campaign (campaign.cpp: the
-// "one level only" check runs after the included file is loaded): a stack overflow, exit 139.
-// Enable when fixed (fuzz/README.md, bug 6).
+// A campaign that includes itself once recursed without end in parse_campaign (a stack
+// overflow, exit 139: fuzz/README.md, bug 6); now refused before the part is loaded.
 TEST_F(BadInput, CampaignIncludingItselfIsRefused) {
   fs::path camp = write("camp.toml", "name = \"c\"\ninclude = [\"camp.toml\"]\n");
   fs::path out = dir_ / "out";
