@@ -10,6 +10,21 @@ constexpr double kInertiaFactor = 0.4;  // solid sphere, as nve/sphere
 constexpr double g0 = 1.0 / 6.0, g1 = 5.0 / 6.0, g2 = 1.0, g3 = 1.0 / 3.0;
 constexpr double h0 = 5.0 / 12.0, h1 = 1.0, h2 = 0.5;
 
+// nve/sphere's half steps of v and omega, in its order of operations.
+inline void half_kick(Particles& p, std::size_t i, double dtf) {
+  const double dtfm = dtf / p.mass[i];
+  p.v[i].x += dtfm * p.f[i].x;
+  p.v[i].y += dtfm * p.f[i].y;
+  p.v[i].z += dtfm * p.f[i].z;
+}
+
+inline void half_spin(Particles& p, std::size_t i, double dtfrotate) {
+  const double dtirotate = dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i]);
+  p.omega[i].x += dtirotate * p.torque[i].x;
+  p.omega[i].y += dtirotate * p.torque[i].y;
+  p.omega[i].z += dtirotate * p.torque[i].z;
+}
+
 }  // namespace
 
 void Integrator::resize(std::size_t n) {
@@ -62,17 +77,11 @@ void Integrator::before_forces(Particles& p, double dt) {
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       if (p.fixed[i]) continue;
-      const double dtfm = dtf / p.mass[i];
-      p.v[i].x += dtfm * p.f[i].x;
-      p.v[i].y += dtfm * p.f[i].y;
-      p.v[i].z += dtfm * p.f[i].z;
+      half_kick(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
       p.x[i].y += dt * p.v[i].y;
       p.x[i].z += dt * p.v[i].z;
-      const double dtirotate = dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i]);
-      p.omega[i].x += dtirotate * p.torque[i].x;
-      p.omega[i].y += dtirotate * p.torque[i].y;
-      p.omega[i].z += dtirotate * p.torque[i].z;
+      half_spin(p, i, dtfrotate);
     }
     return;
   }
@@ -99,14 +108,8 @@ void Integrator::after_forces(Particles& p, double dt) {
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       if (p.fixed[i]) continue;
-      const double dtfm = dtf / p.mass[i];
-      p.v[i].x += dtfm * p.f[i].x;
-      p.v[i].y += dtfm * p.f[i].y;
-      p.v[i].z += dtfm * p.f[i].z;
-      const double dtirotate = dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i]);
-      p.omega[i].x += dtirotate * p.torque[i].x;
-      p.omega[i].y += dtirotate * p.torque[i].y;
-      p.omega[i].z += dtirotate * p.torque[i].z;
+      half_kick(p, i, dtf);
+      half_spin(p, i, dtfrotate);
     }
     return;
   }
