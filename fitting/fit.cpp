@@ -129,8 +129,15 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
   if (out.start.size() != k) throw std::invalid_argument("start has " + std::to_string(out.start.size()) + " values for " + std::to_string(k) + " parameters");
   std::vector<double> u0(k);
   for (std::size_t j = 0; j < k; ++j) {
-    if (!std::isfinite(out.start[j]) || !m.bounds[j].contains(out.start[j]))
-      throw std::invalid_argument("start value of " + m.parameters[j] + " is outside its bounds");
+    if (!std::isfinite(out.start[j]) || !m.bounds[j].contains(out.start[j])) {
+      if (!options.start.empty()) throw std::invalid_argument("start value of " + m.parameters[j] + " is outside its bounds");
+      // The guess is a heuristic of the data; on data it cannot read it says so, not aborts.
+      std::ostringstream msg;
+      msg << "no starting guess from these data: the guess of " << m.parameters[j] << " is " << out.start[j]
+          << ", outside the law's domain; give a start";
+      out.failure = msg.str();
+      return out;
+    }
     u0[j] = to_internal(m.bounds[j], out.start[j]);
   }
 
@@ -161,6 +168,22 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
     }
   };
 
+  // Data of extreme magnitude (|y| near the double range, or a y error near zero) can make
+  // the law or its weighted residual overflow although every value is finite: that is a fit
+  // that cannot start, said with the point that does it, not an error of the solver.
+  {
+    std::vector<double> r0(n);
+    problem.evaluate(u0, r0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(r0[i])) {
+        std::ostringstream msg;
+        msg << "the law cannot be evaluated at its starting guess: the weighted residual at point " << i + 1 << " ("
+            << d.x_name << " = " << d.x[i] << ", " << d.y_name << " = " << d.y[i]
+            << ") is not finite; rescale the data or give a start";
+        out.failure = msg.str();
+        return out;
+      }
+  }
   NlinearSolver solver(n, k, options.solver);
   out.solver = solver.solve(problem, u0);
   // Report costs as chi2 in the data's units, not in the solver's scaled ones.

@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "common/input_error.hpp"
 #include "fitting/fit.hpp"
@@ -76,6 +78,42 @@ TEST(BadData, ZeroOrNegativeErrors) {
   expect_error(janssen(), d, "error at point 3 is 0");
   d.yerr[2] = -0.5;
   expect_error(janssen(), d, "error at point 3 is -0.5");
+}
+
+TEST(BadData, MagnitudesWhoseSquaresOverflowAreRefused) {
+  FitData d = good_janssen_data();
+  d.y[0] = 1e200;
+  expect_error(janssen(), d, "sigma_b at point 1 is 1e+200: beyond 1e100");
+  d = good_janssen_data();
+  d.x[7] = -3e150;
+  expect_error(janssen(), d, "N at point 8 is -3e+150");
+  d = good_janssen_data();
+  d.yerr.assign(d.size(), 0.1);
+  d.yerr[4] = 5e-324;  // 1/err^2 is infinite: a weight no fit can use
+  expect_error(janssen(), d, "sigma_b error at point 5 is 4.94066e-324: below 1e-100");
+  d.yerr[4] = 1e-90;  // tiny but squarable: accepted
+  EXPECT_EQ(input_error(janssen(), d), "");
+}
+
+// A law that overflows on finite data at its starting guess: a failed fit with the point
+// named, not an exception out of the solver (found by fuzz_csv).
+TEST(FailedFits, ALawThatOverflowsAtItsStartIsAFailureNamingThePoint) {
+  Model m = janssen();
+  m.value = [](double x, std::span<const double> p) { return x > 500.0 ? std::exp(1000.0) : p[0] * x; };
+  m.initial_guess = [](const FitData&) { return std::vector<double>{1.0, 1.0}; };
+  FitData d = good_janssen_data();
+  FitOutcome f = fit(m, d);
+  EXPECT_FALSE(f.ok());
+  EXPECT_NE(f.failure.find("cannot be evaluated at its starting guess"), std::string::npos) << f.failure;
+  EXPECT_NE(f.failure.find("point 5 (N = 575.714"), std::string::npos) << f.failure;
+}
+
+TEST(FailedFits, AGuessOutsideTheDomainIsAFailureNotAnException) {
+  Model m = janssen();
+  m.initial_guess = [](const FitData&) { return std::vector<double>{1.0, std::nan("")}; };
+  FitOutcome f = fit(m, good_janssen_data());
+  EXPECT_FALSE(f.ok());
+  EXPECT_NE(f.failure.find("no starting guess from these data: the guess of l is nan"), std::string::npos) << f.failure;
 }
 
 TEST(BadData, AllXEqual) {
