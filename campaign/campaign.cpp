@@ -205,7 +205,8 @@ void merge_set(std::vector<Assignment>& into, const std::vector<Assignment>& mor
 
 }  // namespace
 
-CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const std::string& scale) {
+CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const std::string& scale,
+                            std::size_t max_cases) {
   const std::string source = file.string();
   toml::table root;
   try {
@@ -243,7 +244,7 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
       } catch (const toml::parse_error&) {
         // load_campaign below reports the syntax error with its place.
       }
-      CampaignSpec part = load_campaign(dir / *p, scale);
+      CampaignSpec part = load_campaign(dir / *p, scale, max_cases);
       if (!names.insert(part.name).second)
         throw_input_error(place(source, e), "two included campaigns are named '" + part.name + "'");
       spec.parts.push_back(std::move(part));
@@ -350,11 +351,11 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
       for (const auto& k : g.keys)
         if (!swept.insert(k).second) throw_input_error(source, "scene key '" + k + "' is swept twice");
     // Refuse a campaign too large to hold before building its list (and before size_t wraps).
-    constexpr std::size_t kMaxCases = 100000;
     std::size_t total = std::max<std::size_t>(1, spec.seeds.size());
+    if (total > max_cases) throw_input_error(source, "campaign has more than " + std::to_string(max_cases) + " cases");
     for (const auto& g : spec.sweep) {
-      if (g.size() != 0 && total > kMaxCases / g.size())
-        throw_input_error(source, "campaign has more than " + std::to_string(kMaxCases) + " cases");
+      if (g.size() != 0 && total > max_cases / g.size())
+        throw_input_error(source, "campaign has more than " + std::to_string(max_cases) + " cases");
       total *= g.size();
     }
     auto cases = expand(spec);
@@ -373,12 +374,12 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
   return spec;
 }
 
-CampaignSpec load_campaign(const fs::path& file, const std::string& scale) {
+CampaignSpec load_campaign(const fs::path& file, const std::string& scale, std::size_t max_cases) {
   std::ifstream in(file);
   if (!in) throw_input_error(file.string(), "cannot read the campaign file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_campaign(ss.str(), file, scale);
+  return parse_campaign(ss.str(), file, scale, max_cases);
 }
 
 std::string folder_name(const std::vector<Assignment>& params, std::int64_t seed) {

@@ -70,8 +70,12 @@ struct CampaignSpec {
 
 // Reads a campaign file for one scale ("" or a name the file defines; a file without
 // [scale.*] tables accepts any). Every problem is an InputError naming file, line and key.
-CampaignSpec load_campaign(const fs::path& file, const std::string& scale);
-CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const std::string& scale);
+// A campaign larger than max_cases is refused before its cases are built (a typo in a range's
+// step would otherwise ask for millions); the loader's time grows linearly with the cases.
+inline constexpr std::size_t kMaxCampaignCases = 100000;
+CampaignSpec load_campaign(const fs::path& file, const std::string& scale, std::size_t max_cases = kMaxCampaignCases);
+CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const std::string& scale,
+                            std::size_t max_cases = kMaxCampaignCases);
 
 // One point of the sweep with one seed: what runs in one folder.
 struct CaseSpec {

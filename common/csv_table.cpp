@@ -33,13 +33,29 @@ std::vector<std::string> split_fields(const std::string& line) {
   return out;
 }
 
-// Column names end up as JSON keys and in messages: they must be valid UTF-8.
+// Column names end up as JSON keys and in messages: they must be valid UTF-8, in the strict
+// sense JSON writers check (Unicode's table of well-formed sequences: no overlong forms, no
+// surrogates, nothing above U+10FFFF), or writing a report of that table would throw.
 bool valid_utf8(const std::string& s) {
   for (std::size_t i = 0; i < s.size();) {
     const auto c = static_cast<unsigned char>(s[i]);
-    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xbf;  // range of the second byte
+    if (c >= 0xc2 && c <= 0xdf) n = 2;
+    else if (c == 0xe0) n = 3, lo = 0xa0;
+    else if (c == 0xed) n = 3, hi = 0x9f;
+    else if (c >= 0xe1 && c <= 0xef) n = 3;
+    else if (c == 0xf0) n = 4, lo = 0x90;
+    else if (c == 0xf4) n = 4, hi = 0x8f;
+    else if (c >= 0xf1 && c <= 0xf3) n = 4;
     if (n == 0 || i + n > s.size()) return false;
-    for (std::size_t k = 1; k < n; ++k)
+    const auto second = static_cast<unsigned char>(s[i + 1]);
+    if (second < lo || second > hi) return false;
+    for (std::size_t k = 2; k < n; ++k)
       if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
     i += n;
   }

@@ -24,6 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr std::size_t kFuzzMaxCases = 300;
+
 void write(const fs::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary | std::ios::trunc);
   f << text;
@@ -68,7 +70,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const char* scale : {"", "quick"}) {
     campaign::CampaignSpec spec;
     try {
-      spec = campaign::parse_campaign(text, folder() / "fuzz.toml", scale);
+      // Loading is linear in the cases (each builds its scene); a few hundred exercise every
+      // path, and 100 000 (the real limit) would take minutes under the sanitizers.
+      spec = campaign::parse_campaign(text, folder() / "fuzz.toml", scale, kFuzzMaxCases);
     } catch (const InputError&) {
       continue;  // refused, with a message: the normal outcome for bad input
     }

@@ -160,6 +160,20 @@ TEST(CampaignSpec, BadKeysAreNamed) {
   EXPECT_NE(error_of("[[sweep]]\n\"wall.mu\" = [0.1, 0.1]\n").find("share the folder"), std::string::npos);
 }
 
+TEST(CampaignSpec, TooManyCasesAreRefusedBeforeTheyAreBuilt) {
+  const std::string sweep = "[[sweep]]\n\"wall.mu\" = {from = 0.0, to = 1.0, count = 400}\n";
+  // 400 points x 300 seeds = 120 000 cases: over the limit, refused by counting, not building.
+  EXPECT_NE(error_of("seeds = 300\n" + sweep).find("more than 100000 cases"), std::string::npos);
+  EXPECT_EQ(expand(parse(sweep)).size(), 400u);
+  try {
+    parse_campaign(sweep, "/tmp/test_campaign.toml", "", 399);
+    FAIL() << "a limit of 399 took 400 cases";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 399 cases"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(expand(parse_campaign(sweep, "/tmp/test_campaign.toml", "", 400)).size(), 400u);
+}
+
 TEST(CampaignSpec, FolderNamesAreSafe) {
   EXPECT_EQ(folder_name({{"contact.model", "\"hertz\""}, {"gravity", "[0.0, 0.0, -1.0]"}}, 2),
             "contact.model-hertz_gravity-_0.0_0.0_-1.0_seed-2");

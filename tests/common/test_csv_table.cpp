@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/input_error.hpp"
+#include <nlohmann/json.hpp>
 
 using hscell::CsvTable;
 using hscell::InputError;
@@ -51,4 +52,50 @@ TEST(CsvTable, ReadsNanAndSkipsCommentsAndBlankLines) {
   CsvTable t = CsvTable::parse("# c\nx\n\nnan\n2\n", "f");
   ASSERT_EQ(t.rows(), 2u);
   EXPECT_TRUE(std::isnan(t.at(0, 0)));
+}
+
+// Column names go into JSON reports: a header is accepted exactly when nlohmann's writer (an
+// independent UTF-8 validator) can write it. Every 1- and 2-byte sequence and every 3- and 4-byte
+// sequence whose later bytes vary over the continuation range and beyond: overlong forms,
+// surrogates and code points above U+10FFFF must be refused (fuzz_csv found E0 9F 97 accepted).
+TEST(CsvTable, HeaderNamesAreValidUtf8ExactlyWhenJsonCanWriteThem) {
+  auto json_writes = [](const std::string& s) {
+    try {
+      (void)nlohmann::json(s).dump();
+      return true;
+    } catch (const nlohmann::json::exception&) {
+      return false;
+    }
+  };
+  auto csv_reads = [](const std::string& s) {
+    try {
+      (void)CsvTable::parse("x" + s + ",y\n1,2\n", "utf8.csv");
+      return true;
+    } catch (const InputError&) {
+      return false;
+    }
+  };
+  std::size_t tried = 0, refused = 0;
+  auto check = [&](const std::string& s) {
+    ++tried;
+    const bool expected = json_writes(s);
+    if (!expected) ++refused;
+    ASSERT_EQ(csv_reads(s), expected) << "bytes " << ::testing::PrintToString(s);
+  };
+  // Bytes the CSV grammar itself gives a meaning (separators, line ends, quotes) are not names.
+  auto plain = [](int b) { return b != ',' && b != '\n' && b != '\r' && b != '"' && b != ' ' && b != '\t' && b != '#' && b != 0; };
+  for (int a = 0; a < 256; ++a) {
+    if (!plain(a)) continue;
+    check(std::string(1, static_cast<char>(a)));
+    for (int b = 0; b < 256; ++b)
+      if (plain(b)) check(std::string{static_cast<char>(a), static_cast<char>(b)});
+  }
+  for (int a = 0xe0; a <= 0xff; ++a)
+    for (int b = 0x70; b <= 0xcf; ++b)
+      for (int c : {0x41, 0x7f, 0x80, 0x9f, 0xa0, 0xbf, 0xc0}) {
+        check(std::string{static_cast<char>(a), static_cast<char>(b), static_cast<char>(c)});
+        check(std::string{static_cast<char>(a), static_cast<char>(b), static_cast<char>(c), static_cast<char>(0x80)});
+      }
+  std::printf("    %zu byte sequences, %zu refused\n", tried, refused);
+  EXPECT_GT(refused, tried / 4);
 }
