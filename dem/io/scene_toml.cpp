@@ -189,7 +189,9 @@ std::string vec_text(Vec3 v) {
   return out;
 }
 
-std::string quoted(const std::string& s) {
+// Named apart from std::quoted, which ADL would pick for a non-const std::string (it escapes
+// only quotes and backslashes: a control character in a path came out raw).
+std::string toml_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
@@ -278,7 +280,7 @@ std::string scene_to_toml(const Scene& scene_in) {
           using R = decltype(ref);
           if constexpr (std::is_same_v<R, RealRef>) out << real_text(ref(s));
           else if constexpr (std::is_same_v<R, IntRef>) out << ref(s);
-          else if constexpr (std::is_same_v<R, TextRef>) out << quoted(ref(s));
+          else if constexpr (std::is_same_v<R, TextRef>) out << toml_string(ref(s));
           else if constexpr (std::is_same_v<R, BoolRef>) out << (ref(s) ? "true" : "false");
           else if constexpr (std::is_same_v<R, Vec3Ref>) out << vec_text(ref(s));
           else {
@@ -292,7 +294,7 @@ std::string scene_to_toml(const Scene& scene_in) {
     out << "\n";
   }
   for (const PlaneSpec& p : s.planes)
-    out << "\n[[plane]]\nname = " << quoted(p.name) << "\npoint = " << vec_text(p.point) << "\nnormal = " << vec_text(p.normal) << "\n";
+    out << "\n[[plane]]\nname = " << toml_string(p.name) << "\npoint = " << vec_text(p.point) << "\nnormal = " << vec_text(p.normal) << "\n";
   for (const ParticleSpec& p : s.particles)
     out << "\n[[particle]]\nx = " << vec_text(p.x) << "\nv = " << vec_text(p.v) << "\nomega = " << vec_text(p.omega)
         << "\ndiameter = " << real_text(p.diameter) << "\nmass = " << real_text(p.mass)

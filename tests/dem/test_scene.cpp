@@ -89,6 +89,22 @@ TEST(Scene, ResolvedSceneRoundTripsExactly) {
   }
 }
 
+// Every byte a TOML string can hold survives the resolved scene: control characters in a text
+// key (here a path) and in a plane's name are written escaped and read back unchanged
+// (fuzz_scene found a NUL in particles.from written raw).
+TEST(Scene, TextWithControlCharactersAndQuotesReadsBackUnchanged) {
+  Scene s;
+  s.particles_from = std::string("a\0b\x01\x1f\x7f\"q\"\\end", 14);
+  s.planes.push_back({std::string("p\tl\n\0", 5), {0, 0, 0}, {0, 0, 1}});
+  const std::string text = scene_to_toml(s);
+  for (char c : text) EXPECT_TRUE(c == '\n' || (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f)) << int(c);
+  Scene t = load_scene_text(text, "resolved");
+  EXPECT_EQ(t.particles_from, s.particles_from);
+  ASSERT_EQ(t.planes.size(), 1u);
+  EXPECT_EQ(t.planes[0].name, s.planes[0].name);
+  EXPECT_EQ(scene_to_toml(t), text);
+}
+
 TEST(Scene, UnknownKeysAreNamedWithFileLineAndSuggestion) {
   std::string e = load_error("[contact]\nkn = 2000\nmuu = 0.3\n");
   EXPECT_NE(e.find("s.toml:3"), std::string::npos) << e;
