@@ -12,6 +12,7 @@
 #include "common/csv_table.hpp"
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 #include "dem/io/scene_keys.hpp"
 #include "dem/io/scene_toml.hpp"
 #include "dem/scene_check.hpp"
@@ -234,12 +235,14 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
       if (!p) throw_input_error(place(source, e), "'include' entries must be file names");
       // One level only: a part that includes is refused before it is loaded (a file that
       // includes itself would otherwise recurse for ever).
-      std::ifstream part_in(dir / *p);
-      if (!part_in) throw_input_error(place(source, e), "cannot read the campaign file '" + *p + "'");
-      std::stringstream part_text;
-      part_text << part_in.rdbuf();
+      std::string part_text;
       try {
-        if (toml::parse(part_text.str(), (dir / *p).string()).contains("include"))
+        part_text = read_input_file(dir / *p, "campaign file");
+      } catch (const InputError& err) {
+        throw_input_error(place(source, e), err.what());
+      }
+      try {
+        if (toml::parse(part_text, (dir / *p).string()).contains("include"))
           throw_input_error(place(source, e), "'" + *p + "' includes campaigns itself (one level only)");
       } catch (const toml::parse_error&) {
         // load_campaign below reports the syntax error with its place.
@@ -375,11 +378,7 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
 }
 
 CampaignSpec load_campaign(const fs::path& file, const std::string& scale, std::size_t max_cases) {
-  std::ifstream in(file);
-  if (!in) throw_input_error(file.string(), "cannot read the campaign file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_campaign(ss.str(), file, scale, max_cases);
+  return parse_campaign(read_input_file(file, "campaign file"), file, scale, max_cases);
 }
 
 std::string folder_name(const std::vector<Assignment>& params, std::int64_t seed) {

@@ -3,6 +3,7 @@ add_library(hscell_common
   did_you_mean.cpp
   atomic_file.cpp
   csv_table.cpp
+  input_file.cpp
   progress.cpp
 )
 target_include_directories(hscell_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "common/atomic_file.hpp"
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 
 namespace hscell {
 namespace {
@@ -176,11 +177,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
 }
 
 CsvTable CsvTable::read(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw_input_error(path.string(), "cannot open file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse(ss.str(), path.string());
+  return parse(read_input_file(path, "file"), path.string());
 }
 
 void CsvTable::write_atomic(const std::filesystem::path& path) const { write_file_atomic(path, to_string()); }

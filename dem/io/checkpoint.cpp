@@ -6,6 +6,7 @@
 #include "common/atomic_file.hpp"
 #include "common/binary_io.hpp"
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 #include "dem/io/scene_toml.hpp"
 
 namespace hscell::dem {
@@ -39,11 +40,7 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
 }
 
 CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, PourProtocol& pour) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw_input_error(path.string(), "cannot open checkpoint");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  const std::string bytes = ss.str();
+  const std::string bytes = read_input_file(path, "checkpoint");
   const std::string where = path.string();
   BinaryReader head(bytes, where);
   char magic[8];

@@ -9,6 +9,7 @@
 
 #include "common/csv_table.hpp"
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 #include "dem/scene_world.hpp"
 
 namespace hscell::dem {
@@ -54,12 +55,125 @@ double number(const std::string& s, const std::string& where) {
   }
 }
 
-std::string slurp(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw_input_error(path.string(), "cannot open file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+// An atom id: a whole number (LAMMPS ids are integers; 1.5 is a typo, not atom 2).
+long atom_id(const std::string& s, const std::string& where) {
+  const double v = number(s, where);
+  if (!(v >= 1.0 && v <= 9.0e15) || v != std::floor(v)) throw_input_error(where, "atom id '" + s + "' is not a positive whole number");
+  return static_cast<long>(v);
+}
+
+// Each id once: two atoms with one id would silently become one (the later wins).
+void insert_atom(std::map<long, std::pair<ParticleSpec, std::size_t>>& atoms, long id, const ParticleSpec& p,
+                 std::size_t lineno, const std::string& where) {
+  auto [it, fresh] = atoms.emplace(id, std::make_pair(p, lineno));
+  if (!fresh) throw_input_error(where, "atom id " + std::to_string(id) + " appears twice (first at line " + std::to_string(it->second.second) + ")");
+}
+
+std::vector<ParticleSpec> in_id_order(const std::map<long, std::pair<ParticleSpec, std::size_t>>& atoms) {
+  std::vector<ParticleSpec> out;
+  out.reserve(atoms.size());
+  for (const auto& [id, p] : atoms) out.push_back(p.first);
+  return out;
+}
+
+std::vector<ParticleSpec> parse_lammps_data(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  std::string line;
+  std::map<long, std::pair<ParticleSpec, std::size_t>> atoms;
+  std::string section;
+  std::size_t lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    std::string where = file + ":" + std::to_string(lineno);
+    auto hash = line.find('#');
+    std::string body = line.substr(0, hash);
+    auto w = words(body);
+    if (w.empty()) continue;
+    if (w[0] == "Atoms" || w[0] == "Velocities" || w[0] == "Masses") {
+      section = w[0];
+      if (w[0] == "Atoms" && hash != std::string::npos && line.find("sphere", hash) == std::string::npos)
+        throw_input_error(where, "only atom_style sphere data files are read (Atoms # sphere)");
+      continue;
+    }
+    if (std::isalpha(static_cast<unsigned char>(w[0][0]))) {
+      section = "other";
+      continue;
+    }
+    if (section == "Atoms") {
+      if (w.size() < 7) throw_input_error(where, "an Atoms line needs id type diameter density x y z");
+      ParticleSpec p;
+      long id = atom_id(w[0], where);
+      p.fixed = number(w[1], where) == 2.0;
+      p.diameter = number(w[2], where);
+      double density = number(w[3], where);
+      p.mass = density * std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;
+      p.x = {number(w[4], where), number(w[5], where), number(w[6], where)};
+      insert_atom(atoms, id, p, lineno, where);
+    } else if (section == "Velocities") {
+      if (w.size() < 7) throw_input_error(where, "a Velocities line needs id vx vy vz wx wy wz");
+      long id = atom_id(w[0], where);
+      auto it = atoms.find(id);
+      if (it == atoms.end()) throw_input_error(where, "velocity for unknown atom " + w[0]);
+      it->second.first.v = {number(w[1], where), number(w[2], where), number(w[3], where)};
+      it->second.first.omega = {number(w[4], where), number(w[5], where), number(w[6], where)};
+    }
+  }
+  if (atoms.empty()) throw_input_error(file, "no atoms found (expected an Atoms # sphere section)");
+  return in_id_order(atoms);
+}
+
+std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::string> cols;
+  std::map<long, std::pair<ParticleSpec, std::size_t>> last, current;
+  std::size_t lineno = 0;
+  bool in_atoms = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.rfind("ITEM:", 0) == 0) {
+      in_atoms = line.rfind("ITEM: ATOMS", 0) == 0;
+      if (line.rfind("ITEM: TIMESTEP", 0) == 0 && !current.empty()) last.swap(current), current.clear();
+      if (in_atoms) {
+        cols = words(line.substr(11));
+        current.clear();
+      }
+      continue;
+    }
+    if (!in_atoms) continue;
+    std::string where = file + ":" + std::to_string(lineno);
+    auto w = words(line);
+    if (w.empty()) continue;
+    if (w.size() != cols.size()) throw_input_error(where, "row has " + std::to_string(w.size()) + " values for " + std::to_string(cols.size()) + " columns");
+    ParticleSpec p;
+    long id = -1;
+    bool has_x = false;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const std::string& n = cols[c];
+      if (n == "id") {
+        id = atom_id(w[c], where);
+        continue;
+      }
+      double v = number(w[c], where);
+      if (n == "x") p.x.x = v, has_x = true;
+      else if (n == "y") p.x.y = v;
+      else if (n == "z") p.x.z = v;
+      else if (n == "vx") p.v.x = v;
+      else if (n == "vy") p.v.y = v;
+      else if (n == "vz") p.v.z = v;
+      else if (n == "omegax") p.omega.x = v;
+      else if (n == "omegay") p.omega.y = v;
+      else if (n == "omegaz") p.omega.z = v;
+      else if (n == "diameter") p.diameter = v;
+      else if (n == "radius") p.diameter = 2 * v;
+      else if (n == "mass") p.mass = v;
+    }
+    if (id < 0 || !has_x) throw_input_error(where, "a dump needs the columns id x y z");
+    insert_atom(current, id, p, lineno, where);
+  }
+  if (!current.empty()) last.swap(current);
+  if (last.empty()) throw_input_error(file, "no ITEM: ATOMS snapshot found");
+  return in_id_order(last);
 }
 
 }  // namespace
@@ -133,113 +247,17 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
 }
 
 std::vector<ParticleSpec> read_lammps_data(const std::filesystem::path& path) {
-  std::istringstream in(slurp(path));
-  std::string line;
-  std::map<long, ParticleSpec> atoms;
-  std::string section;
-  std::size_t lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    std::string where = path.string() + ":" + std::to_string(lineno);
-    auto hash = line.find('#');
-    std::string body = line.substr(0, hash);
-    auto w = words(body);
-    if (w.empty()) continue;
-    if (w[0] == "Atoms" || w[0] == "Velocities" || w[0] == "Masses") {
-      section = w[0];
-      if (w[0] == "Atoms" && hash != std::string::npos && line.find("sphere", hash) == std::string::npos)
-        throw_input_error(where, "only atom_style sphere data files are read (Atoms # sphere)");
-      continue;
-    }
-    if (std::isalpha(static_cast<unsigned char>(w[0][0]))) {
-      section = "other";
-      continue;
-    }
-    if (section == "Atoms") {
-      if (w.size() < 7) throw_input_error(where, "an Atoms line needs id type diameter density x y z");
-      ParticleSpec p;
-      long id = std::lround(number(w[0], where));
-      p.fixed = number(w[1], where) == 2.0;
-      p.diameter = number(w[2], where);
-      double density = number(w[3], where);
-      p.mass = density * std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;
-      p.x = {number(w[4], where), number(w[5], where), number(w[6], where)};
-      atoms[id] = p;
-    } else if (section == "Velocities") {
-      if (w.size() < 7) throw_input_error(where, "a Velocities line needs id vx vy vz wx wy wz");
-      long id = std::lround(number(w[0], where));
-      auto it = atoms.find(id);
-      if (it == atoms.end()) throw_input_error(where, "velocity for unknown atom " + w[0]);
-      it->second.v = {number(w[1], where), number(w[2], where), number(w[3], where)};
-      it->second.omega = {number(w[4], where), number(w[5], where), number(w[6], where)};
-    }
-  }
-  if (atoms.empty()) throw_input_error(path.string(), "no atoms found (expected an Atoms # sphere section)");
-  std::vector<ParticleSpec> out;
-  for (auto& [id, p] : atoms) out.push_back(p);
-  return out;
+  return parse_lammps_data(read_input_file(path, "file"), path.string());
 }
 
 std::vector<ParticleSpec> read_lammps_dump(const std::filesystem::path& path) {
-  std::istringstream in(slurp(path));
-  std::string line;
-  std::vector<std::string> cols;
-  std::map<long, ParticleSpec> last, current;
-  std::size_t lineno = 0;
-  bool in_atoms = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.rfind("ITEM:", 0) == 0) {
-      in_atoms = line.rfind("ITEM: ATOMS", 0) == 0;
-      if (line.rfind("ITEM: TIMESTEP", 0) == 0 && !current.empty()) last.swap(current), current.clear();
-      if (in_atoms) {
-        cols = words(line.substr(11));
-        current.clear();
-      }
-      continue;
-    }
-    if (!in_atoms) continue;
-    std::string where = path.string() + ":" + std::to_string(lineno);
-    auto w = words(line);
-    if (w.empty()) continue;
-    if (w.size() != cols.size()) throw_input_error(where, "row has " + std::to_string(w.size()) + " values for " + std::to_string(cols.size()) + " columns");
-    ParticleSpec p;
-    long id = -1;
-    bool has_x = false;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-      const std::string& n = cols[c];
-      double v = number(w[c], where);
-      if (n == "id") id = std::lround(v);
-      else if (n == "x") p.x.x = v, has_x = true;
-      else if (n == "y") p.x.y = v;
-      else if (n == "z") p.x.z = v;
-      else if (n == "vx") p.v.x = v;
-      else if (n == "vy") p.v.y = v;
-      else if (n == "vz") p.v.z = v;
-      else if (n == "omegax") p.omega.x = v;
-      else if (n == "omegay") p.omega.y = v;
-      else if (n == "omegaz") p.omega.z = v;
-      else if (n == "diameter") p.diameter = v;
-      else if (n == "radius") p.diameter = 2 * v;
-      else if (n == "mass") p.mass = v;
-    }
-    if (id < 0 || !has_x) throw_input_error(where, "a dump needs the columns id x y z");
-    current[id] = p;
-  }
-  if (!current.empty()) last.swap(current);
-  if (last.empty()) throw_input_error(path.string(), "no ITEM: ATOMS snapshot found");
-  std::vector<ParticleSpec> out;
-  for (auto& [id, p] : last) out.push_back(p);
-  return out;
+  return parse_lammps_dump(read_input_file(path, "file"), path.string());
 }
 
 std::vector<ParticleSpec> read_lammps_particles(const std::filesystem::path& path) {
-  std::ifstream f(path);
-  if (!f) throw_input_error(path.string(), "cannot open particles file");
-  std::string first;
-  std::getline(f, first);
-  if (first.rfind("ITEM:", 0) == 0) return read_lammps_dump(path);
-  return read_lammps_data(path);
+  const std::string text = read_input_file(path, "particles file");
+  if (text.rfind("ITEM:", 0) == 0) return parse_lammps_dump(text, path.string());
+  return parse_lammps_data(text, path.string());
 }
 
 }  // namespace hscell::dem

@@ -8,6 +8,7 @@
 #include "common/csv_table.hpp"
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
 #include "dem/io/scene_keys.hpp"
 #include "dem/scene_check.hpp"
 
@@ -226,11 +227,7 @@ Scene load_scene_text(const std::string& text, const std::string& source) {
 }
 
 Scene load_scene_file(const std::filesystem::path& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw_input_error(path.string(), "cannot open scene file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return load_scene_text(ss.str(), path.string());
+  return load_scene_text(read_input_file(path, "scene file"), path.string());
 }
 
 void apply_override(Scene& scene, const std::string& assignment) {

@@ -3,6 +3,7 @@
 // message naming the place (file:line, key or column) and the reason, and no output folder or
 // file created. (Checkpoints: tests/cli/test_resume.cpp, BadCheckpointsAreRefused.)
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -139,6 +140,11 @@ TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
             {"particles.from", "grains.data", "outside the cell"}},
            {"overlapping grains", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 1 1 1.9 0.2 0 0.5\n",
             {"particles.from", "grains.data", "overlaps"}},
+           {"one id twice", head + "Atoms # sphere\n\n4 1 1 1.9 0 0 0.5\n4 1 1 1.9 3.0 0 0.5\n",
+            {"grains.data:13", "atom id 4 appears twice (first at line 12)"}},
+           {"fractional id", head + "Atoms # sphere\n\n1.5 1 1 1.9 0 0 0.5\n", {"grains.data:12", "atom id '1.5' is not a positive whole number"}},
+           {"one id twice in a dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id x y z\n3 0 0 0.5\n3 2 0 0.5\n",
+            {"grains.data:7", "atom id 3 appears twice (first at line 6)"}},
        }) {
     fs::path data = write("grains.data", c.text);
     fs::path scene = write("scene.toml",
@@ -147,6 +153,24 @@ TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
                                "normal = [0.0, 0.0, 1.0]\n");
     fs::path out = dir_ / "out";
     expect_refused("particles.from: " + c.name, "run " + q(scene) + " --out " + q(out) + " --quiet", c.expect, {out});
+  }
+}
+
+// A directory, a device or a FIFO where a file belongs is refused at once: /dev/zero given as
+// a scene, a campaign's base, a fit table or particles.from was once read without end.
+TEST_F(BadInput, DevicesDirectoriesAndPipesAreNotInputFiles) {
+  const fs::path fifo = dir_ / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path out = dir_ / "out";
+  for (const fs::path& bad : {fs::path("/dev/zero"), fifo, dir_}) {
+    const std::string kind = fs::is_directory(bad) ? "is a directory" : "is not a regular file";
+    expect_refused("scene " + bad.string(), "run " + q(bad) + " --out " + q(out) + " --quiet", {bad.string(), kind}, {out});
+    fs::path camp = write("camp.toml", "name = \"c\"\nbase = \"" + bad.string() + "\"\n");
+    expect_refused("campaign base " + bad.string(), "campaign " + q(camp) + " --out " + q(out) + " --quiet", {bad.string(), kind}, {out});
+    expect_refused("fit data " + bad.string(), "fit janssen --data " + q(bad) + " --x N --y s --out " + q(out) + " --quiet",
+                   {bad.string(), kind}, {out});
+    fs::path scene = write("scene.toml", "protocol = \"free\"\nparticles.from = \"" + bad.string() + "\"\n[run]\nduration = 0.01\n");
+    expect_refused("particles.from " + bad.string(), "run " + q(scene) + " --out " + q(out) + " --quiet", {bad.string(), kind}, {out});
   }
 }
 
