@@ -52,17 +52,31 @@ MassRange mass_range(const Scene& s) {
   return r;
 }
 
-// omega_0 of the stiffest contact. For Hertz the stiffness grows with overlap: the tangent
-// stiffness 1.5 kn sqrt(delta R_eff) is taken at an overlap of 5% of a diameter.
-double max_omega0(const Scene& s) {
+// A contact as the integrator sees it: undamped angular frequency omega_0 = sqrt(k/m_eff) and
+// damping rate c (LAMMPS's dashpot is m_eff gamma_n v, so c = gamma_n). For Hertz the stiffness
+// and the dashpot grow with the overlap: both are taken at an overlap of 5% of a diameter.
+struct ContactMode {
+  double omega0, c;
+};
+
+std::vector<ContactMode> contact_modes(const Scene& s) {
   MassRange m = mass_range(s);
-  double kpair = s.contact.kn, kwall = s.wall.kn;
+  double kpair = s.contact.kn, kwall = s.wall.kn, cpair = s.contact.gamma_n, cwall = s.wall.gamma_n;
   if (s.contact.model == "hertz") {
     double d = m.max_diameter;
-    kpair *= 1.5 * std::sqrt(0.05 * d * 0.25 * d);
-    kwall *= 1.5 * std::sqrt(0.05 * d * 0.5 * d);
+    const double fp = std::sqrt(0.05 * d * 0.25 * d), fw = std::sqrt(0.05 * d * 0.5 * d);
+    kpair *= 1.5 * fp, kwall *= 1.5 * fw, cpair *= fp, cwall *= fw;
   }
-  return std::max(std::sqrt(kpair / (0.5 * m.min_mass)), std::sqrt(kwall / m.min_mass));
+  return {{std::sqrt(kpair / (0.5 * m.min_mass)), cpair}, {std::sqrt(kwall / m.min_mass), cwall}};
+}
+
+// Velocity Verlet (central differences with the dashpot fed the half-step velocity, as LAMMPS
+// does) on a damped oscillator is stable for dt < (2/omega_0)(sqrt(1 + zeta^2) - zeta), zeta =
+// c/(2 omega_0) (Belytschko, Liu & Moran, Nonlinear Finite Elements, sec. 6.3): the damping lowers
+// the undamped 2/omega_0 of PHYSICS.md, by a third for Table 1's grain-grain contact.
+double damped_limit(const ContactMode& m) {
+  const double zeta = m.c / (2.0 * m.omega0);
+  return 2.0 / m.omega0 * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
 }  // namespace
@@ -72,7 +86,20 @@ void resolve_defaults(Scene& s) {
   if (std::isnan(s.wall.kt)) s.wall.kt = s.wall.kn * 2.0 / 7.0;
 }
 
-double stability_limit_dt(const Scene& s) { return 2.0 / max_omega0(s); }
+double stability_limit_dt(const Scene& s) {
+  double dt = INFINITY;
+  for (const ContactMode& m : contact_modes(s)) dt = std::min(dt, damped_limit(m));
+  return dt;
+}
+
+double packing_limit_dt(const Scene& s) {
+  // Gershgorin's bound on the highest frequency (and on its damping) of a grain touching 12
+  // others and 3 walls, the most a monodisperse packing in a cell corner allows: a pair contact
+  // adds 2 k_pair/m to the row sum (omega_0^2 = 2 k_pair/m), a wall k_wall/m.
+  const std::vector<ContactMode> m = contact_modes(s);
+  const double omega2 = 12.0 * 2.0 * 0.5 * m[0].omega0 * m[0].omega0 + 3.0 * m[1].omega0 * m[1].omega0;
+  return damped_limit({std::sqrt(omega2), 12.0 * m[0].c + 3.0 * m[1].c});
+}
 
 double shortest_contact_time(const Scene& s) {
   MassRange m = mass_range(s);
@@ -103,11 +130,21 @@ std::vector<std::string> validate_scene(const Scene& s) {
   const double dt_max = stability_limit_dt(s);
   if (s.run.dt >= dt_max)
     bad("run.dt", num(s.run.dt) + " is above the stability limit " + num(dt_max) +
-                      " (2/omega_0 of the stiffest contact)");
+                      " (of the stiffest contact with its damping: (2/omega_0)(sqrt(1+zeta^2)-zeta))");
   const double tc = shortest_contact_time(s);
   if (s.run.dt > tc / 10.0)
     warnings.push_back("run.dt = " + num(s.run.dt) + " resolves the shortest contact (t_c = " + num(tc) +
                        ") with fewer than 10 steps");
+  const double dt_packing = packing_limit_dt(s);
+  // A pour is always a dense pile: above this bound one heats up or chatters (README,
+  // numerical stability), which no measurement at rest survives.
+  if (s.protocol == "pour" && s.run.dt > dt_packing)
+    bad("run.dt", num(s.run.dt) + " is above " + num(dt_packing) +
+                      ", the stability bound of a grain with 12 neighbours and 3 walls (a pour is a dense pile)");
+  if (s.run.dt > dt_packing)
+    warnings.push_back("run.dt = " + num(s.run.dt) + " is above " + num(dt_packing) +
+                       ", the stability bound of a grain with 12 neighbours and 3 walls: a dense pile may chatter or be "
+                       "stopped by the watchdog (README, numerical stability)");
 
   if (s.protocol == "pour") {
     positive("cell.w", s.cell.w);

@@ -59,9 +59,77 @@ void check_world(const World& w, const WatchdogLimits& limits) {
         fail(w, "particle " + std::to_string(p.id[i]) + " is " + std::to_string(overlap / (2 * p.radius[i])) +
                     " of a diameter deep in wall '" + wall.name + "' (x " + vec(p.x[i]) + ", v " + vec(p.v[i]) + ")");
     }
+  if (limits.max_energy < 1e300) {
+    const double e = mechanical_energy(w);
+    if (e > limits.max_energy)
+      fail(w, "mechanical energy " + std::to_string(e) + " exceeds " + std::to_string(limits.max_energy) +
+                  ", what the contacts held when energy last came in: the integrator is adding energy (unstable time "
+                  "step; README, numerical stability)");
+  }
   if (moving && ke / moving > limits.max_ke_per_grain)
     fail(w, "kinetic energy per grain " + std::to_string(ke / moving) + " exceeds " +
                 std::to_string(limits.max_ke_per_grain) + ", more than the scene can give (no source): unstable");
+}
+
+double mechanical_energy(const World& w) {
+  const Particles& p = w.particles();
+  const Vec3 g = w.config().gravity;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i])
+      e += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]) - p.mass[i] * dot(g, p.x[i]);
+  return e;
+}
+
+namespace {
+
+// Energy of a normal spring at overlap delta, and the factor Hertz puts on both springs.
+double normal_energy(ContactModel model, double kn, double delta, double r_eff) {
+  if (model == ContactModel::hertz) return 0.4 * kn * std::sqrt(r_eff) * delta * delta * std::sqrt(delta);
+  return 0.5 * kn * delta * delta;
+}
+double hertz_factor(ContactModel model, double delta, double r_eff) {
+  return model == ContactModel::hertz ? std::sqrt(delta * r_eff) : 1.0;
+}
+
+}  // namespace
+
+double energy_ceiling(const World& w) {
+  const Particles& p = w.particles();
+  const ContactModel model = w.config().model;
+  double elastic = 0.0;
+  const NeighborList& nl = w.neighbors();
+  const ContactParams& cp = w.config().pair;
+  if (nl.owner().size() == nl.pairs())
+    for (std::size_t k = 0; k < nl.pairs(); ++k) {
+      const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
+      if (i >= p.size() || j >= p.size()) continue;
+      const double delta = p.radius[i] + p.radius[j] - norm(p.x[i] - p.x[j]);
+      if (delta <= 0.0) continue;
+      const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+      elastic += normal_energy(model, cp.kn, delta, r_eff);
+      if (nl.touching()[k]) elastic += 0.5 * cp.kt * hertz_factor(model, delta, r_eff) * norm2(nl.shear()[k]);
+    }
+  for (const Wall& wall : w.walls())
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.fixed[i] || p.x[i].x > wall.x_max) continue;
+      const double delta = p.radius[i] - dot(p.x[i] - wall.point, wall.normal);
+      if (delta <= 0.0) continue;
+      const double r_eff = p.radius[i];
+      const ContactParams& c = wall.params;
+      elastic += normal_energy(model, c.kn, delta, r_eff);
+      const double kt = c.kt * hertz_factor(model, delta, r_eff);
+      const double fn = c.kn * hertz_factor(model, delta, r_eff) * delta;
+      if (kt > 0.0) elastic += 0.5 * (c.mu * fn) * (c.mu * fn) / kt;
+    }
+  double ke = 0.0, floor = 0.0;
+  const double g = norm(w.config().gravity);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) {
+      ke += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]);
+      floor += 1e-3 * p.mass[i] * g * 2.0 * p.radius[i];
+    }
+  return mechanical_energy(w) + elastic + 0.05 * (ke + elastic) + floor;
 }
 
 }  // namespace hscell::dem

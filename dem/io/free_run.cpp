@@ -55,6 +55,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
       if (!p.fixed[i]) e += p.mass[i] * (-dot(s.gravity, p.x[i]) - lowest);
     if (moving) limits.max_ke_per_grain = 2.0 * e / moving + 1.0;
   }
+  limits.max_energy = energy_ceiling(world);
   check_world(world, limits);
   if (traj) traj->write(world);
   // The loop alone, as LAMMPS's "Loop time": the set-up is not a particle-step.

@@ -183,10 +183,14 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
   if (s_.pour.rough_bottom && !bottom_laid_) lay_rough_bottom(world, s_, rng_);
   bottom_laid_ = true;
   const auto check_steps = std::max<std::int64_t>(1, std::llround(kCheckInterval / s_.run.dt));
+  // Energy enters only with a batch; from the first look after it (neighbours and forces then
+  // fresh) until the next batch, it can only fall. Also after a resume.
+  bool rebase_energy = true;
   while (released_ < s_.pour.grains || settling_) {
     if (!settling_) {
       const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
       release_batch(world, count);
+      rebase_energy = true;
       batch_t0_ = world.time();
       settling_ = true;
     }
@@ -195,6 +199,7 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
     for (;;) {
       for (std::int64_t k = 0; k < check_steps; ++k) world.step();
       const double elapsed = world.time() - batch_t0_;
+      if (rebase_energy) limits_.max_energy = energy_ceiling(world), rebase_energy = false;
       check_world(world, limits_);
       PileState st = inspect(world, elapsed >= s_.pour.min_settle_time);
       progress.update(static_cast<double>(released_) / s_.pour.grains,

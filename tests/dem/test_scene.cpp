@@ -145,17 +145,33 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   EXPECT_NE(bad("wall.mu=-1").find("wall.mu"), std::string::npos);
   EXPECT_NE(bad("cell.w=0.9").find("cell.w: 0.9 is not wider than a grain"), std::string::npos);
   EXPECT_NE(bad("pour.grains=0").find("pour.grains"), std::string::npos);
-  // Verlet is unstable above 2/omega_0 = 0.0316 for the grain-grain contact of Table 1.
-  std::string e = bad("run.dt=0.04");
-  EXPECT_NE(e.find("run.dt: 0.04 is above the stability limit 0.0316"), std::string::npos) << e;
+  // Undamped, Verlet is unstable above 2/omega_0 = 0.0316 for the grain-grain contact of
+  // Table 1; its dashpot (zeta = 50 / (2 * 63.25)) lowers that to 0.0316 * 0.680 = 0.0215.
+  std::string e = bad("run.dt=0.022");
+  EXPECT_NE(e.find("run.dt: 0.022 is above the stability limit 0.0215"), std::string::npos) << e;
   Scene s;
   resolve_defaults(s);
-  EXPECT_NEAR(stability_limit_dt(s), 2.0 / std::sqrt(2000.0 / 0.5), 1e-12);
-  // Legal but under-resolved: a warning, not an error.
+  const double omega0 = std::sqrt(2000.0 / 0.5), zeta = 50.0 / (2.0 * omega0);
+  EXPECT_NEAR(stability_limit_dt(s), 2.0 / omega0 * (std::sqrt(1.0 + zeta * zeta) - zeta), 1e-15);
+  Scene undamped = s;
+  apply_override(undamped, "contact.gamma_n=0");
+  apply_override(undamped, "wall.gamma_n=0");
+  EXPECT_NEAR(stability_limit_dt(undamped), 2.0 / omega0, 1e-15);
+  // A pour is a dense pile: above the packing bound (0.00245 for Table 1) it is refused.
+  e = bad("run.dt=0.003");
+  EXPECT_NE(e.find("run.dt: 0.003 is above 0.00245"), std::string::npos) << e;
+  // In a free run it is legal but under-resolved: warnings, not errors (fewer than 10 steps
+  // per contact; above the bound for the stiffest corner of a packing).
+  s.protocol = "free";
+  s.particles.push_back({{0, 0, 0}, {}, {}, 1.0, 1.0});
   apply_override(s, "run.dt=0.01");
   auto warnings = validate_scene(s);
-  ASSERT_EQ(warnings.size(), 1u);
+  ASSERT_EQ(warnings.size(), 2u);
   EXPECT_NE(warnings[0].find("fewer than 10 steps"), std::string::npos);
+  EXPECT_NE(warnings[1].find("12 neighbours and 3 walls"), std::string::npos);
+  // The study's dt is below both.
+  apply_override(s, "run.dt=0.002");
+  EXPECT_TRUE(validate_scene(s).empty());
 }
 
 TEST(Scene, ExplicitParticlesAreChecked) {
