@@ -156,7 +156,28 @@ std::vector<std::uint32_t> NeighborList::cell_order(const Particles& p) const {
   for (double r : p.radius) rmax = std::max(rmax, r);
   CellGrid grid;
   grid.fill(p.x, 2.0 * rmax + skin_);
-  return grid.members();
+  // Interleaved bits of the cell coordinates (21 each): cells near in space are near on the
+  // curve in all three directions, not only along x as in the grid's own row order.
+  auto spread = [](std::uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<std::uint64_t> key(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    int c[3];
+    grid.coords(p.x[i], c);
+    key[i] = spread(static_cast<std::uint64_t>(c[0])) | spread(static_cast<std::uint64_t>(c[1])) << 1 |
+             spread(static_cast<std::uint64_t>(c[2])) << 2;
+  }
+  std::vector<std::uint32_t> order(p.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  return order;
 }
 
 }  // namespace hscell::dem

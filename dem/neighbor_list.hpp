@@ -52,7 +52,8 @@ class NeighborList {
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in);
 
-  // The order of particles by grid cell, for sorting the arrays for locality.
+  // The order of particles along a Morton (Z-order) curve through the cells of the list's grid,
+  // ties in index order: for sorting the arrays for locality.
   std::vector<std::uint32_t> cell_order(const Particles& p) const;
 
  private:

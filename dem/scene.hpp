@@ -51,6 +51,7 @@ struct Scene {
     std::int64_t seed = 1;
     double duration = 10.0;  // protocol free
     double skin = 0.3;
+    std::int64_t sort_every = 0;  // neighbour rebuilds between sorts along a Morton curve; 0: never
   } run;
 
   struct Pour {

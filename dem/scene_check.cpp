@@ -116,6 +116,7 @@ std::vector<std::string> validate_scene(const Scene& s) {
   check_contact("wall", s.wall);
   positive("run.dt", s.run.dt);
   positive("run.skin", s.run.skin);
+  if (s.run.sort_every < 0 || s.run.sort_every > 1000000) bad("run.sort_every", "must be between 0 (never) and 1000000");
   if (!std::isfinite(s.gravity.x) || !std::isfinite(s.gravity.y) || !std::isfinite(s.gravity.z))
     bad("gravity", "must be finite");
   if (s.output.trajectory_every < 0) bad("output.trajectory_every", "must be zero or positive");

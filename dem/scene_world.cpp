@@ -10,6 +10,7 @@ WorldConfig world_config(const Scene& s) {
   cfg.model = s.contact.model == "hertz" ? ContactModel::hertz : ContactModel::hooke;
   cfg.dt = s.run.dt;
   cfg.skin = s.run.skin;
+  cfg.sort_every = static_cast<int>(s.run.sort_every);
   cfg.gravity = s.gravity;
   cfg.integrator = s.run.integrator == "gear3" ? IntegratorKind::gear3 : IntegratorKind::verlet;
   return cfg;

@@ -49,6 +49,18 @@ void World::reorder(const std::vector<std::uint32_t>& order) {
   ready_ = false;
 }
 
+// Between the drift and the force computation: positions are new, forces are the last step's
+// (Verlet's second half kick uses only the new ones), every particle is started. The list is
+// rebuilt next, carrying histories by id.
+void World::sort_for_locality() {
+  StageScope s(timers_, Stage::neighbors);
+  const std::vector<std::uint32_t> order = nl_.cell_order(p_);
+  nl_.save_history(p_);
+  p_.permute(order);
+  wall_hist_.permute(order);
+  integrator_.permute(order);
+}
+
 void World::rebuild_neighbors() {
   StageScope s(timers_, Stage::neighbors);
   nl_.build(p_);
@@ -89,7 +101,10 @@ void World::step() {
     StageScope s(timers_, Stage::neighbors);
     rebuild = nl_.needs_rebuild(p_);
   }
-  if (rebuild) rebuild_neighbors();
+  if (rebuild) {
+    if (cfg_.sort_every > 0 && nl_.builds() % static_cast<std::size_t>(cfg_.sort_every) == 0) sort_for_locality();
+    rebuild_neighbors();
+  }
   compute_forces(true);
   {
     StageScope s(timers_, Stage::integrate);

@@ -21,6 +21,9 @@ struct WorldConfig {
   double skin = 0.3;
   Vec3 gravity{0.0, 0.0, -1.0};
   IntegratorKind integrator = IntegratorKind::verlet;
+  // Every sort_every-th neighbour rebuild first sorts the particles along a Morton curve of the
+  // cell grid, so that grains near in space are near in memory (0: never).
+  int sort_every = 0;
 };
 
 class World {
@@ -64,6 +67,7 @@ class World {
  private:
   void compute_forces(bool update_history);
   void rebuild_neighbors();
+  void sort_for_locality();
 
   WorldConfig cfg_;
   std::vector<Wall> walls_;

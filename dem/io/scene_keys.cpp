@@ -38,6 +38,7 @@ const std::vector<SceneKey>& scene_keys() {
       HS_INT("run.seed", run.seed, "random seed (grain placement)"),
       HS_REAL("run.duration", run.duration, "simulated time of a free run"),
       HS_REAL("run.skin", run.skin, "Verlet-list skin"),
+      HS_INT("run.sort_every", run.sort_every, "sort particles along a Morton curve every n-th neighbour rebuild (0: never)"),
       HS_INT("pour.grains", pour.grains, "total number of grains N"),
       HS_INT("pour.batch", pour.batch, "grains per batch"),
       HS_REAL("pour.settle_ke", pour.settle_ke, "kinetic energy per pile grain below which the pile is at rest"),

@@ -148,3 +148,39 @@ TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
   }
   EXPECT_GT(compared, 20u);
 }
+
+// Sorting along the Morton curve at rebuilds changes only where each grain sits in memory: a
+// heap poured with sorting at every rebuild ends where the unsorted one does, grain by grain
+// (to rounding: the forces are summed in another order), and the arrays were really reordered.
+TEST(NeighborList, SortingForLocalityChangesNothingButTheOrder) {
+  auto pour = [](int sort_every) {
+    WorldConfig cfg;
+    cfg.sort_every = sort_every;
+    const double b = 3.5;
+    World w(cfg, {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, {}},
+                  {"x0", {-b, 0, 0}, {1, 0, 0}, INFINITY, {}},
+                  {"x1", {b, 0, 0}, {-1, 0, 0}, INFINITY, {}},
+                  {"y0", {0, -b, 0}, {0, 1, 0}, INFINITY, {}},
+                  {"y1", {0, b, 0}, {0, -1, 0}, INFINITY, {}}});
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 150; ++i) w.add_particle({{3.0 * u(rng), 3.0 * u(rng), 1 + 0.12 * i}, {}, {}, 1.0, 1.0});
+    for (int s = 0; s < 1500; ++s) w.step();
+    return w;
+  };
+  const World plain = pour(0), sorted = pour(1);
+  ASSERT_GT(sorted.neighbors().builds(), 5u);
+  std::map<std::uint64_t, std::size_t> where;
+  for (std::size_t i = 0; i < plain.particles().size(); ++i) where[plain.particles().id[i]] = i;
+  std::size_t moved = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < sorted.particles().size(); ++i) {
+    const std::size_t j = where.at(sorted.particles().id[i]);
+    moved += i != j;
+    worst = std::max(worst, norm(sorted.particles().x[i] - plain.particles().x[j]));
+    worst = std::max(worst, norm(sorted.particles().omega[i] - plain.particles().omega[j]));
+  }
+  std::printf("    %zu of %zu grains elsewhere in memory; largest difference %.1e\n", moved, sorted.particles().size(), worst);
+  EXPECT_GT(moved, sorted.particles().size() / 2);
+  EXPECT_LT(worst, 1e-9);
+}

@@ -55,7 +55,9 @@ TEST(Stability, DtSweepOnASettledColumn) {
       EXPECT_NEAR(o.floor_force, 5.0, 1e-9) << dt;
       EXPECT_LT(o.kinetic_energy, 1e-20) << dt;
     }
-    if (dt >= limit) EXPECT_TRUE(o.caught) << "dt " << dt << " above the limit ran to the end";
+    if (dt >= limit) {
+      EXPECT_TRUE(o.caught) << "dt " << dt << " above the limit ran to the end";
+    }
     // In between, a chain of contacts is stiffer than one contact: the column may chatter (a
     // period-two oscillation that looks at rest, with a wrong load) and nothing in one state
     // shows it. The scene validation says so: a pour is refused there, a free run warned.
