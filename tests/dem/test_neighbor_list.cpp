@@ -43,6 +43,15 @@ Particles random_particles(std::size_t n, double box, unsigned seed, bool polydi
   return p;
 }
 
+// A bottom and four side walls around x, y in [-b, b].
+std::vector<Wall> box_walls(double b) {
+  return {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, {}},
+          {"x0", {-b, 0, 0}, {1, 0, 0}, INFINITY, {}},
+          {"x1", {b, 0, 0}, {-1, 0, 0}, INFINITY, {}},
+          {"y0", {0, -b, 0}, {0, 1, 0}, INFINITY, {}},
+          {"y1", {0, b, 0}, {0, -1, 0}, INFINITY, {}}};
+}
+
 }  // namespace
 
 TEST(NeighborList, EqualsBruteForceDenseAndDilute) {
@@ -94,11 +103,7 @@ TEST(NeighborList, NeverMissesAContactOverManyStepsAndRebuilds) {
 TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
   WorldConfig cfg;
   const double b = 2.5;
-  World w(cfg, {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, {}},
-                {"x0", {-b, 0, 0}, {1, 0, 0}, INFINITY, {}},
-                {"x1", {b, 0, 0}, {-1, 0, 0}, INFINITY, {}},
-                {"y0", {0, -b, 0}, {0, 1, 0}, INFINITY, {}},
-                {"y1", {0, b, 0}, {0, -1, 0}, INFINITY, {}}});
+  World w(cfg, box_walls(b));
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
@@ -157,11 +162,7 @@ TEST(NeighborList, SortingForLocalityChangesNothingButTheOrder) {
     WorldConfig cfg;
     cfg.sort_every = sort_every;
     const double b = 3.5;
-    World w(cfg, {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, {}},
-                  {"x0", {-b, 0, 0}, {1, 0, 0}, INFINITY, {}},
-                  {"x1", {b, 0, 0}, {-1, 0, 0}, INFINITY, {}},
-                  {"y0", {0, -b, 0}, {0, 1, 0}, INFINITY, {}},
-                  {"y1", {0, b, 0}, {0, -1, 0}, INFINITY, {}}});
+    World w(cfg, box_walls(b));
     std::mt19937_64 rng(4);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int i = 0; i < 150; ++i) w.add_particle({{3.0 * u(rng), 3.0 * u(rng), 1 + 0.12 * i}, {}, {}, 1.0, 1.0});
