@@ -1,4 +1,6 @@
 #include "campaign/runner.hpp"
+#include "common/input_error.hpp"
+#include "dem/io/scene_toml.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -52,7 +54,16 @@ CaseState case_state(const fs::path& dir, const std::string& scene_text) {
   if (j.is_discarded() || !j.is_object() || !j.value("complete", false)) return CaseState::partial;
   std::string scene = read_text(dir / "scene.toml", ok);
   if (!ok) return CaseState::partial;
-  return scene == scene_text ? CaseState::done : CaseState::stale;
+  if (scene == scene_text) return CaseState::done;
+  // Compared as scenes, not as text: a folder written before a key existed lacks its line, and
+  // is still the same run when the new key's default is what the campaign asks for now.
+  try {
+    const std::string as_read = dem::scene_to_toml(dem::load_scene_text(scene, (dir / "scene.toml").string()));
+    const std::string wanted = dem::scene_to_toml(dem::load_scene_text(scene_text, "campaign"));
+    return as_read == wanted ? CaseState::done : CaseState::stale;
+  } catch (const InputError&) {
+    return CaseState::stale;  // a key this hscell no longer knows, or a damaged file
+  }
 }
 
 void prepare_case(const CaseJob& job) {

@@ -3,6 +3,8 @@
 // skipped, what a half-written or changed case does, an interrupt, and the results table.
 #include <gtest/gtest.h>
 
+#include "common/atomic_file.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -153,6 +155,24 @@ TEST_F(CampaignRun, ChangedSceneRerunsEveryCase) {
   std::stringstream ss;
   ss << scene.rdbuf();
   EXPECT_NE(ss.str().find("grains = 90"), std::string::npos);
+}
+
+// A folder from an hscell that did not know a key yet (its scene.toml lacks the line) is the
+// same run when the key's default is what the campaign asks now; a different value is not.
+TEST_F(CampaignRun, FolderWrittenBeforeAKeyExistedIsStillDone) {
+  ASSERT_EQ(run(), 0);
+  const fs::path scene = case_dir(kFolders[0]) / "scene.toml";
+  std::stringstream ss;
+  ss << std::ifstream(scene).rdbuf();
+  std::string text = ss.str();
+  const auto at = text.find("sort_every = 0\n");
+  ASSERT_NE(at, std::string::npos);
+  write_file_atomic(scene, text.substr(0, at) + text.substr(at + 15));
+  ASSERT_EQ(run(), 0);
+  EXPECT_EQ(runs_of(case_dir(kFolders[0])), 1) << "rerun although only a defaulted key's line was missing";
+  write_file_atomic(scene, text.substr(0, at) + "sort_every = 7\n" + text.substr(at + 15));
+  ASSERT_EQ(run(), 0);
+  EXPECT_EQ(runs_of(case_dir(kFolders[0])), 2) << "a different value of the key must rerun the case";
 }
 
 TEST_F(CampaignRun, InterruptedCampaignResumesWhereItStopped) {
