@@ -85,10 +85,15 @@ WorldConfig config(const ContactParams& p, double dt, Vec3 gravity = {0, 0, -1})
   return cfg;
 }
 
-// A grain resting on a floor (at its equilibrium overlap), sliding along x at v0.
-World sliding_grain(const ContactParams& p, double v0) {
+// A grain resting on a floor (at its equilibrium overlap), given 1 d/t0 along x, after 5 time
+// units with friction mu on the floor.
+World slid(double mu) {
+  ContactParams p;
+  p.mu = mu;
   World w(config(p, 0.0005), {plane("floor", {0, 0, 0}, {0, 0, 1}, p)});
-  w.add_particle({{0, 0, 0.5 - 1.0 / p.kn}, {v0, 0, 0}, {}, 1.0, 1.0});
+  w.add_particle({{0, 0, 0.5 - 1.0 / p.kn}, {1.0, 0, 0}, {}, 1.0, 1.0});
+  const Outcome o = run(w, 5.0);
+  EXPECT_FALSE(o.caught) << *o.caught;
   return w;
 }
 
@@ -96,11 +101,7 @@ World sliding_grain(const ContactParams& p, double v0) {
 
 // mu = 0: nothing acts along the floor; the grain slides on at its speed, without spin.
 TEST(Stability, FrictionlessGrainSlidesOnExactly) {
-  ContactParams p;
-  p.mu = 0.0;
-  World w = sliding_grain(p, 1.0);
-  const Outcome o = run(w, 5.0);
-  ASSERT_FALSE(o.caught) << *o.caught;
+  const World w = slid(0.0);
   EXPECT_NEAR(w.particles().v[0].x, 1.0, 1e-12);
   EXPECT_NEAR(norm(w.particles().omega[0]), 0.0, 1e-12);
   std::printf("    mu = 0: v_x %.15f after 5 time units\n", w.particles().v[0].x);
@@ -109,11 +110,7 @@ TEST(Stability, FrictionlessGrainSlidesOnExactly) {
 // mu = 10: the grain sticks at once and rolls at 5/7 of its speed (angular momentum about the
 // contact point is conserved: m v0 r = m v r + (2/5) m r^2 v / r).
 TEST(Stability, VeryFrictionalGrainRollsAtFiveSevenths) {
-  ContactParams p;
-  p.mu = 10.0;
-  World w = sliding_grain(p, 1.0);
-  const Outcome o = run(w, 5.0);
-  ASSERT_FALSE(o.caught) << *o.caught;
+  const World w = slid(10.0);
   const double v = w.particles().v[0].x, spin = w.particles().omega[0].y * 0.5;
   std::printf("    mu = 10: v %.6f (5/7 = %.6f), omega r %.6f\n", v, 5.0 / 7.0, spin);
   EXPECT_NEAR(v, 5.0 / 7.0, 5e-3);
