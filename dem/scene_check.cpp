@@ -142,6 +142,13 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (s.protocol == "pour" && s.run.dt > dt_packing)
     bad("run.dt", num(s.run.dt) + " is above " + num(dt_packing) +
                       ", the stability bound of a grain with 12 neighbours and 3 walls (a pour is a dense pile)");
+  // Measured, not derived: Gear-3 pours of the default scene at dt 0.002 (0.82 of the packing
+  // bound) came to rest at theta 14 deg where Verlet, and Gear-3 at 0.001, give 25
+  // (campaigns/work_precision.toml, bench/README.md).
+  if (s.protocol == "pour" && s.run.integrator == "gear3" && s.run.dt > 0.5 * dt_packing)
+    warnings.push_back("run.dt = " + num(s.run.dt) + " with run.integrator = gear3 is above half the packing bound (" +
+                       num(0.5 * dt_packing) + "): Gear-3 pours were seen to flatten there (theta 14 instead of 25 deg "
+                       "at 0.002); use a smaller dt");
   if (s.run.dt > dt_packing)
     warnings.push_back("run.dt = " + num(s.run.dt) + " is above " + num(dt_packing) +
                        ", the stability bound of a grain with 12 neighbours and 3 walls: a dense pile may chatter or be "

@@ -172,6 +172,16 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   // The study's dt is below both.
   apply_override(s, "run.dt=0.002");
   EXPECT_TRUE(validate_scene(s).empty());
+  // Gear-3 flattens a pour at the study's dt (measured, bench/README.md): a warning there, none
+  // at half of it.
+  Scene g;
+  resolve_defaults(g);
+  apply_override(g, "run.integrator=gear3");
+  warnings = validate_scene(g);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("Gear-3 pours were seen to flatten"), std::string::npos) << warnings[0];
+  apply_override(g, "run.dt=0.001");
+  EXPECT_TRUE(validate_scene(g).empty());
 }
 
 TEST(Scene, ExplicitParticlesAreChecked) {
