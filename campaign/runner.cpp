@@ -1,6 +1,4 @@
 #include "campaign/runner.hpp"
-#include "common/input_error.hpp"
-#include "dem/io/scene_toml.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -19,6 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
+#include "common/input_error.hpp"
+#include "dem/io/scene_toml.hpp"
 
 extern char** environ;
 

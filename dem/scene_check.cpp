@@ -137,11 +137,12 @@ std::vector<std::string> validate_scene(const Scene& s) {
     warnings.push_back("run.dt = " + num(s.run.dt) + " resolves the shortest contact (t_c = " + num(tc) +
                        ") with fewer than 10 steps");
   const double dt_packing = packing_limit_dt(s);
+  const std::string above_packing =
+      num(s.run.dt) + " is above " + num(dt_packing) + ", the stability bound of a grain with 12 neighbours and 3 walls";
   // A pour is always a dense pile: above this bound one heats up or chatters (README,
   // numerical stability), which no measurement at rest survives.
   if (s.protocol == "pour" && s.run.dt > dt_packing)
-    bad("run.dt", num(s.run.dt) + " is above " + num(dt_packing) +
-                      ", the stability bound of a grain with 12 neighbours and 3 walls (a pour is a dense pile)");
+    bad("run.dt", above_packing + " (a pour is a dense pile)");
   // Measured, not derived: Gear-3 pours of the default scene at dt 0.002 (0.82 of the packing
   // bound) came to rest at theta 14 deg where Verlet, and Gear-3 at 0.001, give 25
   // (campaigns/work_precision.toml, bench/README.md).
@@ -150,9 +151,8 @@ std::vector<std::string> validate_scene(const Scene& s) {
                        num(0.5 * dt_packing) + "): Gear-3 pours were seen to flatten there (theta 14 instead of 25 deg "
                        "at 0.002); use a smaller dt");
   if (s.run.dt > dt_packing)
-    warnings.push_back("run.dt = " + num(s.run.dt) + " is above " + num(dt_packing) +
-                       ", the stability bound of a grain with 12 neighbours and 3 walls: a dense pile may chatter or be "
-                       "stopped by the watchdog (README, numerical stability)");
+    warnings.push_back("run.dt = " + above_packing +
+                       ": a dense pile may chatter or be stopped by the watchdog (README, numerical stability)");
 
   if (s.protocol == "pour") {
     positive("cell.w", s.cell.w);

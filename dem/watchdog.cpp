@@ -25,7 +25,7 @@ std::string vec(Vec3 a) {
 
 void check_world(const World& w, const WatchdogLimits& limits) {
   const Particles& p = w.particles();
-  double ke = 0;
+  double ke = 0, potential = 0;
   std::size_t moving = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!finite(p.x[i]) || !finite(p.v[i]) || !finite(p.omega[i]) || !finite(p.f[i]))
@@ -34,6 +34,7 @@ void check_world(const World& w, const WatchdogLimits& limits) {
     if (p.fixed[i]) continue;
     ++moving;
     ke += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]);
+    potential -= p.mass[i] * dot(w.config().gravity, p.x[i]);
   }
   const NeighborList& nl = w.neighbors();
   if (nl.pairs() && nl.owner().size() == nl.pairs()) {
@@ -59,13 +60,10 @@ void check_world(const World& w, const WatchdogLimits& limits) {
         fail(w, "particle " + std::to_string(p.id[i]) + " is " + std::to_string(overlap / (2 * p.radius[i])) +
                     " of a diameter deep in wall '" + wall.name + "' (x " + vec(p.x[i]) + ", v " + vec(p.v[i]) + ")");
     }
-  if (limits.max_energy < 1e300) {
-    const double e = mechanical_energy(w);
-    if (e > limits.max_energy)
-      fail(w, "mechanical energy " + std::to_string(e) + " exceeds " + std::to_string(limits.max_energy) +
-                  ", what the contacts held when energy last came in: the integrator is adding energy (unstable time "
-                  "step; README, numerical stability)");
-  }
+  if (ke + potential > limits.max_energy)
+    fail(w, "mechanical energy " + std::to_string(ke + potential) + " exceeds " + std::to_string(limits.max_energy) +
+                ", what the contacts held when energy last came in: the integrator is adding energy (unstable time "
+                "step; README, numerical stability)");
   if (moving && ke / moving > limits.max_ke_per_grain)
     fail(w, "kinetic energy per grain " + std::to_string(ke / moving) + " exceeds " +
                 std::to_string(limits.max_ke_per_grain) + ", more than the scene can give (no source): unstable");
@@ -73,12 +71,10 @@ void check_world(const World& w, const WatchdogLimits& limits) {
 
 double mechanical_energy(const World& w) {
   const Particles& p = w.particles();
-  const Vec3 g = w.config().gravity;
-  double e = 0.0;
+  double potential = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i])
-      e += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]) - p.mass[i] * dot(g, p.x[i]);
-  return e;
+    if (!p.fixed[i]) potential -= p.mass[i] * dot(w.config().gravity, p.x[i]);
+  return w.kinetic_energy() + potential;
 }
 
 namespace {
@@ -122,14 +118,11 @@ double energy_ceiling(const World& w) {
       const double fn = c.kn * hertz_factor(model, delta, r_eff) * delta;
       if (kt > 0.0) elastic += 0.5 * (c.mu * fn) * (c.mu * fn) / kt;
     }
-  double ke = 0.0, floor = 0.0;
+  double floor = 0.0;
   const double g = norm(w.config().gravity);
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i]) {
-      ke += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]);
-      floor += 1e-3 * p.mass[i] * g * 2.0 * p.radius[i];
-    }
-  return mechanical_energy(w) + elastic + 0.05 * (ke + elastic) + floor;
+    if (!p.fixed[i]) floor += 1e-3 * p.mass[i] * g * 2.0 * p.radius[i];
+  return mechanical_energy(w) + elastic + 0.05 * (w.kinetic_energy() + elastic) + floor;
 }
 
 }  // namespace hscell::dem

@@ -40,11 +40,15 @@ void World::remove_particles(const std::vector<std::uint8_t>& remove) {
   reorder(keep);
 }
 
-void World::reorder(const std::vector<std::uint32_t>& order) {
+void World::permute_particles(const std::vector<std::uint32_t>& order) {
   nl_.save_history(p_);
   p_.permute(order);
   wall_hist_.permute(order);
   integrator_.permute(order);
+}
+
+void World::reorder(const std::vector<std::uint32_t>& order) {
+  permute_particles(order);
   unstarted_from_ = std::min(unstarted_from_, order.size());
   ready_ = false;
 }
@@ -54,11 +58,7 @@ void World::reorder(const std::vector<std::uint32_t>& order) {
 // rebuilt next, carrying histories by id.
 void World::sort_for_locality() {
   StageScope s(timers_, Stage::neighbors);
-  const std::vector<std::uint32_t> order = nl_.cell_order(p_);
-  nl_.save_history(p_);
-  p_.permute(order);
-  wall_hist_.permute(order);
-  integrator_.permute(order);
+  permute_particles(nl_.cell_order(p_));
 }
 
 void World::rebuild_neighbors() {

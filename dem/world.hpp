@@ -68,6 +68,8 @@ class World {
   void compute_forces(bool update_history);
   void rebuild_neighbors();
   void sort_for_locality();
+  // Particles, wall histories and integrator state in the new order; pair histories saved by id.
+  void permute_particles(const std::vector<std::uint32_t>& order);
 
   WorldConfig cfg_;
   std::vector<Wall> walls_;
