@@ -87,7 +87,6 @@ int run_scene(const RunOptions& o) {
   fs::path dir = resuming      ? fs::path(o.resume_dir)
                  : o.out.empty() ? fs::path("runs") / (o.scene_file.empty() ? "default" : fs::path(o.scene_file).stem())
                                  : fs::path(o.out);
-  if (resuming && s.protocol != "pour") throw_input_error("--resume", "only pours are checkpointed; run a free scene again");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw_input_error("--out " + dir.string(), "cannot create the folder: " + ec.message());
@@ -104,7 +103,10 @@ int run_scene(const RunOptions& o) {
   World world = make_world(s, particles);
 
   if (s.protocol == "free") {
-    nlohmann::json j = run_free(world, s, dir, g_stop, progress);
+    const bool from_checkpoint = resuming && fs::exists(dir / kCheckpointFile);
+    if (resuming && !from_checkpoint) std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
+    nlohmann::json j = run_free(world, s, dir, g_stop, progress, {o.checkpoint_seconds, from_checkpoint});
+    if (from_checkpoint) std::cerr << "hscell: resumed " << dir.string() << "\n";
     std::printf("free run: %zu particles, %llu steps, t = %g, %.1f ns per particle-step -> %s\n", world.particles().size(),
                   static_cast<unsigned long long>(world.steps()), world.time(), j.value("ns_per_particle_step", 0.0),
                   dir.c_str());
@@ -163,9 +165,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RunOptions>();
   auto* sub = app.add_subcommand("run", "Run a scene (default: the built-in pour) and write its outputs");
   sub->add_option("scene", opts->scene_file, "scene file (TOML); none: the built-in default pour");
-  sub->add_option("--resume", opts->resume_dir, "continue the interrupted pour in this run folder from its checkpoint");
+  sub->add_option("--resume", opts->resume_dir, "continue the interrupted run in this folder from its checkpoint");
   sub->add_option("--checkpoint-every", opts->checkpoint_seconds,
-                  "seconds of wall time between checkpoints within a batch (one is written after every batch too)")
+                  "seconds of wall time between checkpoints (a pour writes one after every batch too, a free run at every tenth of its duration)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--out", opts->out, "output folder (default runs/<scene name>)");
   sub->add_option("--set", opts->sets, "override a scene key: --set key=value (repeatable)");

@@ -2,6 +2,7 @@ add_library(hscell_common
   input_error.cpp
   did_you_mean.cpp
   atomic_file.cpp
+  resumable_file.cpp
   csv_table.cpp
   input_file.cpp
   progress.cpp

@@ -1,7 +1,6 @@
 #include "dem/io/checkpoint.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <functional>
 
 #include "common/atomic_file.hpp"
 #include "common/binary_io.hpp"
@@ -13,24 +12,22 @@ namespace hscell::dem {
 namespace {
 
 constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
-constexpr std::uint32_t kVersion = 1;
+// 2: the protocol's tag after the scene hash, the World before the protocol's part.
+constexpr std::uint32_t kVersion = 2;
+enum class Kind : std::uint32_t { pour = 1, free = 2 };
 
 std::uint64_t scene_hash(const Scene& s) {
   const std::string text = scene_to_toml(s);
   return fnv1a64(text.data(), text.size());
 }
 
-}  // namespace
-
-void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const PourProtocol& pour,
-                      const CheckpointProgress& progress) {
+void write_envelope(const std::filesystem::path& path, const Scene& s, const World& w, Kind kind,
+                    const std::function<void(BinaryWriter&)>& protocol_part) {
   BinaryWriter body;
   body.pod(scene_hash(s));
-  body.pod<std::uint64_t>(progress.batch_rows);
-  body.pod(progress.last.has_value());
-  body.pod(progress.last.value_or(BatchRecord{}));
+  body.pod(kind);
   w.save(body);
-  pour.save(body);
+  protocol_part(body);
   BinaryWriter head;
   head.pod(kMagic);
   head.pod(kVersion);
@@ -39,7 +36,8 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
   write_file_atomic(path, head.bytes() + body.bytes());
 }
 
-CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, PourProtocol& pour) {
+void read_envelope(const std::filesystem::path& path, const Scene& s, World& w, Kind kind,
+                   const std::function<void(BinaryReader&)>& protocol_part) {
   const std::string bytes = read_input_file(path, "checkpoint");
   const std::string where = path.string();
   BinaryReader head(bytes, where);
@@ -59,14 +57,43 @@ CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scen
   BinaryReader body(body_bytes, where);
   if (body.pod<std::uint64_t>() != scene_hash(s))
     throw_input_error(where, "checkpoint was written for another scene than " + (path.parent_path() / "scene.toml").string());
-  CheckpointProgress p;
-  p.batch_rows = body.pod<std::uint64_t>();
-  const bool has_last = body.pod<bool>();
-  const BatchRecord last = body.pod<BatchRecord>();
-  if (has_last) p.last = last;
+  if (body.pod<Kind>() != kind) throw_input_error(where, "checkpoint was written by another protocol");
   w.load(body);
-  pour.load(body);
+  protocol_part(body);
   if (!body.at_end()) throw_input_error(where, "checkpoint has trailing data");
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const PourProtocol& pour,
+                      const CheckpointProgress& progress) {
+  write_envelope(path, s, w, Kind::pour, [&](BinaryWriter& out) {
+    out.pod<std::uint64_t>(progress.batch_rows);
+    out.pod(progress.last.has_value());
+    out.pod(progress.last.value_or(BatchRecord{}));
+    pour.save(out);
+  });
+}
+
+CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, PourProtocol& pour) {
+  CheckpointProgress p;
+  read_envelope(path, s, w, Kind::pour, [&](BinaryReader& in) {
+    p.batch_rows = in.pod<std::uint64_t>();
+    const bool has_last = in.pod<bool>();
+    const BatchRecord last = in.pod<BatchRecord>();
+    if (has_last) p.last = last;
+    pour.load(in);
+  });
+  return p;
+}
+
+void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const FreeRunProgress& progress) {
+  write_envelope(path, s, w, Kind::free, [&](BinaryWriter& out) { out.pod(progress); });
+}
+
+FreeRunProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w) {
+  FreeRunProgress p;
+  read_envelope(path, s, w, Kind::free, [&](BinaryReader& in) { in.pod(p); });
   return p;
 }
 

@@ -1,14 +1,16 @@
 #pragma once
-// Checkpoints of a pour: the whole state needed to continue exactly (particles, neighbour list
-// and histories, wall histories, integrator, protocol position and random state, how many rows
-// of batches.csv are done and the last of them). One file, written atomically (temporary
-// name, fsync, rename), versioned, with a checksum; a damaged, truncated or foreign file is
-// refused with a message, never loaded.
+// Checkpoints of a run: the whole state needed to continue exactly. Every protocol's file has
+// the same envelope (magic, version, length, checksum, the scene's hash, the World) and then
+// what the protocol itself needs: for a pour its position and random state and the rows of
+// batches.csv done; for a free run the watchdog's limits and the lengths of its streamed
+// outputs. One file, written atomically (temporary name, fsync, rename); a damaged, truncated
+// or foreign file, or one for another scene or protocol, is refused with a message, never loaded.
 #include <filesystem>
 #include <optional>
 
 #include "dem/pour/pour_protocol.hpp"
 #include "dem/scene.hpp"
+#include "dem/watchdog.hpp"
 #include "dem/world.hpp"
 
 namespace hscell::dem {
@@ -26,5 +28,16 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
 // Loads into a world and protocol made from the same scene. Throws InputError naming the file
 // and the reason when it cannot be used.
 CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, PourProtocol& pour);
+
+// Where a free run is: its limits are those of the state it started from, so they are kept.
+struct FreeRunProgress {
+  WatchdogLimits limits;
+  std::uint64_t trajectory_bytes = 0;
+  std::uint64_t walls_bytes = 0;
+  double loop_seconds = 0.0;  // wall time of the stepping so far, for the speed in the summary
+};
+
+void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const FreeRunProgress& progress);
+FreeRunProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w);
 
 }  // namespace hscell::dem

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "common/atomic_file.hpp"
+#include "dem/io/checkpoint.hpp"
 #include "dem/io/run_writers.hpp"
 #include "dem/watchdog.hpp"
 
@@ -34,34 +35,66 @@ nlohmann::json engine_summary(const World& w, double wall_time_s) {
   return j;
 }
 
+namespace {
+
+// Contacts only dissipate (or, undamped, conserve): the kinetic energy can never exceed the
+// initial kinetic plus potential energy (measured from the lowest grain) by much.
+WatchdogLimits limits_of_start(const World& world, const Scene& s) {
+  WatchdogLimits limits;
+  const Particles& p = world.particles();
+  double e = world.kinetic_energy(), lowest = 1e300;
+  std::size_t moving = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) lowest = std::min(lowest, -dot(s.gravity, p.x[i])), ++moving;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) e += p.mass[i] * (-dot(s.gravity, p.x[i]) - lowest);
+  if (moving) limits.max_ke_per_grain = 2.0 * e / moving + 1.0;
+  limits.max_energy = energy_ceiling(world);
+  return limits;
+}
+
+}  // namespace
+
 nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::path& dir, const std::atomic<bool>& stop,
-                        Progress& progress) {
+                        Progress& progress, const FreeRunCheckpoints& checkpoints) {
+  const auto ck_path = dir / kCheckpointFile;
+  FreeRunProgress at;
+  const bool resumed = checkpoints.resume && std::filesystem::exists(ck_path);
+  if (resumed) {
+    at = read_checkpoint(ck_path, s, world);
+  } else {
+    world.setup();
+    at.limits = limits_of_start(world, s);
+  }
+  if (resumed) {
+    if (s.output.trajectory_every > 0) ResumableOfstream::check_can_continue(dir / "trajectory.csv", at.trajectory_bytes);
+    if (s.output.walls_every > 0) ResumableOfstream::check_can_continue(dir / "walls.csv", at.walls_bytes);
+  }
   std::optional<TrajectoryWriter> traj;
   std::optional<WallsWriter> walls;
-  if (s.output.trajectory_every > 0) traj.emplace(dir / "trajectory.csv", s.output.trajectory_ids);
-  if (s.output.walls_every > 0) walls.emplace(dir / "walls.csv");
+  auto from = [&](std::uint64_t bytes) { return resumed ? std::optional<std::uint64_t>(bytes) : std::nullopt; };
+  if (s.output.trajectory_every > 0) traj.emplace(dir / "trajectory.csv", s.output.trajectory_ids, from(at.trajectory_bytes));
+  if (s.output.walls_every > 0) walls.emplace(dir / "walls.csv", from(at.walls_bytes));
   const auto steps = static_cast<std::uint64_t>(std::llround(s.run.duration / s.run.dt));
-  world.setup();
-  // Contacts only dissipate (or, undamped, conserve): the kinetic energy can never exceed the
-  // initial kinetic plus potential energy (measured from the lowest grain) by much.
-  WatchdogLimits limits;
-  {
-    const Particles& p = world.particles();
-    double e = world.kinetic_energy(), lowest = 1e300;
-    std::size_t moving = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (!p.fixed[i]) lowest = std::min(lowest, -dot(s.gravity, p.x[i])), ++moving;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (!p.fixed[i]) e += p.mass[i] * (-dot(s.gravity, p.x[i]) - lowest);
-    if (moving) limits.max_ke_per_grain = 2.0 * e / moving + 1.0;
+  const WatchdogLimits limits = at.limits;
+  if (!resumed) {
+    check_world(world, limits);
+    if (traj) traj->write(world);
   }
-  limits.max_energy = energy_ceiling(world);
-  check_world(world, limits);
-  if (traj) traj->write(world);
   // The loop alone, as LAMMPS's "Loop time": the set-up is not a particle-step.
   const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const double seconds_before = at.loop_seconds;
+  auto checkpoint = [&] {
+    if (traj) at.trajectory_bytes = traj->sync();
+    if (walls) at.walls_bytes = walls->sync();
+    at.loop_seconds = seconds_before + elapsed();
+    write_checkpoint(ck_path, s, world, at);
+  };
+  const std::uint64_t tenth = std::max<std::uint64_t>(1, steps / 10);
+  double last_checkpoint = 0.0;
   bool interrupted = false;
-  for (std::uint64_t n = 1; n <= steps; ++n) {
+  for (std::uint64_t n = world.steps() + 1; n <= steps; ++n) {
     if (stop.load(std::memory_order_relaxed)) {
       interrupted = true;
       break;
@@ -71,12 +104,18 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
     if (traj && n % s.output.trajectory_every == 0) traj->write(world);
     if (walls && n % s.output.walls_every == 0) walls->write(world);
     progress.update(static_cast<double>(n) / steps, "t = " + std::to_string(world.time()));
+    // Not after the last step: a finished run needs none, and a resumed run must take a step
+    // before it has wall loads to report.
+    if (n < steps && (n % tenth == 0 || elapsed() - last_checkpoint >= checkpoints.every_seconds)) {
+      checkpoint();
+      last_checkpoint = elapsed();
+    }
   }
   progress.finish();
+  if (interrupted) checkpoint();
   if (traj) traj->finish();
   if (walls) walls->finish();
-  double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json j = engine_summary(world, wall_time);
+  nlohmann::json j = engine_summary(world, seconds_before + elapsed());
   j["protocol"] = "free";
   j["N"] = world.particles().size();
   j["ke_per_grain"] = world.particles().size() ? world.kinetic_energy() / world.particles().size() : 0.0;

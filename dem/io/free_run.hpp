@@ -12,9 +12,17 @@
 
 namespace hscell::dem {
 
+struct FreeRunCheckpoints {
+  // Wall-time seconds between checkpoints; one is also written at every tenth of the run and
+  // when the run is stopped.
+  double every_seconds = 120.0;
+  // Continue from DIR/checkpoint.bin (a world made from the same scene, not yet set up).
+  bool resume = false;
+};
+
 // Runs to the end or until `stop` is set; returns the summary (also written to DIR).
 nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::path& dir, const std::atomic<bool>& stop,
-                        Progress& progress);
+                        Progress& progress, const FreeRunCheckpoints& checkpoints = {});
 
 // Summary fields every protocol reports: steps, times, speed, stages, walls.
 nlohmann::json engine_summary(const World& w, double wall_time_s);

@@ -6,9 +6,19 @@
 
 namespace hscell::dem {
 
-TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, const std::vector<std::int64_t>& ids) : file_(path) {
+namespace {
+
+ResumableOfstream open_stream(const std::filesystem::path& path, std::optional<std::uint64_t> resume_bytes) {
+  return resume_bytes ? ResumableOfstream(path, *resume_bytes) : ResumableOfstream(path);
+}
+
+}  // namespace
+
+TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, const std::vector<std::int64_t>& ids,
+                                   std::optional<std::uint64_t> resume_bytes)
+    : file_(open_stream(path, resume_bytes)) {
   for (auto id : ids) ids_.insert(static_cast<std::uint64_t>(id));
-  file_.stream() << "step,t,id,x,y,z,vx,vy,vz,wx,wy,wz\n";
+  if (!resume_bytes) file_.stream() << "step,t,id,x,y,z,vx,vy,vz,wx,wy,wz\n";
 }
 
 void TrajectoryWriter::write(const World& w) {
@@ -28,7 +38,10 @@ void TrajectoryWriter::write(const World& w) {
   }
 }
 
-WallsWriter::WallsWriter(const std::filesystem::path& path) : file_(path) { file_.stream() << "step,t,wall,Fx,Fy,Fz\n"; }
+WallsWriter::WallsWriter(const std::filesystem::path& path, std::optional<std::uint64_t> resume_bytes)
+    : file_(open_stream(path, resume_bytes)) {
+  if (!resume_bytes) file_.stream() << "step,t,wall,Fx,Fy,Fz\n";
+}
 
 void WallsWriter::write(const World& w) {
   auto& out = file_.stream();

@@ -1,11 +1,12 @@
-// Checkpoint and restart: a pour killed (SIGKILL) at random moments and resumed, as often as
-// it takes, ends with the same batches.csv, byte for byte, as a pour never interrupted; a
-// folder killed before its first checkpoint starts again; a damaged, truncated, foreign or
+// Checkpoint and restart: a pour or a free run killed (SIGKILL) at random moments and resumed,
+// as often as it takes, ends with the same outputs, byte for byte, as a run never interrupted;
+// a folder killed before its first checkpoint starts again; a damaged, truncated, foreign or
 // mismatched checkpoint is refused with exit code 2.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -40,6 +41,44 @@ const fs::path& reference() {
   static const fs::path dir = [] {
     fs::path d = fresh_dir("resume_reference");
     auto r = run_hscell("run --out '" + d.string() + "'" + kPour);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return d;
+  }();
+  return dir;
+}
+
+// A free run of 216 grains dropped as a lattice into a box: collisions, wall contacts and
+// histories from the first steps on, about a second of stepping.
+std::string free_scene_text() {
+  std::ostringstream t;
+  t << "protocol = \"free\"\n[run]\ndt = 0.002\nduration = 40.0\n[output]\ntrajectory_every = 1000\nwalls_every = 50\n";
+  const char* planes[][3] = {{"floor", "[0.0, 0.0, 0.0]", "[0.0, 0.0, 1.0]"},
+                             {"left", "[0.0, 0.0, 0.0]", "[1.0, 0.0, 0.0]"},
+                             {"right", "[7.0, 0.0, 0.0]", "[-1.0, 0.0, 0.0]"},
+                             {"front", "[0.0, 0.0, 0.0]", "[0.0, 1.0, 0.0]"},
+                             {"rear", "[0.0, 7.0, 0.0]", "[0.0, -1.0, 0.0]"}};
+  for (auto& p : planes) t << "[[plane]]\nname = \"" << p[0] << "\"\npoint = " << p[1] << "\nnormal = " << p[2] << "\n";
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      for (int k = 0; k < 6; ++k)
+        t << "[[particle]]\nx = [" << 0.6 + 1.15 * i << ", " << 0.6 + 1.15 * j << ", " << 1.0 + 1.3 * k << "]\nv = ["
+          << 0.1 * ((i * 7 + j * 3 + k) % 5 - 2) << ", " << 0.1 * ((i + j * 5 + k * 3) % 5 - 2) << ", 0.0]\n";
+  return t.str();
+}
+
+const fs::path& free_scene() {
+  static const fs::path file = [] {
+    fs::path f = fresh_dir("resume_free_scene.toml");
+    std::ofstream(f) << free_scene_text();
+    return f;
+  }();
+  return file;
+}
+
+const fs::path& free_reference() {
+  static const fs::path dir = [] {
+    fs::path d = fresh_dir("resume_free_reference");
+    auto r = run_hscell("run '" + free_scene().string() + "' --out '" + d.string() + "' --quiet");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
   }();
@@ -125,6 +164,91 @@ TEST(Resume, BadCheckpointsAreRefused) {
   other.replace(other.find("mu = 0.5"), 8, "mu = 0.4");
   std::ofstream(d / "scene.toml", std::ios::trunc) << other;
   auto r = run_hscell("run --resume '" + d.string() + "' --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("another scene"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
+
+TEST(Resume, AFreeRunKilledAndResumedEqualsUninterrupted) {
+  const std::string want_traj = read_text(free_reference() / "trajectory.csv");
+  const std::string want_walls = read_text(free_reference() / "walls.csv");
+  ASSERT_GT(std::count(want_traj.begin(), want_traj.end(), '\n'), 216 * 20);
+  ASSERT_FALSE(want_walls.empty());
+  const std::string start = "run '" + free_scene().string() + "' --checkpoint-every 0.05 --quiet --out ";
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> when(0.1, 0.5);
+  int resumed_from_checkpoint = 0;
+  for (int trial = 0; trial < 2; ++trial) {
+    fs::path d = fresh_dir("resume_free_" + std::to_string(trial));
+    run_and_kill(start + "'" + d.string() + "'", when(rng));
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      if (fs::exists(d / "checkpoint.bin")) ++resumed_from_checkpoint;
+      const std::string cmd =
+          fs::exists(d / "scene.toml") ? "run --resume '" + d.string() + "' --quiet" : start + "'" + d.string() + "'";
+      if (attempt % 2 == 0) {
+        run_and_kill(cmd, when(rng));
+        continue;
+      }
+      auto r = run_hscell(cmd);
+      ASSERT_EQ(r.exit_code, 0) << r.output;
+      break;
+    }
+    // No row written twice or lost, though a killed run wrote rows after its last checkpoint.
+    EXPECT_EQ(read_text(d / "trajectory.csv"), want_traj) << "trial " << trial;
+    EXPECT_EQ(read_text(d / "walls.csv"), want_walls) << "trial " << trial;
+    EXPECT_FALSE(fs::exists(d / "trajectory.csv.partial"));
+    auto a = nlohmann::json::parse(read_text(free_reference() / "summary.json"));
+    auto b = nlohmann::json::parse(read_text(d / "summary.json"));
+    for (const char* k : {"N", "steps", "t", "ke_per_grain", "walls"}) EXPECT_EQ(a[k], b[k]) << k;
+    EXPECT_EQ(b["interrupted"], false);
+    fs::remove_all(d);
+  }
+  EXPECT_GT(resumed_from_checkpoint, 0);
+}
+
+TEST(Resume, AStoppedFreeRunLeavesValidOutputsAndContinues) {
+  fs::path d = fresh_dir("resume_free_stopped");
+  // SIGINT: the run stops after the current step, commits what it wrote and checkpoints.
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    std::string cmd = std::string("exec '") + HSCELL_BINARY + "' run '" + free_scene().string() + "' --quiet --out '" +
+                      d.string() + "' > /dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130);
+  auto stopped = nlohmann::json::parse(read_text(d / "summary.json"));
+  EXPECT_EQ(stopped["interrupted"], true);
+  const std::string part = read_text(d / "walls.csv");
+  const std::string want = read_text(free_reference() / "walls.csv");
+  ASSERT_FALSE(part.empty());
+  EXPECT_EQ(part.back(), '\n');
+  EXPECT_EQ(want.compare(0, part.size(), part), 0) << "the stopped run's walls.csv is a prefix of the full one";
+  auto r = run_hscell("run --resume '" + d.string() + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_text(d / "walls.csv"), want);
+  EXPECT_EQ(read_text(d / "trajectory.csv"), read_text(free_reference() / "trajectory.csv"));
+  fs::remove_all(d);
+}
+
+TEST(Resume, AFreeRunFolderChangedAfterItsCheckpointIsRefused) {
+  fs::path d = fresh_dir("resume_free_changed");
+  fs::create_directories(d);
+  fs::copy(free_reference(), d, fs::copy_options::recursive);
+  ASSERT_TRUE(fs::exists(d / "checkpoint.bin"));
+  // The checkpoint says walls.csv was longer than the file now is.
+  fs::resize_file(d / "walls.csv", 10);
+  auto r = run_hscell("run --resume '" + d.string() + "' --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("walls.csv"), std::string::npos) << r.output;
+  // A pour's checkpoint in a free run's folder is refused too (another scene).
+  fs::copy_file(reference() / "checkpoint.bin", d / "checkpoint.bin", fs::copy_options::overwrite_existing);
+  r = run_hscell("run --resume '" + d.string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("another scene"), std::string::npos) << r.output;
   fs::remove_all(d);
