@@ -189,8 +189,14 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
   // Report costs as chi2 in the data's units, not in the solver's scaled ones.
   out.solver.initial_cost /= solver_scale * solver_scale;
   out.solver.final_cost /= solver_scale * solver_scale;
+  auto hint = [&](std::span<const double> p) { return m.explain ? m.explain(d, p) : std::string(); };
   if (!out.solver.converged) {
-    out.failure = "the fit did not converge: " + out.solver.stop_reason;
+    const std::vector<double> last = external(m, out.solver.parameters);
+    std::ostringstream msg;
+    msg << "the fit did not converge: " << out.solver.stop_reason << "; it stopped at";
+    for (std::size_t j = 0; j < k; ++j) msg << (j ? ", " : " ") << m.parameters[j] << " = " << last[j];
+    if (const std::string h = hint(last); !h.empty()) msg << ": " << h;
+    out.failure = msg.str();
     return out;
   }
 
@@ -201,6 +207,7 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
   std::string at_bound = bound_message(m, r.values, open_hit);
   if (open_hit) {
     out.failure = "the fit ran out of the law's domain: " + at_bound;
+    if (const std::string h = hint(r.values); !h.empty()) out.failure += "; " + h;
     return out;
   }
   r.n = n;
@@ -222,6 +229,7 @@ FitOutcome fit(const Model& m, const FitData& d, const FitOptions& options) {
   for (std::size_t j = 0; j < k; ++j) r.standard_errors[j] = std::sqrt(r.covariance[j * k + j]);
   add_information_criteria(r, d, k);
   add_warnings(r, m);
+  if (const std::string h = hint(r.values); !h.empty()) r.warnings.push_back(h);
   out.result = std::move(r);
   return out;
 }

@@ -34,6 +34,10 @@ struct Model {
   std::function<std::vector<double>(const FitData&)> initial_guess;
   // Model-specific domain check on the data (e.g. x >= 0 under a square root); throws InputError.
   std::function<void(const FitData&)> check_domain;
+  // What the parameters say about the data, when they are where the data cannot pin them (e.g.
+  // a saturation length far beyond the data: no saturation seen); empty when nothing is
+  // wrong. Optional. Added to a failed fit's message and to a converged fit's warnings.
+  std::function<std::string(const FitData&, std::span<const double> p)> explain;
 
   std::size_t size() const { return parameters.size(); }
   std::size_t index_of(const std::string& parameter) const;  // throws std::out_of_range

@@ -1,5 +1,7 @@
 // The Janssen family: saturation of a stress with depth (or with mass, or with sqrt(N)).
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <limits>
 
 #include "common/input_error.hpp"
@@ -39,7 +41,24 @@ std::vector<double> guess_saturation(const FitData& d, double (*depth)(double)) 
 double identity(double x) { return x; }
 double square_root(double x) { return std::sqrt(x); }
 
-Model saturation_model(std::string name, std::string formula, double (*depth)(double)) {
+// A decay length many times the deepest point means the data rise almost linearly: y_sat and
+// l then only enter as their ratio, and neither is measured.
+constexpr double kUnseenSaturation = 10.0;
+
+std::string explain_saturation(const FitData& d, std::span<const double> p, double (*depth)(double),
+                               const std::string& depth_name) {
+  double deepest = 0.0;
+  for (double x : d.x) deepest = std::max(deepest, depth(x));
+  if (!(p[1] > kUnseenSaturation * deepest)) return {};
+  std::ostringstream s;
+  s << "no saturation in the data: the decay length l = " << p[1] << " is more than " << kUnseenSaturation
+    << " times the largest " << depth_name << " (" << deepest << "): over the data the law is a straight line, so y_sat and l"
+    << " are not determined separately; data at larger " << d.x_name << " are needed";
+  return s.str();
+}
+
+// `in_depth` names the depth variable in terms of the data's x ("x", "sqrt(x)").
+Model saturation_model(std::string name, std::string formula, double (*depth)(double), std::string in_depth) {
   Model m;
   m.name = std::move(name);
   m.formula = std::move(formula);
@@ -52,19 +71,24 @@ Model saturation_model(std::string name, std::string formula, double (*depth)(do
     g[1] = -p[0] * e * z / (p[1] * p[1]);
   };
   m.initial_guess = [depth](const FitData& d) { return guess_saturation(d, depth); };
+  m.explain = [depth, in_depth](const FitData& d, std::span<const double> p) {
+    std::string name = in_depth;
+    name.replace(name.find('x'), 1, d.x_name);
+    return explain_saturation(d, p, depth, name);
+  };
   return m;
 }
 
 }  // namespace
 
 Model janssen() {
-  Model m = saturation_model("janssen", "y = y_sat (1 - exp(-x / l))", identity);
+  Model m = saturation_model("janssen", "y = y_sat (1 - exp(-x / l))", identity, "x");
   m.check_domain = [](const FitData&) {};
   return m;
 }
 
 Model janssen_sqrt() {
-  Model m = saturation_model("janssen-sqrt", "y = y_sat (1 - exp(-sqrt(x) / l))", square_root);
+  Model m = saturation_model("janssen-sqrt", "y = y_sat (1 - exp(-sqrt(x) / l))", square_root, "sqrt(x)");
   m.check_domain = [](const FitData& d) {
     for (std::size_t i = 0; i < d.size(); ++i)
       if (d.x[i] < 0.0)

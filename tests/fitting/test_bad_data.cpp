@@ -194,3 +194,39 @@ TEST(FailedFits, ALayerDepthOfZeroIsAllowed) {
 
 }  // namespace
 }  // namespace hscell::fitting
+
+namespace hscell::fitting {
+
+namespace {
+
+std::string everything_said(const FitOutcome& f) {
+  if (!f.ok()) return f.failure;
+  std::string s;
+  for (const auto& w : f.result->warnings) s += w + "\n";
+  return s;
+}
+
+}  // namespace
+
+TEST(FailedFits, AStressStillRisingLinearlyIsSaidToShowNoSaturation) {
+  // sigma_b of a small pile: still growing like sqrt(N), l runs off far beyond the data.
+  FitData rising;
+  rising.x_name = "N";
+  rising.y_name = "sigma_b";
+  for (double n : linspace(300.0, 3000.0, 10)) {
+    rising.x.push_back(n);
+    rising.y.push_back(0.15 * std::sqrt(n) * (1.0 + 0.01 * std::sin(n)));
+  }
+  const std::string said = everything_said(fit(janssen_sqrt(), rising));
+  EXPECT_NE(said.find("no saturation in the data"), std::string::npos) << said;
+  EXPECT_NE(said.find("sqrt(N)"), std::string::npos) << said;
+  // Data that do saturate (l = 20 against sqrt(N) up to 200): fitted, and no such remark.
+  FitData saturating = exact_data(janssen_sqrt(), linspace(500.0, 40000.0, 12), {8.0, 20.0});
+  saturating.x_name = "N";
+  FitOutcome f = fit(janssen_sqrt(), saturating);
+  ASSERT_TRUE(f.ok()) << f.failure;
+  EXPECT_NEAR(f.value("l"), 20.0, 1e-6);
+  EXPECT_EQ(everything_said(f).find("no saturation"), std::string::npos) << everything_said(f);
+}
+
+}  // namespace hscell::fitting
