@@ -389,7 +389,7 @@ std::string folder_name(const std::vector<Assignment>& params, std::int64_t seed
       const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
                       c == '+' || c == '-';
       if (ok) r += c;
-      else if (c != '"' && c != ' ' && (r.empty() || r.back() != '_')) r += '_';
+      else if (c != '"' && c != ' ' && !r.empty() && r.back() != '_') r += '_';
     }
     while (!r.empty() && r.back() == '_') r.pop_back();
     return r;

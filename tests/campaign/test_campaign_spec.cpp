@@ -176,7 +176,7 @@ TEST(CampaignSpec, TooManyCasesAreRefusedBeforeTheyAreBuilt) {
 
 TEST(CampaignSpec, FolderNamesAreSafe) {
   EXPECT_EQ(folder_name({{"contact.model", "\"hertz\""}, {"gravity", "[0.0, 0.0, -1.0]"}}, 2),
-            "contact.model-hertz_gravity-_0.0_0.0_-1.0_seed-2");
+            "contact.model-hertz_gravity-0.0_0.0_-1.0_seed-2");
   EXPECT_EQ(folder_name({}, 1), "seed-1");
 }
 
