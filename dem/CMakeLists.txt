@@ -29,6 +29,7 @@ target_sources(hscell_dem PRIVATE
 target_sources(hscell_dem PRIVATE
   pour/pile_geometry.cpp
   pour/pile_stresses.cpp
+  pour/depth_profile.cpp
   pour/contact_clusters.cpp
   pour/release_box.cpp
   pour/pour_protocol.cpp

@@ -6,6 +6,7 @@ hscell_test(test_dem_physics SOURCES
   test_lammps_crosscheck.cpp
   test_scene.cpp
   test_pour_measures.cpp
+  test_depth_profile.cpp
   test_pour.cpp
   test_pour_release.cpp
   test_threads.cpp
