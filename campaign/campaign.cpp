@@ -337,7 +337,9 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
     ModelSpec m;
     m.name = req_string(*t, "name", where, "[[model]]");
     if (t->get("model")) m.model = req_string(*t, "model", where, "[[model]]");
-    if (m.model != "heap") throw_input_error(where, "[[model]] model must be 'heap' (the one that reads a run folder)");
+    if (m.model != "heap" && m.model != "slab" && m.model != "hydrostatic")
+      throw_input_error(where, "[[model]] model must be 'heap', 'slab' or 'hydrostatic' (those that read a run folder), not '" +
+                                   m.model + "'");
     if (auto c = (*t)["case"].value<std::int64_t>()) {
       if (*c < 0) throw_input_error(where, "[[model]] case must be >= 0");
       m.case_index = static_cast<std::size_t>(*c);

@@ -18,7 +18,7 @@
 //   seeds = 1
 //   set = {"pour.grains" = 600}
 //   [[fit]]   name, model, table (results | curves), x, y, yerr (optional)
-//   [[model]] name, model (heap), case (index, default 0), args (extra flags)
+//   [[model]] name, model (heap, slab, hydrostatic: hscell model M --from-run CASE), case (index, default 0), args (extra flags)
 //   include = ["a.toml", "b.toml"]     # a campaign of campaigns, each in its own sub-folder
 #include <cstdint>
 #include <filesystem>

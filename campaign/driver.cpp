@@ -302,6 +302,7 @@ int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
     Tables t = gather_tables(*p.spec, list);
     t.results.write_atomic(p.dir / "results.csv");
     t.curves.write_atomic(p.dir / "curves.csv");
+    if (t.profiles.rows() > 0) t.profiles.write_atomic(p.dir / "profiles.csv");
     say(quiet, p.spec->name + ": " + std::to_string(t.results.rows()) + " points in " + (p.dir / "results.csv").string() +
                    ", " + std::to_string(t.curves.rows()) + " rows in curves.csv" +
                    (t.points_without_data.empty() ? "" : " (" + std::to_string(t.points_without_data.size()) + " points without a complete case)"));

@@ -137,6 +137,9 @@ const std::vector<FigureDef>& figure_defs() {
        {"fits/theta_courrech.json", "fits/theta_courrech.csv", "fits/theta_exponential.json",
         "fits/theta_exponential.csv"}},
       {"cmp_kappa_w", "w", {"results.csv"}, "", "kappa(w) against the study's claim (w dependence below ~8 d)"},
+      {"cmp_profile", "base", {"results.csv", "profiles.csv"}, "",
+       "DEM sigma_zz against depth (coarse-grained) with the Janssen slab model and the hydrostatic line",
+       {"models/slab.csv"}},
   };
   return defs;
 }

@@ -79,6 +79,66 @@ const std::vector<std::string>& result_quantities() {
   return q;
 }
 
+namespace {
+
+// A per-case file (batches.csv, profile.csv) of every complete case, by sweep point; the
+// columns are those of the first one found. Unreadable files are skipped.
+struct PerCaseFiles {
+  std::vector<std::string> columns;
+  std::map<std::size_t, std::vector<CsvTable>> of_point;
+};
+
+PerCaseFiles read_per_case(const std::map<std::size_t, std::vector<const CaseJob*>>& by_point, const char* file) {
+  PerCaseFiles out;
+  for (const auto& [p, list] : by_point)
+    for (const CaseJob* c : list) {
+      try {
+        CsvTable t = CsvTable::read(c->dir / file);
+        if (out.columns.empty()) out.columns = t.columns();
+        out.of_point[p].push_back(std::move(t));
+      } catch (const std::exception&) {
+      }
+    }
+  return out;
+}
+
+std::vector<std::string> row_columns(const std::vector<std::string>& head, const std::vector<std::string>& cols) {
+  std::vector<std::string> out = head;
+  for (const auto& q : cols) out.push_back(q), out.push_back(q + "_err");
+  return out;
+}
+
+// Row r of every seed that has it, by row index: mean and standard error of each column; the
+// `seeds` column (last of `where`) says how many seeds reached that row.
+void add_rows_by_index(CsvTable& table, const std::vector<double>& where, const PerCaseFiles& files, std::size_t point) {
+  auto bt = files.of_point.find(point);
+  if (bt == files.of_point.end()) return;
+  std::size_t rows = 0;
+  for (const auto& t : bt->second) rows = std::max(rows, t.rows());
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<double> row = where;
+    std::size_t n = 0;
+    std::vector<double> stats;
+    for (const auto& col : files.columns) {
+      std::vector<double> v;
+      for (const auto& t : bt->second)
+        if (r < t.rows() && t.has_column(col)) {
+          double x = t.at(r, t.column_index(col));
+          if (std::isfinite(x)) v.push_back(x);
+        }
+      n = std::max(n, v.size());
+      MeanErr m = mean_err(v);
+      stats.push_back(m.mean);
+      stats.push_back(m.err);
+    }
+    row.back() = static_cast<double>(n);
+    row.insert(row.end(), stats.begin(), stats.end());
+    table.add_row(row);
+  }
+}
+
+}  // namespace
+
 Tables gather_tables(const CampaignSpec& spec, const std::vector<CaseJob>& cases) {
   // Columns that say where a row is: point, swept keys, descriptive keys not swept.
   std::vector<std::string> keys;
@@ -105,20 +165,10 @@ Tables gather_tables(const CampaignSpec& spec, const std::vector<CaseJob>& cases
 
   Tables out;
   out.results = CsvTable(rcols);
-  std::vector<std::string> batch_cols;  // from the first batches.csv found
-  std::map<std::size_t, std::vector<CsvTable>> batches;
-  for (const auto& [p, list] : by_point)
-    for (const CaseJob* c : list) {
-      try {
-        CsvTable t = CsvTable::read(c->dir / "batches.csv");
-        if (batch_cols.empty()) batch_cols = t.columns();
-        batches[p].push_back(std::move(t));
-      } catch (const std::exception&) {
-      }
-    }
-  std::vector<std::string> ccols = head;
-  for (const auto& q : batch_cols) ccols.push_back(q), ccols.push_back(q + "_err");
-  out.curves = CsvTable(ccols);
+  PerCaseFiles batches = read_per_case(by_point, "batches.csv");
+  PerCaseFiles profiles = read_per_case(by_point, "profile.csv");
+  out.curves = CsvTable(row_columns(head, batches.columns));
+  out.profiles = CsvTable(row_columns(head, profiles.columns));
 
   for (const auto& [p, first] : first_of_point) {
     auto it = by_point.find(p);
@@ -150,31 +200,8 @@ Tables gather_tables(const CampaignSpec& spec, const std::vector<CaseJob>& cases
     }
     out.results.add_row(row);
 
-    // Curves: row b of every seed that has it, by batch row index.
-    auto bt = batches.find(p);
-    if (bt == batches.end()) continue;
-    std::size_t rows = 0;
-    for (const auto& t : bt->second) rows = std::max(rows, t.rows());
-    for (std::size_t r = 0; r < rows; ++r) {
-      std::vector<double> crow = where;
-      std::size_t n = 0;
-      std::vector<double> stats;
-      for (const auto& col : batch_cols) {
-        std::vector<double> v;
-        for (const auto& t : bt->second)
-          if (r < t.rows() && t.has_column(col)) {
-            double x = t.at(r, t.column_index(col));
-            if (std::isfinite(x)) v.push_back(x);
-          }
-        n = std::max(n, v.size());
-        MeanErr m = mean_err(v);
-        stats.push_back(m.mean);
-        stats.push_back(m.err);
-      }
-      crow.back() = static_cast<double>(n);
-      crow.insert(crow.end(), stats.begin(), stats.end());
-      out.curves.add_row(crow);
-    }
+    add_rows_by_index(out.curves, where, batches, p);
+    add_rows_by_index(out.profiles, where, profiles, p);
   }
   return out;
 }

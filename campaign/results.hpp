@@ -7,6 +7,8 @@
 //   curves.csv:  one row per sweep point and batch: `point`, the same keys, `seeds`, then every
 //                batches.csv column as mean Q and standard error Q_err over the seeds that
 //                reached that batch.
+//   profiles.csv: the same for each case's profile.csv (sigma_zz against depth), row by row
+//                from the free surface down.
 #include <string>
 #include <vector>
 
@@ -25,7 +27,7 @@ MeanErr mean_err(const std::vector<double>& v);
 const std::vector<std::string>& result_quantities();
 
 struct Tables {
-  CsvTable results, curves;
+  CsvTable results, curves, profiles;
   std::vector<std::size_t> points_without_data;  // sweep points none of whose seeds completed
 };
 

@@ -1,6 +1,7 @@
 // hscell model MODEL: continuum predictions (continuum/) written as CSV under the DEM's names.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <algorithm>
 #include <memory>
@@ -21,6 +22,7 @@
 namespace hscell::cli {
 namespace {
 
+namespace fs = std::filesystem;
 namespace hc = hscell::continuum;
 constexpr double pi = 3.141592653589793;
 
@@ -64,7 +66,7 @@ const std::vector<ModelFlag> model_flags = {
     {"--theta", {"heap"}},
     {"--N", {"heap"}},
     {"--n-max", {"heap"}},
-    {"--from-run", {"heap"}},
+    {"--from-run", {"slab", "hydrostatic", "heap"}},
     {"--calibrate-kappa", {"heap"}},
 };
 
@@ -136,7 +138,23 @@ int run_depth_model(const CLI::App& sub, const ModelArgs& a) {
   } else {
     geometry = hc::hele_shaw_slab(a.w);
   }
-  hc::JanssenLaw law = hc::JanssenLaw::for_geometry(geometry, density(sub, a), a.kappa, a.mu_w);
+  // From a DEM run: its cell, wall friction, measured kappa and bulk density; explicit flags win.
+  double rho = density(sub, a), kappa = a.kappa, mu_w = a.mu_w;
+  std::optional<double> run_depth;
+  if (!a.from_run.empty()) {
+    const hc::DemRun run = hc::read_dem_run(a.from_run);
+    if (!sub.count("--w") && !sub.count("--length")) geometry = hc::hele_shaw_slab(run.w);
+    if (!sub.count("--rho") && !sub.count("--packing")) rho = run.packing_fraction * 6.0 / pi;
+    if (!sub.count("--kappa")) kappa = run.kappa;
+    if (!sub.count("--mu_w")) mu_w = run.mu_w;
+    // As deep as the run's measured profile, so the two can be drawn together.
+    const fs::path prof = fs::path(a.from_run) / "profile.csv";
+    if (fs::exists(prof)) {
+      const auto z = CsvTable::read(prof).column("z");
+      if (!z.empty()) run_depth = *std::max_element(z.begin(), z.end());
+    }
+  }
+  hc::JanssenLaw law = hc::JanssenLaw::for_geometry(geometry, rho, kappa, mu_w);
   law.g = a.g;
   law.kappa_fn = kappa_function(a);
   if (a.model == "hydrostatic") {
@@ -145,7 +163,9 @@ int run_depth_model(const CLI::App& sub, const ModelArgs& a) {
   }
   law.validate();
   const double l = law.constant_kappa() ? law.decay_length() : hc::infinite_length;
-  const double depth = sub.count("--depth") ? a.depth : (std::isfinite(l) ? 10.0 * l + law.z0 : 100.0);
+  const double depth = sub.count("--depth") ? a.depth
+                       : run_depth && *run_depth > 0 ? *run_depth
+                                                     : (std::isfinite(l) ? 10.0 * l + law.z0 : 100.0);
   const auto z = hc::depth_grid(depth, a.points);
   const double scale = law.rho * law.g * (std::isfinite(l) ? std::min(l, depth) : depth);
   const hc::SolverOptions opt = solver_options(a, scale);
@@ -270,7 +290,7 @@ void add_model_command(CLI::App& app, int& exit_code) {
   sub->add_option("--theta", args->theta_deg, "heap: angle of repose in degrees");
   sub->add_option("--N", args->N, "heap: grain numbers to predict")->delimiter(',');
   sub->add_option("--n-max", args->n_max, "heap: --points sizes evenly up to this N")->capture_default_str();
-  sub->add_option("--from-run", args->from_run, "heap: take w, mu_w, theta, packing, kappa and the N of batches.csv from a DEM run folder");
+  sub->add_option("--from-run", args->from_run, "take w, mu_w, packing and kappa (heap: also theta and the N of batches.csv; slab, hydrostatic: the depth of profile.csv) from a DEM run folder");
   sub->add_flag("--calibrate-kappa", args->calibrate_kappa, "heap --from-run: choose the local kappa whose predicted sigma_v/sigma_b matches the run's");
   sub->add_option("--kappa-table", args->kappa_table, "CSV z,kappa or sigma_zz,kappa: kappa as a function (piecewise linear)");
   sub->add_option("--method", args->method, "bdf (stiff) or adams (non-stiff)")->capture_default_str();

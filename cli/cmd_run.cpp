@@ -14,6 +14,7 @@
 #include "dem/io/checkpoint.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
+#include "dem/io/profile_output.hpp"
 #include "dem/io/scene_particles.hpp"
 #include "dem/io/snapshots.hpp"
 #include "dem/io/scene_toml.hpp"
@@ -137,6 +138,7 @@ int run_scene(const RunOptions& o) {
       [&](const BatchRecord& r, const World& w) {
         outputs.add(r);
         outputs.write_summary(engine_summary(w, elapsed()), false);
+        if (s.output.profile) write_depth_profile(dir / kProfileFile, depth_profile(w, profile_spec(s)));
         if (s.output.snapshot_every > 0 && r.batch % s.output.snapshot_every == 0) {
           fs::create_directories(dir / "snapshots");
           char name[64];

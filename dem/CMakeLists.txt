@@ -34,4 +34,5 @@ target_sources(hscell_dem PRIVATE
   pour/release_box.cpp
   pour/pour_protocol.cpp
   io/pour_outputs.cpp
+  io/profile_output.cpp
 )

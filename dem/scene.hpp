@@ -74,6 +74,12 @@ struct Scene {
     std::int64_t walls_every = 0;
     std::vector<std::int64_t> trajectory_ids;  // empty: all particles
     std::int64_t snapshot_every = 0;           // batches between snapshots (pour)
+    // The coarse-grained sigma_zz(depth) of each measured state (pour), over the slab
+    // x in [profile_x0, profile_x1] with a Gaussian kernel of this width: profile.csv.
+    bool profile = true;
+    double profile_x0 = 0.0;
+    double profile_x1 = 10.0;
+    double profile_width = 1.0;
   } output;
 
   std::string particles_from;

@@ -122,6 +122,11 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (s.output.trajectory_every < 0) bad("output.trajectory_every", "must be zero or positive");
   if (s.output.walls_every < 0) bad("output.walls_every", "must be zero or positive");
   if (s.output.snapshot_every < 0) bad("output.snapshot_every", "must be zero or positive");
+  non_negative("output.profile_x0", s.output.profile_x0);
+  if (!(s.output.profile_x1 > s.output.profile_x0) || !std::isfinite(s.output.profile_x1))
+    bad("output.profile_x1", "must be larger than output.profile_x0 = " + num(s.output.profile_x0) + ", is " +
+                                 num(s.output.profile_x1));
+  positive("output.profile_width", s.output.profile_width);
 
   // Masses and sizes first: the stability limit below depends on them.
   for (std::size_t i = 0; i < s.particles.size(); ++i) {

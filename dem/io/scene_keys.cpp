@@ -55,6 +55,10 @@ const std::vector<SceneKey>& scene_keys() {
       HS_INT("output.walls_every", output.walls_every, "steps between wall-force rows (0: none)"),
       HS_INTLIST("output.trajectory_ids", output.trajectory_ids, "ids of the particles to trace (empty: all)"),
       HS_INT("output.snapshot_every", output.snapshot_every, "batches between particle snapshots (0: none)"),
+      HS_BOOL("output.profile", output.profile, "write profile.csv, the coarse-grained sigma_zz against depth (pour)"),
+      HS_REAL("output.profile_x0", output.profile_x0, "the profile's slab starts at this x"),
+      HS_REAL("output.profile_x1", output.profile_x1, "the profile's slab ends at this x"),
+      HS_REAL("output.profile_width", output.profile_width, "standard deviation of the profile's Gaussian kernel"),
       SceneKey{"particles.from", TextRef{+[](Scene& s) -> std::string& { return s.particles_from; }}, "",
                "start from a LAMMPS data or dump file"},
   };

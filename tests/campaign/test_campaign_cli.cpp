@@ -52,7 +52,7 @@ void write_study(const fs::path& d) {
   std::ofstream(d / "base.toml") << "name = \"base\"\nseeds = 2\n"
                                  << "[[fit]]\nname = \"janssen_sigma_b\"\nmodel = \"janssen-sqrt\"\ntable = \"curves\"\n"
                                  << "x = \"N\"\ny = \"sigma_b\"\nyerr = \"sigma_b_err\"\n"
-                                 << "[[model]]\nname = \"heap\"\n" << kTiny;
+                                 << "[[model]]\nname = \"heap\"\n[[model]]\nname = \"slab\"\nmodel = \"slab\"\n" << kTiny;
   std::ofstream(d / "mu_w.toml") << "name = \"mu_w\"\n[[sweep]]\n\"wall.mu\" = [0.1, 0.5]\n" << kTiny;
   std::ofstream(d / "mu_p.toml") << "name = \"mu_p\"\n[[sweep]]\n\"wall.mu\" = [0.5, 1.0]\n[[sweep]]\n"
                                  << "\"contact.mu\" = [0.1, 0.5]\n" << kTiny;
@@ -116,6 +116,19 @@ TEST_F(TinyStudy, RunsEveryGroupAndWritesTables) {
   EXPECT_EQ(base.column("seeds")[0], 2.0);
   EXPECT_GT(base.column("kappa_err")[0], 0.0);  // two seeds give an error estimate
   EXPECT_TRUE(fs::exists(kRoot / "local" / "base" / "models" / "heap.csv"));
+  EXPECT_TRUE(fs::exists(kRoot / "local" / "base" / "models" / "slab.csv"));
+  // profiles.csv: each seed's profile.csv averaged row by row from the surface down.
+  CsvTable prof = CsvTable::read(kRoot / "local" / "base" / "profiles.csv");
+  CsvTable s1 = CsvTable::read(kRoot / "local" / "base" / "cases" / "seed-1" / "profile.csv");
+  CsvTable s2 = CsvTable::read(kRoot / "local" / "base" / "cases" / "seed-2" / "profile.csv");
+  ASSERT_GT(std::min(s1.rows(), s2.rows()), 4u);
+  ASSERT_EQ(prof.rows(), std::max(s1.rows(), s2.rows()));
+  for (std::size_t r = 0; r < std::min(s1.rows(), s2.rows()); ++r) {
+    EXPECT_EQ(prof.column("seeds")[r], 2.0);
+    const double a = s1.column("sigma_zz")[r], b = s2.column("sigma_zz")[r];
+    EXPECT_NEAR(prof.column("sigma_zz")[r], 0.5 * (a + b), 1e-12 * (1.0 + std::abs(a + b))) << "row " << r;
+    EXPECT_NEAR(prof.column("sigma_zz_err")[r], 0.5 * std::abs(a - b), 1e-12 * (1.0 + std::abs(a - b))) << "row " << r;
+  }
   CsvTable mu_p = CsvTable::read(kRoot / "local" / "mu_p" / "results.csv");
   EXPECT_EQ(mu_p.column("wall.mu"), (std::vector<double>{0.5, 0.5, 1.0, 1.0}));
   EXPECT_EQ(mu_p.column("contact.mu"), (std::vector<double>{0.1, 0.5, 0.1, 0.5}));
@@ -143,7 +156,7 @@ TEST_F(TinyStudy, EveryFigureIsAValidPng) {
                kRoot / "plotted.log"),
             0)
       << slurp(kRoot / "plotted.log");
-  EXPECT_NE(slurp(kRoot / "plotted.log").find("plot: 20 figures drawn"), std::string::npos) << slurp(kRoot / "plotted.log");
+  EXPECT_NE(slurp(kRoot / "plotted.log").find("plot: 21 figures drawn"), std::string::npos) << slurp(kRoot / "plotted.log");
   for (const auto& name : campaign::figure_names()) {
     EXPECT_TRUE(campaign::is_png(figs / (name + ".png"))) << name << ": " << slurp(figs / "logs" / (name + ".log"));
     EXPECT_GT(fs::exists(figs / (name + ".pdf")) ? fs::file_size(figs / (name + ".pdf")) : 0u, 1000u) << name;
@@ -154,7 +167,7 @@ TEST_F(TinyStudy, EveryFigureIsAValidPng) {
                kRoot / "plot.log"),
             0)
       << slurp(kRoot / "plot.log");
-  EXPECT_NE(slurp(kRoot / "plot.log").find("20 drawn, 0 skipped, 0 failed"), std::string::npos) << slurp(kRoot / "plot.log");
+  EXPECT_NE(slurp(kRoot / "plot.log").find("21 drawn, 0 skipped, 0 failed"), std::string::npos) << slurp(kRoot / "plot.log");
   EXPECT_TRUE(campaign::is_png(kRoot / "replot" / "fig17.png"));
 }
 
@@ -167,7 +180,7 @@ TEST_F(TinyStudy, MissingDataIsSkippedWithAMessage) {
             0)
       << slurp(kRoot / "partial.log");
   const std::string log = slurp(kRoot / "partial.log");
-  EXPECT_NE(log.find("5 drawn, 15 skipped, 0 failed"), std::string::npos) << log;
+  EXPECT_NE(log.find("5 drawn, 16 skipped, 0 failed"), std::string::npos) << log;
   EXPECT_NE(log.find("skipped fig03: no data"), std::string::npos) << log;
   EXPECT_NE(log.find("curves.csv"), std::string::npos) << log;
   EXPECT_TRUE(campaign::is_png(kRoot / "only_mu_w" / "fig07.png"));

@@ -148,3 +148,33 @@ TEST(ModelCli, BadInputExitsWithCode2AndSaysWhy) {
     EXPECT_NE(r.err.find(b.says), std::string::npos) << b.args << ": " << r.err;
   }
 }
+
+TEST(ModelCli, SlabFromRunUsesTheRunsCellFrictionKappaAndDensity) {
+  // The fixture: w = 6 and mu_w = 0.5 in scene.toml, kappa 0.47471913177883507 and packing 0.58
+  // in summary.json; the same profile as with every value given by hand.
+  Result from = hscell_model("slab --from-run " + fixture + " --depth 30 --points 7");
+  ASSERT_EQ(from.code, 0) << from.err;
+  const double rho = 0.58 * 6.0 / M_PI;
+  std::ostringstream by_hand;
+  by_hand.precision(17);
+  by_hand << "slab --w 6 --mu_w 0.5 --kappa 0.47471913177883507 --rho " << rho << " --depth 30 --points 7";
+  Result hand = hscell_model(by_hand.str());
+  ASSERT_EQ(hand.code, 0) << hand.err;
+  EXPECT_EQ(from.out, hand.out);
+  // An explicit flag wins over the run's value.
+  Result other = hscell_model("slab --from-run " + fixture + " --kappa 0.3 --depth 30 --points 7");
+  ASSERT_EQ(other.code, 0) << other.err;
+  EXPECT_NE(other.out, from.out);
+  // With the run's profile.csv, the model goes as deep as the measured profile.
+  const fs::path copy = fs::temp_directory_path() / ("hscell_model_run_" + std::to_string(::getpid()));
+  fs::remove_all(copy);
+  fs::copy(fixture, copy, fs::copy_options::recursive);
+  std::ofstream(copy / "profile.csv") << "z,sigma_zz,height,sigma_zz_kinetic\n0.1,0.05,12.4,0\n12.5,7.0,0,0\n";
+  Result deep = hscell_model("slab --from-run " + copy.string() + " --points 5");
+  ASSERT_EQ(deep.code, 0) << deep.err;
+  CsvTable t = CsvTable::parse(deep.out, "stdout");
+  EXPECT_DOUBLE_EQ(t.column("z").back(), 12.5);
+  fs::remove_all(copy);
+  // The column model has no run to read.
+  EXPECT_EQ(hscell_model("column --a 4 --b 6 --from-run " + fixture).code, 2);
+}

@@ -145,6 +145,9 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   EXPECT_NE(bad("wall.mu=-1").find("wall.mu"), std::string::npos);
   EXPECT_NE(bad("cell.w=0.9").find("cell.w: 0.9 is not wider than a grain"), std::string::npos);
   EXPECT_NE(bad("pour.grains=0").find("pour.grains"), std::string::npos);
+  EXPECT_NE(bad("output.profile_x1=0").find("output.profile_x1: must be larger than output.profile_x0 = 0"), std::string::npos);
+  EXPECT_NE(bad("output.profile_x0=-1").find("output.profile_x0: must be zero or positive"), std::string::npos);
+  EXPECT_NE(bad("output.profile_width=0").find("output.profile_width: must be positive"), std::string::npos);
   // Undamped, Verlet is unstable above 2/omega_0 = 0.0316 for the grain-grain contact of
   // Table 1; its dashpot (zeta = 50 / (2 * 63.25)) lowers that to 0.0316 * 0.680 = 0.0215.
   std::string e = bad("run.dt=0.022");
