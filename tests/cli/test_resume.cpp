@@ -23,8 +23,8 @@ const std::string kPour =
     " --set pour.grains=120 --set pour.batch=30 --set cell.length=20 --set cell.height=15"
     " --set pour.min_settle_time=0.5 --checkpoint-every 0.05 --quiet";
 
-// Starts hscell in the background and kills it with SIGKILL after `seconds`.
-void run_and_kill(const std::string& args, double seconds) {
+// Starts hscell in the background, sends it `sig` after `seconds` and returns its wait status.
+int run_and_signal(const std::string& args, double seconds, int sig) {
   pid_t pid = ::fork();
   if (pid == 0) {
     std::string cmd = std::string("exec '") + HSCELL_BINARY + "' " + args + " > /dev/null 2>&1";
@@ -32,9 +32,35 @@ void run_and_kill(const std::string& args, double seconds) {
     ::_exit(127);
   }
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  ::kill(pid, SIGKILL);
+  ::kill(pid, sig);
   int status = 0;
   ::waitpid(pid, &status, 0);
+  return status;
+}
+
+void run_and_kill(const std::string& args, double seconds) { run_and_signal(args, seconds, SIGKILL); }
+
+// Runs `start` into folder d, killed at a random moment; then resumes it, killing every other
+// resume too, until a resume completes. Returns how many resumes found a checkpoint.
+int kill_and_resume_until_done(const fs::path& d, const std::string& start, std::mt19937& rng) {
+  std::uniform_real_distribution<double> when(0.05, 0.6);
+  const std::string fresh = start + " --out '" + d.string() + "'";
+  run_and_kill(fresh, when(rng));
+  int from_checkpoint = 0;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    if (fs::exists(d / "checkpoint.bin")) ++from_checkpoint;
+    // Killed before it even wrote its scene: nothing to resume, the run is started again.
+    const std::string cmd = fs::exists(d / "scene.toml") ? "run --resume '" + d.string() + "' --quiet" : fresh;
+    if (attempt % 2 == 0) {
+      run_and_kill(cmd, when(rng));
+      continue;
+    }
+    auto r = run_hscell(cmd);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return from_checkpoint;
+  }
+  ADD_FAILURE() << "no resume completed in 20 attempts";
+  return from_checkpoint;
 }
 
 const fs::path& reference() {
@@ -91,25 +117,10 @@ TEST(Resume, KilledAtRandomMomentsAndResumedEqualsUninterrupted) {
   const std::string want = read_text(reference() / "batches.csv");
   ASSERT_FALSE(want.empty());
   std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> when(0.05, 0.6);
   int resumed_from_checkpoint = 0;
   for (int trial = 0; trial < 3; ++trial) {
     fs::path d = fresh_dir("resume_" + std::to_string(trial));
-    run_and_kill("run --out '" + d.string() + "'" + kPour, when(rng));
-    // Resume, killed again now and then, until it completes.
-    for (int attempt = 0; attempt < 20; ++attempt) {
-      if (fs::exists(d / "checkpoint.bin")) ++resumed_from_checkpoint;
-      // Killed before it even wrote its scene: nothing to resume, the run is started again.
-      const std::string cmd = fs::exists(d / "scene.toml") ? "run --resume '" + d.string() + "' --quiet"
-                                                           : "run --out '" + d.string() + "'" + kPour;
-      if (attempt % 2 == 0) {
-        run_and_kill(cmd, when(rng));
-        continue;
-      }
-      auto r = run_hscell(cmd);
-      ASSERT_EQ(r.exit_code, 0) << r.output;
-      break;
-    }
+    resumed_from_checkpoint += kill_and_resume_until_done(d, "run" + kPour, rng);
     EXPECT_EQ(read_text(d / "batches.csv"), want) << "trial " << trial;
     auto a = nlohmann::json::parse(read_text(reference() / "summary.json"));
     auto b = nlohmann::json::parse(read_text(d / "summary.json"));
@@ -174,25 +185,12 @@ TEST(Resume, AFreeRunKilledAndResumedEqualsUninterrupted) {
   const std::string want_walls = read_text(free_reference() / "walls.csv");
   ASSERT_GT(std::count(want_traj.begin(), want_traj.end(), '\n'), 216 * 20);
   ASSERT_FALSE(want_walls.empty());
-  const std::string start = "run '" + free_scene().string() + "' --checkpoint-every 0.05 --quiet --out ";
+  const std::string start = "run '" + free_scene().string() + "' --checkpoint-every 0.05 --quiet";
   std::mt19937 rng(777);
-  std::uniform_real_distribution<double> when(0.1, 0.5);
   int resumed_from_checkpoint = 0;
   for (int trial = 0; trial < 2; ++trial) {
     fs::path d = fresh_dir("resume_free_" + std::to_string(trial));
-    run_and_kill(start + "'" + d.string() + "'", when(rng));
-    for (int attempt = 0; attempt < 20; ++attempt) {
-      if (fs::exists(d / "checkpoint.bin")) ++resumed_from_checkpoint;
-      const std::string cmd =
-          fs::exists(d / "scene.toml") ? "run --resume '" + d.string() + "' --quiet" : start + "'" + d.string() + "'";
-      if (attempt % 2 == 0) {
-        run_and_kill(cmd, when(rng));
-        continue;
-      }
-      auto r = run_hscell(cmd);
-      ASSERT_EQ(r.exit_code, 0) << r.output;
-      break;
-    }
+    resumed_from_checkpoint += kill_and_resume_until_done(d, start, rng);
     // No row written twice or lost, though a killed run wrote rows after its last checkpoint.
     EXPECT_EQ(read_text(d / "trajectory.csv"), want_traj) << "trial " << trial;
     EXPECT_EQ(read_text(d / "walls.csv"), want_walls) << "trial " << trial;
@@ -209,17 +207,8 @@ TEST(Resume, AFreeRunKilledAndResumedEqualsUninterrupted) {
 TEST(Resume, AStoppedFreeRunLeavesValidOutputsAndContinues) {
   fs::path d = fresh_dir("resume_free_stopped");
   // SIGINT: the run stops after the current step, commits what it wrote and checkpoints.
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    std::string cmd = std::string("exec '") + HSCELL_BINARY + "' run '" + free_scene().string() + "' --quiet --out '" +
-                      d.string() + "' > /dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status =
+      run_and_signal("run '" + free_scene().string() + "' --quiet --out '" + d.string() + "'", 0.3, SIGINT);
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 130);
   auto stopped = nlohmann::json::parse(read_text(d / "summary.json"));
