@@ -81,8 +81,12 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
     std::vector<std::uint32_t>& contacts = buf.scratch_for_thread();
     contacts.clear();
     ContactBlock& blk = buf.block_for_thread();
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = 0; i < n; ++i) {
+    // Each thread a run of owners with an equal share of the pairs (results do not depend on
+    // the split: every pair is computed alone and summed onto its owner in pair order).
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = balanced_split(nl.offsets(), me, team), hi = balanced_split(nl.offsets(), me + 1, team);
+    for (std::size_t i = lo; i < hi; ++i) {
       const Vec3 xi = x[i];
       const double ri = rad[i];
       f[i] = {};
@@ -263,16 +267,21 @@ WallKernel select_wall_kernel(ContactModel model, bool friction) {
 void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf) {
   const std::size_t n = p.size();
   const auto& rpair = nl.rpair();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f = p.f[i], t = p.torque[i];  // the sums over i's own pairs, from the pair kernel
-    for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) {
-      const std::uint32_t k = rpair[m];
-      f -= buf.force[k];
-      t += buf.torque[k];
+#pragma omp parallel if (n > kParallelMin)
+  {
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = balanced_split(nl.roffsets(), me, team), hi = balanced_split(nl.roffsets(), me + 1, team);
+    for (std::size_t i = lo; i < hi; ++i) {
+      Vec3 f = p.f[i], t = p.torque[i];  // the sums over i's own pairs, from the pair kernel
+      for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) {
+        const std::uint32_t k = rpair[m];
+        f -= buf.force[k];
+        t += buf.torque[k];
+      }
+      p.f[i] = f;
+      p.torque[i] = t * (-p.radius[i]);
     }
-    p.f[i] = f;
-    p.torque[i] = t * (-p.radius[i]);
   }
 }
 

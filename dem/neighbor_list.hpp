@@ -28,12 +28,14 @@ class NeighborList {
   // Pairs of particle i are k in [begin(i), end(i)), partner j_[k].
   std::uint32_t begin(std::size_t i) const { return start_[i]; }
   std::uint32_t end(std::size_t i) const { return start_[i + 1]; }
+  const std::vector<std::uint32_t>& offsets() const { return start_; }  // begin(i) for i = 0..n
   const std::vector<std::uint32_t>& partner() const { return j_; }
   // The particle whose list holds pair k (the inverse of begin/end).
   const std::vector<std::uint32_t>& owner() const { return i_; }
   // Pairs in which particle i is the partner, for the gather of pair forces in a fixed order.
   std::uint32_t rbegin(std::size_t i) const { return rstart_[i]; }
   std::uint32_t rend(std::size_t i) const { return rstart_[i + 1]; }
+  const std::vector<std::uint32_t>& roffsets() const { return rstart_; }
   const std::vector<std::uint32_t>& rpair() const { return rpair_; }
 
   // History u of pair k, oriented from j to i (as del = x_i - x_j); zero when not touching.
