@@ -165,6 +165,10 @@ void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector
     << "#SBATCH --output=" << (dir / "logs" / "case-%A_%a.out").string() << "\n"
     << "set -euo pipefail\n"
     << "CASE_DIR=$(sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << shell_quote((dir / "cases.txt").string()) << ")\n"
+    << "# A task killed at the time limit and submitted again continues from its checkpoint.\n"
+    << "if [ -f \"$CASE_DIR/checkpoint.bin\" ] && cmp -s \"$CASE_DIR/input.toml\" \"$CASE_DIR/scene.toml\"; then\n"
+    << "  exec " << shell_quote(exe.string()) << " run --resume \"$CASE_DIR\" --quiet --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n"
+    << "fi\n"
     << "exec " << shell_quote(exe.string()) << " run \"$CASE_DIR/input.toml\" --out \"$CASE_DIR\" --quiet --threads "
     << "\"${SLURM_CPUS_PER_TASK:-1}\"\n";
   write_file_atomic(dir / "cases.sbatch", a.str());

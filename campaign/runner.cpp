@@ -18,6 +18,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
+#include "dem/io/checkpoint.hpp"
 #include "dem/io/scene_toml.hpp"
 
 extern char** environ;
@@ -46,28 +47,45 @@ const char* state_name(CaseState s) {
   return "?";
 }
 
+namespace {
+
+// scene.toml of the folder is the scene the campaign asks for. Compared as scenes, not as text:
+// a folder written before a key existed lacks its line, and is still the same run when the new
+// key's default is what the campaign asks for now.
+bool same_scene(const fs::path& dir, const std::string& scene_text) {
+  bool ok = false;
+  const std::string scene = read_text(dir / "scene.toml", ok);
+  if (!ok) return false;
+  if (scene == scene_text) return true;
+  try {
+    const std::string as_read = dem::scene_to_toml(dem::load_scene_text(scene, (dir / "scene.toml").string()));
+    const std::string wanted = dem::scene_to_toml(dem::load_scene_text(scene_text, "campaign"));
+    return as_read == wanted;
+  } catch (const InputError&) {
+    return false;  // a key this hscell no longer knows, or a damaged file
+  }
+}
+
+}  // namespace
+
 CaseState case_state(const fs::path& dir, const std::string& scene_text) {
   bool ok = false;
   std::string summary = read_text(dir / "summary.json", ok);
   if (!ok) return fs::exists(dir / "scene.toml") ? CaseState::partial : CaseState::missing;
   nlohmann::json j = nlohmann::json::parse(summary, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.value("complete", false)) return CaseState::partial;
-  std::string scene = read_text(dir / "scene.toml", ok);
-  if (!ok) return CaseState::partial;
-  if (scene == scene_text) return CaseState::done;
-  // Compared as scenes, not as text: a folder written before a key existed lacks its line, and
-  // is still the same run when the new key's default is what the campaign asks for now.
-  try {
-    const std::string as_read = dem::scene_to_toml(dem::load_scene_text(scene, (dir / "scene.toml").string()));
-    const std::string wanted = dem::scene_to_toml(dem::load_scene_text(scene_text, "campaign"));
-    return as_read == wanted ? CaseState::done : CaseState::stale;
-  } catch (const InputError&) {
-    return CaseState::stale;  // a key this hscell no longer knows, or a damaged file
-  }
+  if (!fs::exists(dir / "scene.toml")) return CaseState::partial;
+  return same_scene(dir, scene_text) ? CaseState::done : CaseState::stale;
+}
+
+bool resumes_from_checkpoint(const CaseJob& job) {
+  return case_state(job.dir, job.scene_text) == CaseState::partial && fs::exists(job.dir / dem::kCheckpointFile) &&
+         same_scene(job.dir, job.scene_text);
 }
 
 void prepare_case(const CaseJob& job) {
   fs::create_directories(job.dir);
+  if (resumes_from_checkpoint(job)) return;  // its outputs so far are what it continues
   for (const char* f : {"summary.json", "batches.csv", "scene.toml"}) {
     std::error_code ec;
     fs::remove(job.dir / f, ec);
@@ -77,8 +95,11 @@ void prepare_case(const CaseJob& job) {
 
 CaseCommand hscell_run_command(const fs::path& hscell_exe) {
   return [hscell_exe](const CaseJob& job, int threads) {
+    const std::string t = std::to_string(std::max(1, threads));
+    if (resumes_from_checkpoint(job))
+      return std::vector<std::string>{hscell_exe.string(), "run", "--resume", job.dir.string(), "--quiet", "--threads", t};
     return std::vector<std::string>{hscell_exe.string(), "run", (job.dir / "input.toml").string(), "--out",
-                                    job.dir.string(), "--quiet", "--threads", std::to_string(std::max(1, threads))};
+                                    job.dir.string(), "--quiet", "--threads", t};
   };
 }
 
@@ -149,8 +170,14 @@ RunReport run_local(const std::vector<CaseJob>& jobs, const LocalOptions& opts, 
       ++next;
     }
     if (running.empty()) break;  // stopped with nothing left running
+    // Polled, so that a stop (Ctrl-C, or a `kill` of the campaign alone) reaches the running
+    // cases at once, not when one of them has finished by itself.
     int status = 0;
-    pid_t pid = ::waitpid(-1, &status, 0);
+    pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
       break;

@@ -27,12 +27,18 @@ const char* state_name(CaseState s);
 // but for another scene; partial: started, interrupted or crashed (or unreadable); missing.
 CaseState case_state(const fs::path& dir, const std::string& scene_text);
 
-// Writes dir/input.toml (the scene to run) and removes the outputs of an earlier attempt.
+// An interrupted case (Ctrl-C, a crash, a cluster's time limit) of the scene asked for, with a
+// checkpoint: it continues from there instead of starting again.
+bool resumes_from_checkpoint(const CaseJob& job);
+
+// Writes dir/input.toml (the scene to run) and removes the outputs of an earlier attempt,
+// unless the case resumes from its checkpoint.
 void prepare_case(const CaseJob& job);
 
 // The program a case runs: argv[0] is the executable. `threads` is the OpenMP threads to ask for.
 using CaseCommand = std::function<std::vector<std::string>(const CaseJob& job, int threads)>;
-// `hscell run DIR/input.toml --out DIR --quiet --threads T`.
+// `hscell run DIR/input.toml --out DIR --quiet --threads T`, or `hscell run --resume DIR ...`
+// for a case that resumes from its checkpoint.
 CaseCommand hscell_run_command(const fs::path& hscell_exe);
 
 // Starts argv with stdout and stderr appended to `log`; returns the child's pid (throws on failure).

@@ -2,6 +2,8 @@
 // figure groups): results, resume after Ctrl-C, MPI equal to the local run, Slurm scripts,
 // every figure a valid PNG, missing data skipped with a message.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -261,7 +263,7 @@ TEST(CampaignCli, CtrlCThenRerunFinishesOnlyTheMissingCases) {
   fs::remove_all(d);
   fs::create_directories(d);
   std::ofstream(d / "c.toml") << "name = \"i\"\nseeds = 4\n"
-                              << "[set]\n\"pour.grains\" = 60\n\"pour.batch\" = 30\n\"pour.min_settle_time\" = 0.5\n"
+                              << "[set]\n\"pour.grains\" = 240\n\"pour.batch\" = 30\n\"pour.min_settle_time\" = 0.5\n"
                               << "\"cell.length\" = 30.0\n\"cell.height\" = 20.0\n";
   const std::string out = (d / "out").string();
   pid_t pid = fork();
@@ -273,6 +275,10 @@ TEST(CampaignCli, CtrlCThenRerunFinishesOnlyTheMissingCases) {
   const fs::path first = d / "out" / "cases" / "seed-1" / "summary.json";
   for (int i = 0; i < 3000 && slurp(first).find("\"complete\": true") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // The next case has measured its first batch and written its checkpoint: stopped now, it
+  // has one to resume from (eight batches: it is far from done).
+  const fs::path second = d / "out" / "cases" / "seed-2" / "checkpoint.bin";
+  for (int i = 0; i < 3000 && !fs::exists(second); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ::kill(pid, SIGINT);
   int st = 0;
   ::waitpid(pid, &st, 0);
@@ -290,4 +296,17 @@ TEST(CampaignCli, CtrlCThenRerunFinishesOnlyTheMissingCases) {
   EXPECT_NE(slurp(d / "rerun.log").find(std::to_string(4 - done) + " to run"), std::string::npos);
   EXPECT_EQ(fs::last_write_time(first), t1);
   EXPECT_EQ(CsvTable::read(d / "out" / "results.csv").column("seeds")[0], 4.0);
+  // The case Ctrl-C stopped had saved a checkpoint, and continued from it: its log says so, and
+  // it ends as the same case run in one go does.
+  int resumed = 0;
+  for (int s = 2; s <= 4; ++s) {
+    const fs::path c = d / "out" / "cases" / ("seed-" + std::to_string(s));
+    if (slurp(c / "log.txt").find("hscell: resuming") == std::string::npos) continue;
+    ++resumed;
+    const fs::path again = d / ("again-" + std::to_string(s));
+    ASSERT_EQ(sh(kBin + " run '" + (c / "input.toml").string() + "' --quiet --out '" + again.string() + "'", d / "again.log"), 0)
+        << slurp(d / "again.log");
+    EXPECT_EQ(slurp(c / "batches.csv"), slurp(again / "batches.csv")) << c;
+  }
+  EXPECT_EQ(resumed, 1) << "the one case running at Ctrl-C resumes; those never started run";
 }
