@@ -167,7 +167,7 @@ void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector
     << "CASE_DIR=$(sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << shell_quote((dir / "cases.txt").string()) << ")\n"
     << "# A task killed at the time limit and submitted again continues from its checkpoint.\n"
     << "if [ -f \"$CASE_DIR/checkpoint.bin\" ] && cmp -s \"$CASE_DIR/input.toml\" \"$CASE_DIR/scene.toml\"; then\n"
-    << "  exec " << shell_quote(exe.string()) << " run --resume \"$CASE_DIR\" --quiet --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n"
+    << "  exec " << shell_quote(exe.string()) << " run --resume \"$CASE_DIR\" --or-restart --quiet --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n"
     << "fi\n"
     << "exec " << shell_quote(exe.string()) << " run \"$CASE_DIR/input.toml\" --out \"$CASE_DIR\" --quiet --threads "
     << "\"${SLURM_CPUS_PER_TASK:-1}\"\n";
@@ -306,7 +306,12 @@ int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
     Tables t = gather_tables(*p.spec, list);
     t.results.write_atomic(p.dir / "results.csv");
     t.curves.write_atomic(p.dir / "curves.csv");
-    if (t.profiles.rows() > 0) t.profiles.write_atomic(p.dir / "profiles.csv");
+    if (t.profiles.rows() > 0) {
+      t.profiles.write_atomic(p.dir / "profiles.csv");
+    } else {
+      std::error_code ec;
+      fs::remove(p.dir / "profiles.csv", ec);  // not an earlier gather's, for cases since rerun
+    }
     say(quiet, p.spec->name + ": " + std::to_string(t.results.rows()) + " points in " + (p.dir / "results.csv").string() +
                    ", " + std::to_string(t.curves.rows()) + " rows in curves.csv" +
                    (t.points_without_data.empty() ? "" : " (" + std::to_string(t.points_without_data.size()) + " points without a complete case)"));

@@ -86,7 +86,7 @@ bool resumes_from_checkpoint(const CaseJob& job) {
 void prepare_case(const CaseJob& job) {
   fs::create_directories(job.dir);
   if (resumes_from_checkpoint(job)) return;  // its outputs so far are what it continues
-  for (const char* f : {"summary.json", "batches.csv", "scene.toml"}) {
+  for (const char* f : {"summary.json", "batches.csv", "scene.toml", "profile.csv"}) {
     std::error_code ec;
     fs::remove(job.dir / f, ec);
   }
@@ -97,7 +97,8 @@ CaseCommand hscell_run_command(const fs::path& hscell_exe) {
   return [hscell_exe](const CaseJob& job, int threads) {
     const std::string t = std::to_string(std::max(1, threads));
     if (resumes_from_checkpoint(job))
-      return std::vector<std::string>{hscell_exe.string(), "run", "--resume", job.dir.string(), "--quiet", "--threads", t};
+      return std::vector<std::string>{hscell_exe.string(), "run",     "--resume", job.dir.string(), "--or-restart",
+                                      "--quiet",          "--threads", t};
     return std::vector<std::string>{hscell_exe.string(), "run", (job.dir / "input.toml").string(), "--out",
                                     job.dir.string(), "--quiet", "--threads", t};
   };

@@ -11,6 +11,7 @@
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "common/progress.hpp"
+#include "common/resumable_file.hpp"
 #include "dem/io/checkpoint.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
@@ -35,6 +36,7 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct RunOptions {
   std::string resume_dir;
+  bool or_restart = false;
   double checkpoint_seconds = 120.0;
   std::string scene_file;
   std::string out;
@@ -74,8 +76,31 @@ void print_pour_table(const BatchRecord& r, const nlohmann::json& engine) {
   row("ns_per_particle_step", engine.value("ns_per_particle_step", 0.0));
 }
 
+// Whether the folder's checkpoint is one this run can continue from: loaded into a scratch world,
+// and for a free run its streamed outputs as long as it says. `why` says what is wrong if not.
+bool usable_checkpoint(const fs::path& dir, const Scene& s, const std::vector<ParticleSpec>& particles,
+                       std::string& why) {
+  const fs::path ck = dir / kCheckpointFile;
+  try {
+    World scratch = make_world(s, particles);
+    if (s.protocol == "free") {
+      const FreeRunProgress at = read_checkpoint(ck, s, scratch);
+      if (s.output.trajectory_every > 0) ResumableOfstream::check_can_continue(dir / "trajectory.csv", at.trajectory_bytes);
+      if (s.output.walls_every > 0) ResumableOfstream::check_can_continue(dir / "walls.csv", at.walls_bytes);
+    } else {
+      PourProtocol pour(s);
+      read_checkpoint(ck, s, scratch, pour);
+    }
+    return true;
+  } catch (const InputError& e) {
+    why = e.what();
+    return false;
+  }
+}
+
 int run_scene(const RunOptions& o) {
   const bool resuming = !o.resume_dir.empty();
+  if (o.or_restart && !resuming) throw_input_error("--or-restart", "goes with --resume DIR");
   if (resuming && (!o.scene_file.empty() || !o.sets.empty() || !o.out.empty()))
     throw_input_error("--resume", "continues a run folder as it is: give no scene, --set or --out with it");
   if (resuming && !fs::exists(fs::path(o.resume_dir) / "scene.toml"))
@@ -96,6 +121,14 @@ int run_scene(const RunOptions& o) {
     fs::remove(dir / kCheckpointFile, ec);
   }
   if (o.threads > 0) omp_set_num_threads(o.threads);
+  if (resuming && o.or_restart && fs::exists(dir / kCheckpointFile)) {
+    std::string why;
+    if (!usable_checkpoint(dir, s, particles, why)) {
+      const fs::path aside = dir / (std::string(kCheckpointFile) + ".refused");
+      fs::rename(dir / kCheckpointFile, aside);
+      std::cerr << "hscell: warning: " << why << "; set aside as " << aside.string() << ", starting the run again\n";
+    }
+  }
 
   g_stop = false;
   std::signal(SIGINT, on_signal);
@@ -168,6 +201,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto* sub = app.add_subcommand("run", "Run a scene (default: the built-in pour) and write its outputs");
   sub->add_option("scene", opts->scene_file, "scene file (TOML); none: the built-in default pour");
   sub->add_option("--resume", opts->resume_dir, "continue the interrupted run in this folder from its checkpoint");
+  sub->add_flag("--or-restart", opts->or_restart,
+                "with --resume: a checkpoint that cannot be used (another version or scene, damaged) is set aside "
+                "and the run starts again, instead of exit 2");
   sub->add_option("--checkpoint-every", opts->checkpoint_seconds,
                   "seconds of wall time between checkpoints (a pour writes one after every batch too, a free run at every tenth of its duration)")
       ->check(CLI::PositiveNumber);

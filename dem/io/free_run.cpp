@@ -122,6 +122,10 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   j["interrupted"] = interrupted;
   j["grains_lost"] = 0;
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
+  // A finished run has nothing to continue: a --resume of its folder would cut its outputs back
+  // to the last checkpoint and redo the end.
+  std::error_code ec;
+  if (!interrupted) std::filesystem::remove(ck_path, ec);
   return j;
 }
 

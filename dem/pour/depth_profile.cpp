@@ -67,6 +67,7 @@ DepthProfile depth_profile(const World& world, const DepthProfileSpec& spec) {
     if (!in_slab(0.5 * (p.x[i].x + p.x[j].x))) continue;
     const double zi = p.x[i].z - spec.floor, zj = p.x[j].z - spec.floor;
     const double c = force[k].z * (zi - zj) / area;
+    if (!std::isfinite(c) || !std::isfinite(zi) || !std::isfinite(zj)) continue;  // no index from a NaN
     const auto [g0, g1] = reach(std::min(zi, zj), std::max(zi, zj));
     for (std::size_t g = g0; g < g1; ++g) out.sigma_zz[g] += c * gaussian_along_segment(out.height[g], zj, zi, spec.width);
   }
@@ -74,6 +75,7 @@ DepthProfile depth_profile(const World& world, const DepthProfileSpec& spec) {
     if (p.fixed[i] || !in_slab(p.x[i].x)) continue;
     const double zi = p.x[i].z - spec.floor;
     const double c = p.mass[i] * p.v[i].z * p.v[i].z / area;
+    if (!std::isfinite(c) || !std::isfinite(zi)) continue;
     const auto [g0, g1] = reach(zi, zi);
     for (std::size_t g = g0; g < g1; ++g) out.sigma_zz_kinetic[g] += c * gaussian(out.height[g] - zi, spec.width);
   }

@@ -226,19 +226,48 @@ TEST(Resume, AStoppedFreeRunLeavesValidOutputsAndContinues) {
 }
 
 TEST(Resume, AFreeRunFolderChangedAfterItsCheckpointIsRefused) {
+  // A finished run keeps no checkpoint (a resume would only redo its end).
+  EXPECT_FALSE(fs::exists(free_reference() / "checkpoint.bin"));
   fs::path d = fresh_dir("resume_free_changed");
-  fs::create_directories(d);
-  fs::copy(free_reference(), d, fs::copy_options::recursive);
+  run_and_signal("run '" + free_scene().string() + "' --quiet --out '" + d.string() + "'", 0.3, SIGINT);
   ASSERT_TRUE(fs::exists(d / "checkpoint.bin"));
   // The checkpoint says walls.csv was longer than the file now is.
   fs::resize_file(d / "walls.csv", 10);
   auto r = run_hscell("run --resume '" + d.string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("walls.csv"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::file_size(d / "walls.csv"), 10u);  // refused before anything was touched
   // A pour's checkpoint in a free run's folder is refused too (another scene).
+  const std::string free_checkpoint = read_text(d / "checkpoint.bin");
   fs::copy_file(reference() / "checkpoint.bin", d / "checkpoint.bin", fs::copy_options::overwrite_existing);
   r = run_hscell("run --resume '" + d.string() + "' --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("another scene"), std::string::npos) << r.output;
+  // With --or-restart the unusable checkpoint is set aside and the run starts again, to the
+  // same outputs as a run never interrupted.
+  r = run_hscell("run --resume '" + d.string() + "' --or-restart --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("set aside"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(d / "checkpoint.bin.refused"));
+  EXPECT_EQ(read_text(d / "walls.csv"), read_text(free_reference() / "walls.csv"));
+  EXPECT_EQ(read_text(d / "trajectory.csv"), read_text(free_reference() / "trajectory.csv"));
+  fs::remove_all(d);
+}
+
+TEST(Resume, OrRestartSetsADamagedPourCheckpointAsideAndStartsAgain) {
+  fs::path d = fresh_dir("resume_or_restart");
+  fs::create_directories(d);
+  fs::copy(reference(), d, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::string bytes = read_text(d / "checkpoint.bin");
+  bytes[bytes.size() / 3] ^= 0x01;
+  std::ofstream(d / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes;
+  auto r = run_hscell("run --resume '" + d.string() + "' --or-restart --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("damaged"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(d / "batches.csv"), read_text(reference() / "batches.csv"));
+  // --or-restart alone is a mistake, said as one.
+  r = run_hscell("run --or-restart --quiet --out '" + d.string() + "'" + kPour);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--or-restart: goes with --resume"), std::string::npos) << r.output;
   fs::remove_all(d);
 }

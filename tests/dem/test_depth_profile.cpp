@@ -99,3 +99,25 @@ TEST(DepthProfile, IntegratedOverHeightItIsTheContactVirial) {
   away.x1 = 5.0;
   for (double s : depth_profile(w, away).sigma_zz) EXPECT_EQ(s, 0.0);
 }
+
+TEST(DepthProfile, AMovingGrainAddsItsMomentumFlux) {
+  // One grain, no contact, falling at v_z = -2: its m v_z^2, spread by the kernel, over the
+  // slab's area; integrated over height, exactly m v_z^2 / area, and all of it kinetic.
+  WorldConfig cfg;
+  World w(cfg, {});
+  w.add_particle({{0.5, 0.5, 5.0}, {0.0, 0.0, -2.0}, {}, 1.0, 3.0});
+  w.setup();
+  DepthProfileSpec spec;
+  spec.x0 = 0.0;
+  spec.x1 = 2.0;
+  spec.thickness = 1.0;
+  spec.width = 0.1;
+  spec.spacing = 0.01;
+  const DepthProfile prof = depth_profile(w, spec);
+  double integral = 0.0;
+  for (std::size_t g = 0; g < prof.sigma_zz.size(); ++g) {
+    integral += prof.sigma_zz[g] * spec.spacing;
+    EXPECT_EQ(prof.sigma_zz[g], prof.sigma_zz_kinetic[g]);
+  }
+  EXPECT_NEAR(integral, 3.0 * 4.0 / 2.0, 1e-5);  // (a Riemann sum of the kernel, 0.1 of a width apart)
+}

@@ -63,18 +63,18 @@ TEST(Threads, BalancedSplitCoversEveryItemOnceWithEqualCost) {
   for (int i = 0; i < 3000; ++i) offsets.push_back(offsets.back() + (i < 2500 ? 5 + i % 4 : 0));
   const std::size_t n = offsets.size() - 1;
   for (std::size_t parts : {1u, 2u, 3u, 7u}) {
-    std::size_t previous = 0;
-    EXPECT_EQ(balanced_split(offsets, 0, parts), 0u);
-    EXPECT_EQ(balanced_split(offsets, parts, parts), n);
+    std::vector<int> covered(n, 0);
     const double share = (static_cast<double>(offsets[n]) + n) / parts;
-    for (std::size_t t = 1; t <= parts; ++t) {
-      const std::size_t lo = balanced_split(offsets, t - 1, parts), hi = balanced_split(offsets, t, parts);
-      ASSERT_EQ(lo, previous);  // contiguous, in order, nothing left out or done twice
+    for (std::size_t t = 0; t < parts; ++t) {
+      const std::size_t lo = balanced_split(offsets, t, parts), hi = balanced_split(offsets, t + 1, parts);
       ASSERT_LE(lo, hi);
+      ASSERT_LE(hi, n);
+      for (std::size_t i = lo; i < hi; ++i) ++covered[i];
       const double cost = static_cast<double>(offsets[hi] - offsets[lo]) + static_cast<double>(hi - lo);
-      EXPECT_NEAR(cost, share, 9.0) << parts << " parts, part " << t - 1;  // within one item's cost
-      previous = hi;
+      EXPECT_NEAR(cost, share, 9.0) << parts << " parts, part " << t;  // within one item's cost
     }
+    // Every item in exactly one part: nothing left out, nothing done twice.
+    for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(covered[i], 1) << parts << " parts, item " << i;
   }
   EXPECT_EQ(balanced_split({}, 0, 2), 0u);
   EXPECT_EQ(balanced_split({0}, 1, 2), 0u);
