@@ -58,7 +58,9 @@ class BinaryReader {
     const auto n = pod<std::uint64_t>();
     if (n > (b_.size() - pos_) / (sizeof(T) ? sizeof(T) : 1)) fail("a record is longer than the file");
     v.resize(n);
-    std::memcpy(v.data(), b_.data() + pos_, n * sizeof(T));
+    // An empty vector's data() may be null, and memcpy from or to null is undefined even for
+    // zero bytes (UBSan caught it on a free run's empty integrator state).
+    if (n > 0) std::memcpy(v.data(), b_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
   std::string str() {
