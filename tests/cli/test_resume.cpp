@@ -111,6 +111,14 @@ const fs::path& free_reference() {
   return dir;
 }
 
+// A fresh folder holding a copy of the reference pour (its outputs and last checkpoint).
+fs::path copy_of_reference(const std::string& name) {
+  fs::path d = fresh_dir(name);
+  fs::create_directories(d);
+  fs::copy(reference(), d, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  return d;
+}
+
 }  // namespace
 
 TEST(Resume, KilledAtRandomMomentsAndResumedEqualsUninterrupted) {
@@ -148,9 +156,7 @@ TEST(Resume, KilledBeforeTheFirstCheckpointStartsAgain) {
 }
 
 TEST(Resume, BadCheckpointsAreRefused) {
-  fs::path d = fresh_dir("resume_bad");
-  fs::create_directories(d);
-  fs::copy(reference(), d, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::path d = copy_of_reference("resume_bad");
   const std::string good = read_text(d / "checkpoint.bin");
   ASSERT_GT(good.size(), 100u);
   auto expect_refused = [&](const std::string& bytes, const std::string& why) {
@@ -255,9 +261,7 @@ TEST(Resume, AFreeRunFolderChangedAfterItsCheckpointIsRefused) {
 }
 
 TEST(Resume, OrRestartSetsADamagedPourCheckpointAsideAndStartsAgain) {
-  fs::path d = fresh_dir("resume_or_restart");
-  fs::create_directories(d);
-  fs::copy(reference(), d, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::path d = copy_of_reference("resume_or_restart");
   std::string bytes = read_text(d / "checkpoint.bin");
   bytes[bytes.size() / 3] ^= 0x01;
   std::ofstream(d / "checkpoint.bin", std::ios::binary | std::ios::trunc) << bytes;

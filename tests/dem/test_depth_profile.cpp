@@ -28,6 +28,16 @@ World settled_column(int n) {
   return w;
 }
 
+DepthProfileSpec slab(double x0, double x1, double thickness, double width, double spacing) {
+  DepthProfileSpec spec;
+  spec.x0 = x0;
+  spec.x1 = x1;
+  spec.thickness = thickness;
+  spec.width = width;
+  spec.spacing = spacing;
+  return spec;
+}
+
 }  // namespace
 
 TEST(DepthProfile, KernelAlongASegmentMatchesQuadrature) {
@@ -49,12 +59,7 @@ TEST(DepthProfile, AColumnCarriesTheWeightAboveEachContact) {
   const int n = 8;
   World w = settled_column(n);
   ASSERT_LT(w.kinetic_energy(), 1e-12);
-  DepthProfileSpec spec;
-  spec.x0 = 0.0;
-  spec.x1 = 1.0;
-  spec.thickness = 1.0;
-  spec.width = 0.02;
-  spec.spacing = 0.01;
+  const DepthProfileSpec spec = slab(0.0, 1.0, 1.0, 0.02, 0.01);
   const DepthProfile prof = depth_profile(w, spec);
   const Particles& p = w.particles();
   double top = 0.0;
@@ -82,22 +87,16 @@ TEST(DepthProfile, IntegratedOverHeightItIsTheContactVirial) {
   ASSERT_GT(virial, 14.0);  // 5 + 4 + 3 + 2 + 1 times a centre distance just under 1
   // (Narrow kernels: the output heights stop at the surface, half a diameter above the top contact.)
   for (double width : {0.03, 0.08}) {
-    DepthProfileSpec spec;
-    spec.x0 = 0.0;
-    spec.x1 = 2.0;
-    spec.thickness = 1.5;
-    spec.width = width;
-    spec.spacing = 0.005;
+    const DepthProfileSpec spec = slab(0.0, 2.0, 1.5, width, 0.005);
     const DepthProfile prof = depth_profile(w, spec);
     double integral = 0.0;
     for (double s : prof.sigma_zz) integral += s * spec.spacing;
     EXPECT_NEAR(integral * (spec.x1 - spec.x0) * spec.thickness, virial, 1e-4 * virial) << "width " << width;
   }
-  // A slab that misses the column sees nothing.
-  DepthProfileSpec away;
-  away.x0 = 3.0;
-  away.x1 = 5.0;
-  for (double s : depth_profile(w, away).sigma_zz) EXPECT_EQ(s, 0.0);
+  // A slab that holds no grain has no surface and no profile.
+  const DepthProfile away = depth_profile(w, slab(3.0, 5.0, 6.0, 1.0, 0.25));
+  EXPECT_EQ(away.surface, 0.0);
+  EXPECT_TRUE(away.sigma_zz.empty());
 }
 
 TEST(DepthProfile, AMovingGrainAddsItsMomentumFlux) {
@@ -107,12 +106,7 @@ TEST(DepthProfile, AMovingGrainAddsItsMomentumFlux) {
   World w(cfg, {});
   w.add_particle({{0.5, 0.5, 5.0}, {0.0, 0.0, -2.0}, {}, 1.0, 3.0});
   w.setup();
-  DepthProfileSpec spec;
-  spec.x0 = 0.0;
-  spec.x1 = 2.0;
-  spec.thickness = 1.0;
-  spec.width = 0.1;
-  spec.spacing = 0.01;
+  const DepthProfileSpec spec = slab(0.0, 2.0, 1.0, 0.1, 0.01);
   const DepthProfile prof = depth_profile(w, spec);
   double integral = 0.0;
   for (std::size_t g = 0; g < prof.sigma_zz.size(); ++g) {
