@@ -23,27 +23,46 @@ const std::string kPour =
     " --set pour.grains=120 --set pour.batch=30 --set cell.length=20 --set cell.height=15"
     " --set pour.min_settle_time=0.5 --checkpoint-every 0.05 --quiet";
 
-// Starts hscell in the background, sends it `sig` after `seconds` and returns its wait status.
-int run_and_signal(const std::string& args, double seconds, int sig) {
+// Starts hscell in the background and returns its pid.
+pid_t start_hscell(const std::string& args) {
   pid_t pid = ::fork();
   if (pid == 0) {
     std::string cmd = std::string("exec '") + HSCELL_BINARY + "' " + args + " > /dev/null 2>&1";
     ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  return pid;
+}
+
+int signal_and_wait(pid_t pid, int sig) {
   ::kill(pid, sig);
   int status = 0;
   ::waitpid(pid, &status, 0);
   return status;
 }
 
+// Starts hscell in the background, sends it `sig` after `seconds` and returns its wait status.
+int run_and_signal(const std::string& args, double seconds, int sig) {
+  const pid_t pid = start_hscell(args);
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  return signal_and_wait(pid, sig);
+}
+
+// The same, the signal sent as soon as `file` exists (a run's first checkpoint, say): the
+// moment does not depend on how fast the binary starts (under the sanitizers, slowly).
+int run_and_signal_once(const std::string& args, const fs::path& file, int sig) {
+  const pid_t pid = start_hscell(args);
+  for (int i = 0; i < 60000 && !fs::exists(file); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return signal_and_wait(pid, sig);
+}
+
 void run_and_kill(const std::string& args, double seconds) { run_and_signal(args, seconds, SIGKILL); }
 
 // Runs `start` into folder d, killed at a random moment; then resumes it, killing every other
 // resume too, until a resume completes. Returns how many resumes found a checkpoint.
-int kill_and_resume_until_done(const fs::path& d, const std::string& start, std::mt19937& rng) {
-  std::uniform_real_distribution<double> when(0.05, 0.6);
+// Kill moments are spread over `seconds`, about how long an uninterrupted run takes here.
+int kill_and_resume_until_done(const fs::path& d, const std::string& start, std::mt19937& rng, double seconds = 0.6) {
+  std::uniform_real_distribution<double> when(0.05, std::max(0.6, seconds));
   const std::string fresh = start + " --out '" + d.string() + "'";
   run_and_kill(fresh, when(rng));
   int from_checkpoint = 0;
@@ -101,10 +120,15 @@ const fs::path& free_scene() {
   return file;
 }
 
+// Wall time of the uninterrupted free run, start-up included (seconds).
+double free_run_seconds = 1.0;
+
 const fs::path& free_reference() {
   static const fs::path dir = [] {
     fs::path d = fresh_dir("resume_free_reference");
+    const auto t0 = std::chrono::steady_clock::now();
     auto r = run_hscell("run '" + free_scene().string() + "' --out '" + d.string() + "' --quiet");
+    free_run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
   }();
@@ -196,7 +220,7 @@ TEST(Resume, AFreeRunKilledAndResumedEqualsUninterrupted) {
   int resumed_from_checkpoint = 0;
   for (int trial = 0; trial < 2; ++trial) {
     fs::path d = fresh_dir("resume_free_" + std::to_string(trial));
-    resumed_from_checkpoint += kill_and_resume_until_done(d, start, rng);
+    resumed_from_checkpoint += kill_and_resume_until_done(d, start, rng, 0.9 * free_run_seconds);
     // No row written twice or lost, though a killed run wrote rows after its last checkpoint.
     EXPECT_EQ(read_text(d / "trajectory.csv"), want_traj) << "trial " << trial;
     EXPECT_EQ(read_text(d / "walls.csv"), want_walls) << "trial " << trial;
@@ -214,7 +238,8 @@ TEST(Resume, AStoppedFreeRunLeavesValidOutputsAndContinues) {
   fs::path d = fresh_dir("resume_free_stopped");
   // SIGINT: the run stops after the current step, commits what it wrote and checkpoints.
   const int status =
-      run_and_signal("run '" + free_scene().string() + "' --quiet --out '" + d.string() + "'", 0.3, SIGINT);
+      run_and_signal_once("run '" + free_scene().string() + "' --quiet --out '" + d.string() + "'",
+                          d / "checkpoint.bin", SIGINT);
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 130);
   auto stopped = nlohmann::json::parse(read_text(d / "summary.json"));
@@ -235,7 +260,8 @@ TEST(Resume, AFreeRunFolderChangedAfterItsCheckpointIsRefused) {
   // A finished run keeps no checkpoint (a resume would only redo its end).
   EXPECT_FALSE(fs::exists(free_reference() / "checkpoint.bin"));
   fs::path d = fresh_dir("resume_free_changed");
-  run_and_signal("run '" + free_scene().string() + "' --quiet --out '" + d.string() + "'", 0.3, SIGINT);
+  run_and_signal_once("run '" + free_scene().string() + "' --quiet --out '" + d.string() + "'", d / "checkpoint.bin",
+                      SIGINT);
   ASSERT_TRUE(fs::exists(d / "checkpoint.bin"));
   // The checkpoint says walls.csv was longer than the file now is.
   fs::resize_file(d / "walls.csv", 10);
