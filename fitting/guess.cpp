@@ -6,7 +6,10 @@
 namespace hscell::fitting {
 
 std::vector<double> log_grid(double lo, double hi, std::size_t n) {
-  if (!(lo > 0.0) || !(hi > lo) || n < 2) throw std::invalid_argument("log_grid: need 0 < lo < hi and n >= 2");
+  if (n < 2) throw std::invalid_argument("log_grid: need n >= 2");
+  // Data of extreme magnitude (x ~ 1e-322: 1e-3 x underflows to 0) give no range to span: no
+  // grid, and the caller's fallback guess stands.
+  if (!(lo > 0.0) || !(hi > lo) || !std::isfinite(hi)) return {};
   std::vector<double> g(n);
   double a = std::log(lo), b = std::log(hi);
   for (std::size_t i = 0; i < n; ++i) g[i] = std::exp(a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1));

@@ -10,7 +10,8 @@
 
 namespace hscell::fitting {
 
-// n values spaced evenly in log between lo and hi (both > 0).
+// n values spaced evenly in log between lo and hi; none when there is no such range (lo not
+// above 0, hi not above lo or not finite), so a guess over it keeps its fallback.
 std::vector<double> log_grid(double lo, double hi, std::size_t n);
 
 // max_i |x_i|: the scale a decay length in x is measured against.

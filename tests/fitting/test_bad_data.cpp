@@ -9,6 +9,7 @@
 
 #include "common/input_error.hpp"
 #include "fitting/fit.hpp"
+#include "fitting/guess.hpp"
 #include "fitting/models.hpp"
 #include "synthetic.hpp"
 
@@ -114,6 +115,25 @@ TEST(FailedFits, AGuessOutsideTheDomainIsAFailureNotAnException) {
   FitOutcome f = fit(m, good_janssen_data());
   EXPECT_FALSE(f.ok());
   EXPECT_NE(f.failure.find("no starting guess from these data: the guess of l is nan"), std::string::npos) << f.failure;
+}
+
+TEST(FailedFits, XSoSmallThatTheGuessGridUnderflowsIsNoException) {
+  // fuzz find 11: x = 1e-322, 1e-3 x underflows to 0 and the grid of decay lengths had no range
+  // (std::invalid_argument escaped the fit). Every law with a grid guess now falls back.
+  for (const Model& m : {janssen(), hydrostatic()}) {
+    FitData d;
+    d.x = {1e-322, 0.0, 2e-322, 3e-322};
+    d.y = {4.0, 23.0, 27.9, 26.0};
+    d.x_name = "w";
+    d.y_name = "theta";
+    FitOutcome f;
+    EXPECT_NO_THROW(f = fit(m, d)) << m.name;
+  }
+  EXPECT_TRUE(log_grid(0.0, 1.0, 5).empty());
+  EXPECT_TRUE(log_grid(1.0, std::numeric_limits<double>::infinity(), 5).empty());
+  const std::vector<double> g = log_grid(1.0, 100.0, 3);
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_NEAR(g[1], 10.0, 1e-12);
 }
 
 TEST(BadData, AllXEqual) {
