@@ -26,6 +26,9 @@ namespace fs = std::filesystem;
 namespace hc = hscell::continuum;
 constexpr double pi = 3.141592653589793;
 
+// Mass per d^3 of a packing of grains of mass 1 and diameter 1.
+double bulk_density(double packing_fraction) { return packing_fraction * 6.0 / pi; }
+
 // Everything the flags hold; the callback reads it after parsing.
 struct ModelArgs {
   std::string model;
@@ -119,7 +122,7 @@ double density(const CLI::App& sub, const ModelArgs& a) {
     throw_input_error("--rho", "give --rho or --packing, not both");
   if (sub.count("--rho")) return a.rho;
   hc::require_in_open_range("--packing", a.packing, 0.0, 1.0);
-  return a.packing * 6.0 / pi;  // grains of mass 1 and diameter 1
+  return bulk_density(a.packing);
 }
 
 hc::KappaFn kappa_function(const ModelArgs& a) {
@@ -144,7 +147,7 @@ int run_depth_model(const CLI::App& sub, const ModelArgs& a) {
   if (!a.from_run.empty()) {
     const hc::DemRun run = hc::read_dem_run(a.from_run);
     if (!sub.count("--w") && !sub.count("--length")) geometry = hc::hele_shaw_slab(run.w);
-    if (!sub.count("--rho") && !sub.count("--packing")) rho = run.packing_fraction * 6.0 / pi;
+    if (!sub.count("--rho") && !sub.count("--packing")) rho = bulk_density(run.packing_fraction);
     if (!sub.count("--kappa")) kappa = run.kappa;
     if (!sub.count("--mu_w")) mu_w = run.mu_w;
     // As deep as the run's measured profile, so the two can be drawn together.
@@ -191,7 +194,7 @@ int run_heap(const CLI::App& sub, const ModelArgs& a) {
     p.w = run->w;
     p.mu_w = run->mu_w;
     p.theta_deg = run->theta_deg;
-    p.rho = run->packing_fraction * 6.0 / pi;
+    p.rho = bulk_density(run->packing_fraction);
     p.kappa = run->kappa;
     origin << " from " << a.from_run << " (w: " << run->w_source << ", mu_w: " << run->mu_w_source
            << "; theta_deg, packing_fraction, kappa: summary.json)";

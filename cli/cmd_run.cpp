@@ -11,7 +11,6 @@
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "common/progress.hpp"
-#include "common/resumable_file.hpp"
 #include "dem/io/checkpoint.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
@@ -84,9 +83,7 @@ bool usable_checkpoint(const fs::path& dir, const Scene& s, const std::vector<Pa
   try {
     World scratch = make_world(s, particles);
     if (s.protocol == "free") {
-      const FreeRunProgress at = read_checkpoint(ck, s, scratch);
-      if (s.output.trajectory_every > 0) ResumableOfstream::check_can_continue(dir / "trajectory.csv", at.trajectory_bytes);
-      if (s.output.walls_every > 0) ResumableOfstream::check_can_continue(dir / "walls.csv", at.walls_bytes);
+      check_free_run_outputs(s, dir, read_checkpoint(ck, s, scratch));
     } else {
       PourProtocol pour(s);
       read_checkpoint(ck, s, scratch, pour);

@@ -12,6 +12,8 @@ std::filesystem::path temp_name(const std::filesystem::path& path) {
   return path.string() + ".tmp." + std::to_string(::getpid());
 }
 
+}  // namespace
+
 void fsync_path(const std::filesystem::path& p) {
   int fd = ::open(p.c_str(), O_RDONLY);
   if (fd >= 0) {
@@ -19,8 +21,6 @@ void fsync_path(const std::filesystem::path& p) {
     ::close(fd);
   }
 }
-
-}  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
   AtomicOfstream f(path);

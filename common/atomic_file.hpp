@@ -8,6 +8,9 @@ namespace hscell {
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+// Puts a written file's content on disk (best effort: a file that cannot be opened is skipped).
+void fsync_path(const std::filesystem::path& p);
+
 // A file that only appears under its name when commit() is called; abandoned otherwise.
 class AtomicOfstream {
  public:

@@ -1,26 +1,12 @@
 #include "common/resumable_file.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 
 namespace hscell {
 namespace fs = std::filesystem;
-
-namespace {
-
-void fsync_file(const fs::path& p) {
-  int fd = ::open(p.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
-}  // namespace
 
 fs::path ResumableOfstream::partial_name(const fs::path& path) { return path.string() + ".partial"; }
 
@@ -64,7 +50,7 @@ ResumableOfstream::ResumableOfstream(fs::path path, std::uint64_t length)
 std::uint64_t ResumableOfstream::sync() {
   out_.flush();
   if (!out_) throw std::runtime_error("write failed: " + partial_.string());
-  fsync_file(partial_);
+  fsync_path(partial_);
   std::error_code ec;
   const auto size = fs::file_size(partial_, ec);
   if (ec) throw std::runtime_error("cannot read the size of " + partial_.string() + ": " + ec.message());

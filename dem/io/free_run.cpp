@@ -55,6 +55,11 @@ WatchdogLimits limits_of_start(const World& world, const Scene& s) {
 
 }  // namespace
 
+void check_free_run_outputs(const Scene& s, const std::filesystem::path& dir, const FreeRunProgress& at) {
+  if (s.output.trajectory_every > 0) ResumableOfstream::check_can_continue(dir / "trajectory.csv", at.trajectory_bytes);
+  if (s.output.walls_every > 0) ResumableOfstream::check_can_continue(dir / "walls.csv", at.walls_bytes);
+}
+
 nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::path& dir, const std::atomic<bool>& stop,
                         Progress& progress, const FreeRunCheckpoints& checkpoints) {
   const auto ck_path = dir / kCheckpointFile;
@@ -66,10 +71,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
     world.setup();
     at.limits = limits_of_start(world, s);
   }
-  if (resumed) {
-    if (s.output.trajectory_every > 0) ResumableOfstream::check_can_continue(dir / "trajectory.csv", at.trajectory_bytes);
-    if (s.output.walls_every > 0) ResumableOfstream::check_can_continue(dir / "walls.csv", at.walls_bytes);
-  }
+  if (resumed) check_free_run_outputs(s, dir, at);
   std::optional<TrajectoryWriter> traj;
   std::optional<WallsWriter> walls;
   auto from = [&](std::uint64_t bytes) { return resumed ? std::optional<std::uint64_t>(bytes) : std::nullopt; };

@@ -20,6 +20,11 @@ struct FreeRunCheckpoints {
   bool resume = false;
 };
 
+struct FreeRunProgress;
+// Throws InputError, touching nothing, unless the folder's streamed outputs are at least as long
+// as the checkpoint `at` says they were when it was written.
+void check_free_run_outputs(const Scene& s, const std::filesystem::path& dir, const FreeRunProgress& at);
+
 // Runs to the end or until `stop` is set; returns the summary (also written to DIR).
 nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::path& dir, const std::atomic<bool>& stop,
                         Progress& progress, const FreeRunCheckpoints& checkpoints = {});
