@@ -5,6 +5,7 @@ add_library(hscell_dem
   neighbor_list.cpp
   forces.cpp
   integrator.cpp
+  sleep.cpp
   world.cpp
   watchdog.cpp
 )

@@ -26,6 +26,7 @@ void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm
   auto& touch = nl.touching();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
+    if (ctx.frozen && ctx.frozen[i]) continue;
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     Vec3 fi{}, ti{};
@@ -76,6 +77,7 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   Vec3* f = p.f.data();
   Vec3* t = p.torque.data();
   const double dt = ctx.dt;
+  const std::uint8_t* frozen = ctx.frozen;
 #pragma omp parallel if (n > kParallelMin)
   {
     std::vector<std::uint32_t>& contacts = buf.scratch_for_thread();
@@ -87,6 +89,7 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
     const auto me = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t lo = balanced_split(nl.offsets(), me, team), hi = balanced_split(nl.offsets(), me + 1, team);
     for (std::size_t i = lo; i < hi; ++i) {
+      if (frozen && frozen[i]) continue;
       const Vec3 xi = x[i];
       const double ri = rad[i];
       f[i] = {};
@@ -201,8 +204,11 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, const WallCandida
         ContactGeometry g{wall.normal * h, h * h, ri, ri};
         ContactKinematics kin{p.v[i], p.omega[i] * ri, p.mass[i]};
         ContactResult r = contact_law<Friction, Hertz>(wall.params, ctx.dt, ctx.update_history, g, kin, shear);
-        p.f[i] += r.force;
-        p.torque[i] -= r.torque * ri;
+        // A frozen grain's force already holds its (unchanging) wall forces; the load needs them.
+        if (!ctx.frozen || !ctx.frozen[i]) {
+          p.f[i] += r.force;
+          p.torque[i] -= r.torque * ri;
+        }
         const Vec3 fn = wall.normal * dot(r.force, wall.normal);
         L.normal += fn;
         L.tangential += r.force - fn;
@@ -264,7 +270,7 @@ WallKernel select_wall_kernel(ContactModel model, bool friction) {
   return friction ? wall_kernel<true, false> : wall_kernel<false, false>;
 }
 
-void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf) {
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, const std::uint8_t* frozen) {
   const std::size_t n = p.size();
   const auto& rpair = nl.rpair();
 #pragma omp parallel if (n > kParallelMin)
@@ -273,6 +279,7 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
     const auto me = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t lo = balanced_split(nl.roffsets(), me, team), hi = balanced_split(nl.roffsets(), me + 1, team);
     for (std::size_t i = lo; i < hi; ++i) {
+      if (frozen && frozen[i]) continue;
       Vec3 f = p.f[i], t = p.torque[i];  // the sums over i's own pairs, from the pair kernel
       for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) {
         const std::uint32_t k = rpair[m];
@@ -285,11 +292,11 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
   }
 }
 
-void add_gravity(Particles& p, Vec3 g) {
+void add_gravity(Particles& p, Vec3 g, const std::uint8_t* frozen) {
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i)
-    if (!p.fixed[i]) p.f[i] += g * p.mass[i];
+    if (!p.fixed[i] && !(frozen && frozen[i])) p.f[i] += g * p.mass[i];
 }
 
 }  // namespace hscell::dem

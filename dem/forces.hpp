@@ -58,6 +58,8 @@ struct WallCandidates {
 struct StepContext {
   double dt;
   bool update_history;
+  // Particles whose forces and pairs are kept as they are (dem/sleep.hpp); null: none.
+  const std::uint8_t* frozen = nullptr;
 };
 
 // A pair kernel fills the per-pair buffer and sets f and torque of each particle to the sums over
@@ -72,8 +74,9 @@ PairKernel select_pair_kernel(ContactModel model, bool friction);
 WallKernel select_wall_kernel(ContactModel model, bool friction);
 
 // Completes f and torque of every particle with the pairs in which it is the partner.
-void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf);
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
+                        const std::uint8_t* frozen = nullptr);
 
-void add_gravity(Particles& p, Vec3 g);
+void add_gravity(Particles& p, Vec3 g, const std::uint8_t* frozen = nullptr);
 
 }  // namespace hscell::dem

@@ -69,14 +69,14 @@ void Integrator::start(const Particles& p, double dt, std::size_t from) {
   }
 }
 
-void Integrator::before_forces(Particles& p, double dt) {
+void Integrator::before_forces(Particles& p, double dt, const std::uint8_t* asleep) {
   const std::size_t n = p.size();
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
-      if (p.fixed[i]) continue;
+      if (p.fixed[i] || (asleep && asleep[i])) continue;
       half_kick(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
       p.x[i].y += dt * p.v[i].y;
@@ -100,14 +100,14 @@ void Integrator::before_forces(Particles& p, double dt) {
   }
 }
 
-void Integrator::after_forces(Particles& p, double dt) {
+void Integrator::after_forces(Particles& p, double dt, const std::uint8_t* asleep) {
   const std::size_t n = p.size();
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
-      if (p.fixed[i]) continue;
+      if (p.fixed[i] || (asleep && asleep[i])) continue;
       half_kick(p, i, dtf);
       half_spin(p, i, dtfrotate);
     }

@@ -18,9 +18,10 @@ class Integrator {
   IntegratorKind kind() const { return kind_; }
 
   // Before the forces of a step: Verlet's half kick and drift, or Gear's prediction.
-  void before_forces(Particles& p, double dt);
+  // Grains flagged in `asleep` (dem/sleep.hpp; Verlet only) stay where they are, as fixed ones do.
+  void before_forces(Particles& p, double dt, const std::uint8_t* asleep = nullptr);
   // After the forces: Verlet's second half kick, or Gear's correction.
-  void after_forces(Particles& p, double dt);
+  void after_forces(Particles& p, double dt, const std::uint8_t* asleep = nullptr);
   // Gear needs the accelerations of the initial state: call after the set-up forces, for the
   // particles from index `from` on (those new since the last start).
   void start(const Particles& p, double dt, std::size_t from = 0);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/sleep_config.hpp"
 #include "dem/vec3.hpp"
 
 namespace hscell::dem {
@@ -53,6 +54,8 @@ struct Scene {
     double skin = 0.3;
     std::int64_t sort_every = 0;  // neighbour rebuilds between sorts along a Morton curve; 0: never
   } run;
+
+  SleepConfig sleep;  // off: every grain is stepped every step
 
   struct Pour {
     std::int64_t grains = 2000;

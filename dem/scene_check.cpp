@@ -128,6 +128,17 @@ std::vector<std::string> validate_scene(const Scene& s) {
                                  num(s.output.profile_x1));
   positive("output.profile_width", s.output.profile_width);
 
+  if (s.sleep.enabled) {
+    if (s.run.integrator != "verlet") bad("sleep.enabled", "sleeping grains need run.integrator = verlet");
+    if (!(norm(s.gravity) > 0)) bad("sleep.enabled", "sleeping grains need gravity (their thresholds are in m g)");
+  }
+  positive("sleep.speed", s.sleep.speed);
+  positive("sleep.force", s.sleep.force);
+  positive("sleep.time", s.sleep.time);
+  if (!(s.sleep.wake_force > s.sleep.force) || !std::isfinite(s.sleep.wake_force))
+    bad("sleep.wake_force", "must be larger than sleep.force = " + num(s.sleep.force) + " (or grains wake as they fall asleep), is " +
+                                num(s.sleep.wake_force));
+
   // Masses and sizes first: the stability limit below depends on them.
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
     positive("particle[" + std::to_string(i) + "].diameter", s.particles[i].diameter);

@@ -12,6 +12,7 @@ WorldConfig world_config(const Scene& s) {
   cfg.skin = s.run.skin;
   cfg.sort_every = static_cast<int>(s.run.sort_every);
   cfg.gravity = s.gravity;
+  cfg.sleep = s.sleep;
   cfg.integrator = s.run.integrator == "gear3" ? IntegratorKind::gear3 : IntegratorKind::verlet;
   return cfg;
 }

@@ -1,6 +1,7 @@
 #include "dem/world.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace hscell::dem {
 namespace {
@@ -18,15 +19,19 @@ World::World(WorldConfig cfg, std::vector<Wall> walls)
       walls_(std::move(walls)),
       nl_(cfg.skin),
       integrator_(cfg.integrator),
+      sleep_(cfg.sleep, norm(cfg.gravity), cfg.dt),
       pair_kernel_(select_pair_kernel(cfg.model, cfg.pair.has_friction())),
       wall_kernel_(select_wall_kernel(cfg.model, any_wall_friction(walls_))) {
   wall_hist_.resize(walls_.size(), 0);
+  if (cfg.sleep.enabled && cfg.integrator != IntegratorKind::verlet)
+    throw std::invalid_argument("sleeping grains need the Verlet integrator");
 }
 
 std::uint64_t World::add_particle(const ParticleInit& init) {
   std::uint64_t id = p_.add(init);
   wall_hist_.resize(walls_.size(), p_.size());
   integrator_.resize(p_.size());
+  sleep_.resize(p_.size());
   ready_ = false;
   return id;
 }
@@ -45,6 +50,7 @@ void World::permute_particles(const std::vector<std::uint32_t>& order) {
   p_.permute(order);
   wall_hist_.permute(order);
   integrator_.permute(order);
+  sleep_.permute(order);
 }
 
 void World::reorder(const std::vector<std::uint32_t>& order) {
@@ -65,18 +71,19 @@ void World::rebuild_neighbors() {
   StageScope s(timers_, Stage::neighbors);
   nl_.build(p_);
   wall_candidates_.build(p_, walls_, cfg_.skin);
+  sleep_.thaw_all();
 }
 
 void World::compute_forces(bool update_history) {
-  StepContext ctx{cfg_.dt, update_history};
+  StepContext ctx{cfg_.dt, update_history, sleep_.frozen()};
   {
     StageScope s(timers_, Stage::pair_forces);
     pair_kernel_(p_, nl_, cfg_.pair, ctx, pair_buf_);
   }
   {
     StageScope s(timers_, Stage::gather);
-    gather_pair_forces(p_, nl_, pair_buf_);
-    add_gravity(p_, cfg_.gravity);
+    gather_pair_forces(p_, nl_, pair_buf_, ctx.frozen);
+    add_gravity(p_, cfg_.gravity, ctx.frozen);
   }
   StageScope s(timers_, Stage::walls);
   wall_kernel_(p_, walls_, wall_candidates_, wall_hist_, ctx, loads_);
@@ -94,7 +101,7 @@ void World::step() {
   if (!ready_) setup();
   {
     StageScope s(timers_, Stage::integrate);
-    integrator_.before_forces(p_, cfg_.dt);
+    integrator_.before_forces(p_, cfg_.dt, sleep_.asleep());
   }
   bool rebuild;
   {
@@ -108,7 +115,9 @@ void World::step() {
   compute_forces(true);
   {
     StageScope s(timers_, Stage::integrate);
-    integrator_.after_forces(p_, cfg_.dt);
+    sleep_.wake(p_, nl_);
+    integrator_.after_forces(p_, cfg_.dt, sleep_.asleep());
+    sleep_.doze(p_, nl_);
   }
   ++step_;
   particle_steps_ += p_.size();
@@ -123,6 +132,12 @@ void World::save(BinaryWriter& out) const {
   for (const auto& s : wall_hist_.shear) out.vec(s);
   for (const auto& c : wall_candidates_.of_wall) out.vec(c);
   integrator_.save(out);
+  sleep_.save(out);
+  if (sleep_.enabled()) {
+    // Frozen pairs are not computed again: their forces are state.
+    out.vec(pair_buf_.force);
+    out.vec(pair_buf_.torque);
+  }
   out.pod(ready_);
   out.pod<std::uint64_t>(unstarted_from_);
   out.pod(step_);
@@ -147,6 +162,13 @@ void World::load(BinaryReader& in) {
       if (i >= p_.size()) in.fail("wall candidate out of range");
   }
   integrator_.load(in);
+  sleep_.load(in, p_.size());
+  if (sleep_.enabled()) {
+    in.vec(pair_buf_.force);
+    in.vec(pair_buf_.torque);
+    if (pair_buf_.force.size() != nl_.pairs() || pair_buf_.torque.size() != nl_.pairs())
+      in.fail("pair forces of the wrong length");
+  }
   in.pod(ready_);
   unstarted_from_ = in.pod<std::uint64_t>();
   in.pod(step_);

@@ -9,6 +9,7 @@
 #include "dem/integrator.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
+#include "dem/sleep.hpp"
 #include "dem/stage_timers.hpp"
 #include "dem/wall.hpp"
 
@@ -24,6 +25,7 @@ struct WorldConfig {
   // Every sort_every-th neighbour rebuild first sorts the particles along a Morton curve of the
   // cell grid, so that grains near in space are near in memory (0: never).
   int sort_every = 0;
+  SleepConfig sleep;  // Verlet only
 };
 
 class World {
@@ -38,6 +40,7 @@ class World {
   const std::vector<WallLoad>& wall_loads() const { return loads_; }
   const StageTimers& timers() const { return timers_; }
   const PairForceBuffer& pair_forces() const { return pair_buf_; }
+  const Sleep& sleep() const { return sleep_; }
   std::uint64_t steps() const { return step_; }
   double time() const { return time_; }
   std::uint64_t particle_steps() const { return particle_steps_; }
@@ -78,6 +81,7 @@ class World {
   WallHistory wall_hist_;
   WallCandidates wall_candidates_;
   Integrator integrator_;
+  Sleep sleep_;
   PairKernel pair_kernel_;
   WallKernel wall_kernel_;
   PairForceBuffer pair_buf_;

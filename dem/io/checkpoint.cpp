@@ -13,7 +13,8 @@ namespace {
 
 constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
 // 2: the protocol's tag after the scene hash, the World before the protocol's part.
-constexpr std::uint32_t kVersion = 2;
+// 3: the World's sleep state after the integrator's.
+constexpr std::uint32_t kVersion = 3;
 enum class Kind : std::uint32_t { pour = 1, free = 2 };
 
 std::uint64_t scene_hash(const Scene& s) {

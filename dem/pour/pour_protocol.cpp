@@ -226,7 +226,10 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
     std::snprintf(line, sizeof line, "batch %d: N = %zu, t = %.1f, L = %.2f, H = %.2f, theta = %.1f deg, kappa = %.3f%s",
                   rec.batch, rec.N, rec.t, rec.shape.L, rec.shape.H, rec.shape.theta_deg, rec.stresses.kappa,
                   rec.at_rest ? "" : " (not at rest)");
-    progress.milestone(static_cast<double>(released_) / s_.pour.grains, line);
+    std::string said = line;
+    if (world.sleep().enabled())
+      said += ", asleep " + std::to_string(world.sleep().sleeping()) + " (frozen " + std::to_string(world.sleep().frozen_count()) + ")";
+    progress.milestone(static_cast<double>(released_) / s_.pour.grains, said);
   }
   return true;
 }

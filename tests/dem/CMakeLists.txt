@@ -10,5 +10,6 @@ hscell_test(test_dem_physics SOURCES
   test_pour.cpp
   test_pour_release.cpp
   test_threads.cpp
+  test_sleep.cpp
   test_watchdog.cpp
   LIBS hscell_dem)

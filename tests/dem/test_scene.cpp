@@ -148,6 +148,15 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   EXPECT_NE(bad("output.profile_x1=0").find("output.profile_x1: must be larger than output.profile_x0 = 0"), std::string::npos);
   EXPECT_NE(bad("output.profile_x0=-1").find("output.profile_x0: must be zero or positive"), std::string::npos);
   EXPECT_NE(bad("output.profile_width=0").find("output.profile_width: must be positive"), std::string::npos);
+  EXPECT_NE(bad("sleep.wake_force=0.005").find("sleep.wake_force: must be larger than sleep.force = 0.01"), std::string::npos);
+  EXPECT_NE(bad("sleep.time=0").find("sleep.time: must be positive"), std::string::npos);
+  // Sleeping grains are skipped by the Verlet integrator only; with Gear-3 they would drift.
+  Scene gear = load_scene_text("", "s");
+  apply_override(gear, "sleep.enabled=true");
+  apply_override(gear, "run.integrator=gear3");
+  apply_override(gear, "run.dt=0.001");
+  EXPECT_NE(error_of([&] { validate_scene(gear); }).find("sleep.enabled: sleeping grains need run.integrator = verlet"),
+            std::string::npos);
   // Undamped, Verlet is unstable above 2/omega_0 = 0.0316 for the grain-grain contact of
   // Table 1; its dashpot (zeta = 50 / (2 * 63.25)) lowers that to 0.0316 * 0.680 = 0.0215.
   std::string e = bad("run.dt=0.022");

@@ -1,0 +1,55 @@
+// Where a sleeping pour spends its time: pours a scene (file and key=value overrides, as
+// `hscell run`) and prints, every `every` tau of simulated time, how many grains sleep and are
+// frozen, the neighbour builds and the wall time per stage so far. Usage:
+//   build/bench/dem/bench_dem_sleep_timeline SCENE.toml [key=value ...] [every=2]
+#include <atomic>
+#include <cstdio>
+#include <string>
+
+#include "common/progress.hpp"
+#include "dem/io/scene_particles.hpp"
+#include "dem/io/scene_toml.hpp"
+#include "dem/pour/pour_protocol.hpp"
+#include "dem/scene_check.hpp"
+#include "dem/scene_world.hpp"
+
+using namespace hscell::dem;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SCENE.toml [key=value ...] [every=2]\n", argv[0]);
+    return 2;
+  }
+  Scene s = load_scene_file(argv[1]);
+  double every = 2.0;
+  for (int a = 2; a < argc; ++a) {
+    const std::string kv = argv[a];
+    if (kv.rfind("every=", 0) == 0) every = std::stod(kv.substr(6));
+    else apply_override(s, kv);
+  }
+  resolve_defaults(s);
+  validate_scene(s);
+  World w = make_world(s, scene_particles(s));
+  PourProtocol pour(s);
+  std::atomic<bool> stop{false};
+  hscell::Progress quiet(hscell::Progress::Mode::quiet);
+  double next = 0;
+  std::printf("t,grains,asleep,frozen,builds,integrate,neighbors,pair_forces,gather,walls\n");
+  auto line = [&](const World& x) {
+    const StageTimers& t = x.timers();
+    std::printf("%.1f,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f\n", x.time(), x.particles().size(), x.sleep().sleeping(),
+                x.sleep().frozen_count(), x.neighbors().builds(), t.seconds(Stage::integrate), t.seconds(Stage::neighbors),
+                t.seconds(Stage::pair_forces), t.seconds(Stage::gather), t.seconds(Stage::walls));
+    std::fflush(stdout);
+  };
+  pour.run(
+      w, stop, [&](const BatchRecord& r, const World& x) {
+        std::printf("# batch %d: N = %zu, kappa = %.4f, theta = %.2f, residual = %.2e\n", r.batch, r.N, r.stresses.kappa,
+                    r.shape.theta_deg, r.balance_residual);
+        line(x);
+      },
+      quiet, [&](const World& x, const PourProtocol&, bool, bool) {
+        if (x.time() >= next) next = x.time() + every, line(x);
+      });
+  return 0;
+}

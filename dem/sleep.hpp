@@ -1,0 +1,64 @@
+#pragma once
+// Quiescence of a settled pile (Box2D's sleeping bodies, for grains). A grain that has been
+// still for a while (slow, spinning slowly, almost no net force) is put to sleep: its speed is set
+// to zero and it is no longer integrated. A sleeper whose neighbours are all asleep too (or fixed)
+// is frozen: nothing around it moves, so its pair forces, wall forces and net force cannot change,
+// and no stage computes them; what they were is kept (the pair buffer, the particle's force).
+// Sleepers next to a moving grain are computed every step, and one pushed by more than
+// wake_force m g wakes, which unfreezes its neighbours: a landing grain's load travels down a
+// layer per step, faster than sound in the pile. Off by default; its cost in accuracy is measured
+// (bench/README.md, "Sleeping").
+#include <cstdint>
+#include <vector>
+
+#include "common/binary_io.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/sleep_config.hpp"
+
+namespace hscell::dem {
+
+class Sleep {
+ public:
+  Sleep() = default;
+  Sleep(const SleepConfig& cfg, double g, double dt);
+
+  bool enabled() const { return cfg_.enabled; }
+  // Masks for the stages, null when sleeping is off (so a scene without it runs the code it
+  // always ran): asleep grains are not integrated, frozen grains not computed at all.
+  const std::uint8_t* asleep() const { return cfg_.enabled ? asleep_.data() : nullptr; }
+  const std::uint8_t* frozen() const { return cfg_.enabled ? frozen_.data() : nullptr; }
+  std::size_t sleeping() const;
+  std::size_t frozen_count() const;
+
+  void resize(std::size_t n);
+  // In step with Particles::permute. Frozen flags are dropped: the neighbour list is rebuilt next.
+  void permute(const std::vector<std::uint32_t>& order);
+  // Before forces computed on a new neighbour list: every pair and every particle is computed
+  // once (the pair buffer is indexed by the old list).
+  void thaw_all();
+
+  // After the forces of a step, before the second half kick: sleepers pushed too hard wake.
+  void wake(const Particles& p, const NeighborList& nl);
+  // At the end of a step: still grains count towards sleep, those still long enough fall asleep
+  // (speed zeroed). The frozen set is renewed after a new list, and while grains fall asleep
+  // every few steps (it only grows then, and a sleeper not yet frozen is merely computed).
+  void doze(Particles& p, const NeighborList& nl);
+
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in, std::size_t n);
+
+ private:
+  void freeze(const Particles& p, const NeighborList& nl);
+  void unfreeze_around(std::size_t i, const NeighborList& nl);
+
+  SleepConfig cfg_;
+  double g_ = 1.0;
+  std::uint32_t still_needed_ = 1;  // steps
+  std::uint32_t since_freeze_ = 0;
+  bool pending_ = false;  // the frozen set is out of date
+  std::vector<std::uint8_t> asleep_, frozen_;
+  std::vector<std::uint32_t> still_steps_;
+};
+
+}  // namespace hscell::dem

@@ -1,0 +1,14 @@
+#pragma once
+// The thresholds of sleeping grains (dem/sleep.hpp), a scene's [sleep] table.
+
+namespace hscell::dem {
+
+struct SleepConfig {
+  bool enabled = false;
+  double speed = 1e-3;       // sqrt(g d): slower (and spinning slower, omega r) grains are still...
+  double force = 0.01;       // ... if the net force on them is below this, in m g (torque: m g r)
+  double time = 0.5;         // still for this long (tau): asleep
+  double wake_force = 0.02;  // a sleeper pushed by more than this (in m g) wakes
+};
+
+}  // namespace hscell::dem

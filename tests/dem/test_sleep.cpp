@@ -1,0 +1,172 @@
+// Sleeping grains (dem/sleep.hpp): what is frozen is exactly what a full computation gives, at
+// every step of an impact on a sleeping bed; load put on a sleeping pile reaches the floor; the
+// state survives a checkpoint bit for bit; with sleeping off nothing changes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "dem/pour/random_stream.hpp"
+#include "dem/world.hpp"
+
+using namespace hscell::dem;
+
+namespace {
+
+SleepConfig loose_sleep() {
+  SleepConfig s;
+  s.enabled = true;
+  s.speed = 0.01;
+  s.force = 0.05;
+  s.time = 0.5;
+  s.wake_force = 0.1;
+  return s;
+}
+
+// A box 8 x 5 with frictional grains; walls frictionless when `slippery`, so that the floor
+// carries the whole weight at rest.
+World bed(std::size_t n, const SleepConfig& sleep, bool slippery) {
+  WorldConfig cfg;
+  cfg.sleep = sleep;
+  ContactParams wp;
+  if (slippery) wp.mu = 0.0;
+  const double Lx = 8, Ly = 5;
+  std::vector<Wall> walls = {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, wp},
+                             {"front", {0, 0, 0}, {0, 1, 0}, INFINITY, wp},
+                             {"rear", {0, Ly, 0}, {0, -1, 0}, INFINITY, wp},
+                             {"left", {0, 0, 0}, {1, 0, 0}, INFINITY, wp},
+                             {"right", {Lx, 0, 0}, {-1, 0, 0}, INFINITY, wp}};
+  World w(cfg, walls);
+  RandomStream rng(5);
+  std::size_t k = 0;
+  for (int z = 0; k < n; ++z)
+    for (int y = 0; y < 4 && k < n; ++y)
+      for (int x = 0; x < 7 && k < n; ++x, ++k)
+        w.add_particle({{0.6 + x * 1.1 + 0.05 * rng.uniform(), 0.6 + y * 1.2, 0.6 + z * 1.1}, {}, {}, 1.0, 1.0});
+  return w;
+}
+
+void drop_grains(World& w, int count, double z0, RandomStream& rng) {
+  for (int k = 0; k < count; ++k)
+    w.add_particle({{1.0 + (k % 6) * 1.15 + 0.05 * rng.uniform(), 1.0 + (k / 6 % 3) * 1.3, z0 + (k / 18) * 1.2},
+                    {0, 0, -2.0},
+                    {},
+                    1.0,
+                    1.0});
+}
+
+// The largest gap between what the world holds for its frozen grains (forces on them, forces of
+// their pairs) and what a full computation of the same state gives. A frozen grain and all its
+// neighbours are at rest, so the set-up evaluation (no history advanced) must reproduce them.
+double frozen_mismatch(const World& w) {
+  World full = w;
+  full.setup();  // a new list: its pairs are matched to the old ones by the grains' ids
+  auto touching_pairs = [](const World& x) {
+    std::map<std::pair<std::uint64_t, std::uint64_t>, Vec3> out;
+    const NeighborList& nl = x.neighbors();
+    for (std::size_t k = 0; k < nl.pairs(); ++k)
+      if (nl.touching()[k]) out[{x.particles().id[nl.owner()[k]], x.particles().id[nl.partner()[k]]}] = x.pair_forces().force[k];
+    return out;
+  };
+  const auto pairs_w = touching_pairs(w), pairs_full = touching_pairs(full);
+  const std::uint8_t* frozen = w.sleep().frozen();
+  double worst = 0;
+  const Particles &a = w.particles(), &b = full.particles();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!frozen[i]) continue;
+    worst = std::max({worst, norm(a.f[i] - b.f[i]), norm(a.torque[i] - b.torque[i])});
+    for (std::uint32_t k = w.neighbors().begin(i); k < w.neighbors().end(i); ++k) {
+      if (!w.neighbors().touching()[k]) continue;
+      const auto key = std::make_pair(a.id[i], a.id[w.neighbors().partner()[k]]);
+      if (!pairs_full.count(key)) return INFINITY;  // a contact the full computation does not see
+      worst = std::max(worst, norm(pairs_w.at(key) - pairs_full.at(key)));
+    }
+  }
+  return worst;
+}
+
+double floor_load(const World& w) { return w.wall_loads()[0].normal.z; }
+
+}  // namespace
+
+TEST(Sleep, ASettledBedFallsAsleepAndFreezes) {
+  World w = bed(280, loose_sleep(), false);
+  for (int s = 0; s < 10000; ++s) w.step();  // 20 tau
+  const std::size_t n = w.particles().size();
+  EXPECT_GT(w.sleep().sleeping(), 9 * n / 10) << w.sleep().sleeping() << " of " << n;
+  EXPECT_GT(w.sleep().frozen_count(), 8 * n / 10) << w.sleep().frozen_count() << " of " << n;
+  for (std::size_t i = 0; i < n; ++i)
+    if (w.sleep().asleep()[i]) ASSERT_EQ(norm2(w.particles().v[i]), 0.0) << i;
+  EXPECT_LT(frozen_mismatch(w), 1e-9);
+}
+
+TEST(Sleep, FrozenForcesAreThoseOfAFullComputationThroughAnImpact) {
+  World w = bed(280, loose_sleep(), false);
+  for (int s = 0; s < 10000; ++s) w.step();
+  ASSERT_GT(w.sleep().frozen_count(), 200u);
+  RandomStream rng(11);
+  drop_grains(w, 36, 12.0, rng);
+  double worst = 0;
+  std::size_t woken = 0, least_frozen = w.particles().size();
+  const std::size_t before = w.sleep().sleeping();
+  for (int s = 0; s < 3000; ++s) {
+    w.step();
+    least_frozen = std::min(least_frozen, w.sleep().frozen_count());
+    woken = std::max(woken, before > w.sleep().sleeping() ? before - w.sleep().sleeping() : 0);
+    if (s % 5 == 0) worst = std::max(worst, frozen_mismatch(w));
+  }
+  // The impact woke part of the bed (and unfroze more), and through it all the frozen part held
+  // exactly the forces of its state.
+  EXPECT_GT(woken, 20u);
+  EXPECT_LT(least_frozen, 200u);
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(Sleep, LoadPutOnASleepingBedReachesTheFloor) {
+  // Frictionless walls: at rest the floor carries the weight of every grain, however many of
+  // them sleep. A sleeper left out of the load's path would leave the added weight hanging.
+  World w = bed(280, loose_sleep(), true);
+  for (int s = 0; s < 10000; ++s) w.step();
+  ASSERT_GT(w.sleep().frozen_count(), 200u);
+  RandomStream rng(12);
+  drop_grains(w, 72, 12.0, rng);
+  for (int s = 0; s < 15000; ++s) w.step();
+  const double weight = static_cast<double>(w.particles().size());
+  double load = 0;
+  for (int s = 0; s < 250; ++s) w.step(), load += floor_load(w) / 250;
+  EXPECT_GT(w.sleep().sleeping(), w.particles().size() / 2);
+  // Each sleeper may hold back less than wake_force m g; the bed rests on a few hundred.
+  EXPECT_NEAR(load / weight, 1.0, 0.01) << "floor " << load << ", weight " << weight;
+}
+
+TEST(Sleep, ACheckpointContinuesBitForBit) {
+  World a = bed(280, loose_sleep(), false);
+  for (int s = 0; s < 6000; ++s) a.step();
+  RandomStream rng(13);
+  drop_grains(a, 36, 12.0, rng);
+  for (int s = 0; s < 300; ++s) a.step();
+  ASSERT_GT(a.sleep().sleeping(), 0u);
+  hscell::BinaryWriter out;
+  a.save(out);
+  World b = bed(0, loose_sleep(), false);
+  hscell::BinaryReader in(out.bytes(), "memory");
+  b.load(in);
+  for (int s = 0; s < 2000; ++s) a.step(), b.step();
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    ASSERT_EQ(a.particles().x[i].x, b.particles().x[i].x) << i;
+    ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
+    ASSERT_EQ(a.sleep().asleep()[i], b.sleep().asleep()[i]) << i;
+  }
+  EXPECT_EQ(floor_load(a), floor_load(b));
+}
+
+TEST(Sleep, OffChangesNothing) {
+  // The same bed with sleeping off and with thresholds no grain can meet: bit for bit.
+  SleepConfig never = loose_sleep();
+  never.speed = 1e-300;
+  World a = bed(280, SleepConfig{}, false), b = bed(280, never, false);
+  for (int s = 0; s < 3000; ++s) a.step(), b.step();
+  EXPECT_EQ(b.sleep().sleeping(), 0u);
+  for (std::size_t i = 0; i < a.particles().size(); ++i) ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
+}
