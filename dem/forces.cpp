@@ -24,9 +24,11 @@ void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm
   const auto& partner = nl.partner();
   auto& shear = nl.shear();
   auto& touch = nl.touching();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ctx.frozen && ctx.frozen[i]) continue;
+  const std::uint32_t* act = ctx.active ? ctx.active->data() : nullptr;
+  const std::size_t m = act ? ctx.active->size() : n;
+#pragma omp parallel for schedule(static) if (m > kParallelMin)
+  for (std::size_t a = 0; a < m; ++a) {
+    const std::size_t i = act ? act[a] : a;
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     Vec3 fi{}, ti{};
@@ -77,8 +79,8 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   Vec3* f = p.f.data();
   Vec3* t = p.torque.data();
   const double dt = ctx.dt;
-  const std::uint8_t* frozen = ctx.frozen;
-#pragma omp parallel if (n > kParallelMin)
+  const std::size_t m = ctx.active ? ctx.active->size() : n;
+#pragma omp parallel if (m > kParallelMin)
   {
     std::vector<std::uint32_t>& contacts = buf.scratch_for_thread();
     contacts.clear();
@@ -87,9 +89,9 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
     // the split: every pair is computed alone and summed onto its owner in pair order).
     const auto team = static_cast<std::size_t>(omp_get_num_threads());
     const auto me = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t lo = balanced_split(nl.offsets(), me, team), hi = balanced_split(nl.offsets(), me + 1, team);
-    for (std::size_t i = lo; i < hi; ++i) {
-      if (frozen && frozen[i]) continue;
+    const ParticleRange range = particle_range(nl.offsets(), ctx.active, me, team);
+    for (std::size_t a = range.lo; a < range.hi; ++a) {
+      const std::size_t i = range[a];
       const Vec3 xi = x[i];
       const double ri = rad[i];
       f[i] = {};
@@ -175,7 +177,7 @@ void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const
 constexpr std::size_t kWallChunk = 512;
 
 template <bool Friction, bool Hertz>
-void wall_kernel(Particles& p, const std::vector<Wall>& walls, const WallCandidates& cand, WallHistory& hist,
+void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& cand, WallHistory& hist,
                  const StepContext& ctx, std::vector<WallLoad>& loads) {
   const std::size_t nw = walls.size();
   loads.assign(nw, WallLoad{});
@@ -188,31 +190,42 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, const WallCandida
     const std::size_t chunks = (n + kWallChunk - 1) / kWallChunk;
     cand.partial.assign(chunks, WallLoad{});
     std::vector<Vec3>& shear_w = hist.shear[w];
+    WallCandidates::Kept* kept = nullptr;
+    if (ctx.frozen) {
+      cand.kept.resize(nw);
+      cand.kept[w].resize(n);  // sized at the first step on a new list, when no grain is frozen
+      kept = cand.kept[w].data();
+    }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t c = 0; c < chunks; ++c) {
       WallLoad& L = cand.partial[c];
       const std::size_t end = std::min(n, (c + 1) * kWallChunk);
       for (std::size_t m = c * kWallChunk; m < end; ++m) {
         const std::uint32_t i = list[m];
+        if (kept && ctx.frozen[i]) {
+          L.normal += kept[m].normal;
+          L.tangential += kept[m].tangential;
+          L.contacts += kept[m].touching;
+          continue;
+        }
         const double ri = p.radius[i];
         Vec3& shear = shear_w[i];
         const double h = dot(p.x[i] - wall.point, wall.normal);
         if (h >= ri || p.x[i].x > wall.x_max) {
           shear = {};
+          if (kept) kept[m] = {};
           continue;
         }
         ContactGeometry g{wall.normal * h, h * h, ri, ri};
         ContactKinematics kin{p.v[i], p.omega[i] * ri, p.mass[i]};
         ContactResult r = contact_law<Friction, Hertz>(wall.params, ctx.dt, ctx.update_history, g, kin, shear);
-        // A frozen grain's force already holds its (unchanging) wall forces; the load needs them.
-        if (!ctx.frozen || !ctx.frozen[i]) {
-          p.f[i] += r.force;
-          p.torque[i] -= r.torque * ri;
-        }
+        p.f[i] += r.force;
+        p.torque[i] -= r.torque * ri;
         const Vec3 fn = wall.normal * dot(r.force, wall.normal);
         L.normal += fn;
         L.tangential += r.force - fn;
         ++L.contacts;
+        if (kept) kept[m] = {fn, r.force - fn, 1};
       }
     }
     for (const WallLoad& L : cand.partial) {
@@ -270,16 +283,24 @@ WallKernel select_wall_kernel(ContactModel model, bool friction) {
   return friction ? wall_kernel<true, false> : wall_kernel<false, false>;
 }
 
-void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, const std::uint8_t* frozen) {
-  const std::size_t n = p.size();
+ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>* active,
+                             std::size_t part, std::size_t parts) {
+  if (!active) return {nullptr, balanced_split(offsets, part, parts), balanced_split(offsets, part + 1, parts)};
+  const std::size_t m = active->size();
+  return {active->data(), m * part / parts, m * (part + 1) / parts};
+}
+
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
+                        const std::vector<std::uint32_t>* active) {
+  const std::size_t n = active ? active->size() : p.size();
   const auto& rpair = nl.rpair();
 #pragma omp parallel if (n > kParallelMin)
   {
     const auto team = static_cast<std::size_t>(omp_get_num_threads());
     const auto me = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t lo = balanced_split(nl.roffsets(), me, team), hi = balanced_split(nl.roffsets(), me + 1, team);
-    for (std::size_t i = lo; i < hi; ++i) {
-      if (frozen && frozen[i]) continue;
+    const ParticleRange range = particle_range(nl.roffsets(), active, me, team);
+    for (std::size_t a = range.lo; a < range.hi; ++a) {
+      const std::size_t i = range[a];
       Vec3 f = p.f[i], t = p.torque[i];  // the sums over i's own pairs, from the pair kernel
       for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) {
         const std::uint32_t k = rpair[m];
@@ -292,11 +313,13 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
   }
 }
 
-void add_gravity(Particles& p, Vec3 g, const std::uint8_t* frozen) {
-  const std::size_t n = p.size();
+void add_gravity(Particles& p, Vec3 g, const std::vector<std::uint32_t>* active) {
+  const std::size_t n = active ? active->size() : p.size();
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i)
-    if (!p.fixed[i] && !(frozen && frozen[i])) p.f[i] += g * p.mass[i];
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t i = active ? (*active)[a] : a;
+    if (!p.fixed[i]) p.f[i] += g * p.mass[i];
+  }
 }
 
 }  // namespace hscell::dem

@@ -51,6 +51,13 @@ struct WallHistory {
 // the skin of it at the rebuild (no grain moves more than half the skin between rebuilds).
 struct WallCandidates {
   std::vector<std::vector<std::uint32_t>> of_wall;
+  // With frozen grains: each candidate's last wall force, which a frozen grain keeps and the
+  // wall's load still counts.
+  struct Kept {
+    Vec3 normal, tangential;
+    std::uint64_t touching = 0;  // 0 or 1 (no padding: checkpoints store it as bytes)
+  };
+  std::vector<std::vector<Kept>> kept;
   mutable std::vector<WallLoad> partial;  // scratch for the per-chunk sums, kept to avoid allocation
   void build(const Particles& p, const std::vector<Wall>& walls, double skin);
 };
@@ -58,8 +65,10 @@ struct WallCandidates {
 struct StepContext {
   double dt;
   bool update_history;
-  // Particles whose forces and pairs are kept as they are (dem/sleep.hpp); null: none.
+  // Particles whose forces and pairs are kept as they are (dem/sleep.hpp), and the others in
+  // index order, which the stages loop over; null: none frozen, every particle computed.
   const std::uint8_t* frozen = nullptr;
+  const std::vector<std::uint32_t>* active = nullptr;
 };
 
 // A pair kernel fills the per-pair buffer and sets f and torque of each particle to the sums over
@@ -67,16 +76,27 @@ struct StepContext {
 // particle is the partner and turns the torque sum into the torque.
 using PairKernel = void (*)(Particles&, NeighborList&, const ContactParams&, const StepContext&,
                             PairForceBuffer&);
-using WallKernel = void (*)(Particles&, const std::vector<Wall>&, const WallCandidates&, WallHistory&,
+using WallKernel = void (*)(Particles&, const std::vector<Wall>&, WallCandidates&, WallHistory&,
                             const StepContext&, std::vector<WallLoad>&);
 
 PairKernel select_pair_kernel(ContactModel model, bool friction);
 WallKernel select_wall_kernel(ContactModel model, bool friction);
 
-// Completes f and torque of every particle with the pairs in which it is the partner.
+// Completes f and torque of every particle (of `active` ones, if given) with the pairs in which
+// it is the partner.
 void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
-                        const std::uint8_t* frozen = nullptr);
+                        const std::vector<std::uint32_t>* active = nullptr);
 
-void add_gravity(Particles& p, Vec3 g, const std::uint8_t* frozen = nullptr);
+void add_gravity(Particles& p, Vec3 g, const std::vector<std::uint32_t>* active = nullptr);
+
+// Part `part` of `parts` of the particles a stage loops over: a run of indices into `active`
+// (equal counts), or of particles with equal shares of the pairs (`offsets`) when all are active.
+struct ParticleRange {
+  const std::uint32_t* index;  // null: a = i
+  std::size_t lo, hi;
+  std::size_t operator[](std::size_t a) const { return index ? index[a] : a; }
+};
+ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>* active,
+                             std::size_t part, std::size_t parts);
 
 }  // namespace hscell::dem

@@ -69,14 +69,17 @@ void Integrator::start(const Particles& p, double dt, std::size_t from) {
   }
 }
 
-void Integrator::before_forces(Particles& p, double dt, const std::uint8_t* asleep) {
+void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
   const std::size_t n = p.size();
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p.fixed[i] || (asleep && asleep[i])) continue;
+    const std::uint32_t* act = asleep.active ? asleep.active->data() : nullptr;
+    const std::size_t m = act ? asleep.active->size() : n;
+#pragma omp parallel for schedule(static) if (m > kParallelMin)
+    for (std::size_t a = 0; a < m; ++a) {
+      const std::size_t i = act ? act[a] : a;
+      if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
       half_kick(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
       p.x[i].y += dt * p.v[i].y;
@@ -100,14 +103,17 @@ void Integrator::before_forces(Particles& p, double dt, const std::uint8_t* asle
   }
 }
 
-void Integrator::after_forces(Particles& p, double dt, const std::uint8_t* asleep) {
+void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
   const std::size_t n = p.size();
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (p.fixed[i] || (asleep && asleep[i])) continue;
+    const std::uint32_t* act = asleep.active ? asleep.active->data() : nullptr;
+    const std::size_t m = act ? asleep.active->size() : n;
+#pragma omp parallel for schedule(static) if (m > kParallelMin)
+    for (std::size_t a = 0; a < m; ++a) {
+      const std::size_t i = act ? act[a] : a;
+      if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
       half_kick(p, i, dtf);
       half_spin(p, i, dtfrotate);
     }

@@ -12,16 +12,22 @@ namespace hscell::dem {
 
 enum class IntegratorKind { verlet, gear3 };
 
+// Sleeping grains (dem/sleep.hpp; Verlet only) stay where they are, as fixed ones do: only the
+// `active` particles are looked at, and those flagged asleep left alone. Default: none.
+struct Asleep {
+  const std::uint8_t* flag = nullptr;
+  const std::vector<std::uint32_t>* active = nullptr;
+};
+
 class Integrator {
  public:
   explicit Integrator(IntegratorKind kind) : kind_(kind) {}
   IntegratorKind kind() const { return kind_; }
 
   // Before the forces of a step: Verlet's half kick and drift, or Gear's prediction.
-  // Grains flagged in `asleep` (dem/sleep.hpp; Verlet only) stay where they are, as fixed ones do.
-  void before_forces(Particles& p, double dt, const std::uint8_t* asleep = nullptr);
+  void before_forces(Particles& p, double dt, Asleep asleep = {});
   // After the forces: Verlet's second half kick, or Gear's correction.
-  void after_forces(Particles& p, double dt, const std::uint8_t* asleep = nullptr);
+  void after_forces(Particles& p, double dt, Asleep asleep = {});
   // Gear needs the accelerations of the initial state: call after the set-up forces, for the
   // particles from index `from` on (those new since the last start).
   void start(const Particles& p, double dt, std::size_t from = 0);

@@ -7,9 +7,14 @@
 
 namespace hscell::dem {
 
-bool NeighborList::needs_rebuild(const Particles& p) const {
+bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving) const {
   if (x_at_build_.size() != p.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
+  if (moving) {
+    for (const std::uint32_t i : *moving)
+      if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+    return false;
+  }
   for (std::size_t i = 0; i < p.size(); ++i)
     if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
   return false;
@@ -40,7 +45,21 @@ void NeighborList::save_history_from(const Particles& p) {
 }
 
 void NeighborList::build(const Particles& p) {
-  if (!saved_valid_) save_history_from(p);
+  // With the same indices as at the last build (particles only appended since), a pair is under
+  // the same owner before and after, so its history is found in the owner's old list; after a
+  // permutation, by ids.
+  const bool by_index = !saved_valid_ && !start_.empty() && start_.size() <= p.size() + 1;
+  std::vector<std::uint32_t> old_start, old_j;
+  std::vector<Vec3> old_shear;
+  std::vector<std::uint8_t> old_touch;
+  if (by_index) {
+    old_start.swap(start_);
+    old_j.swap(j_);
+    old_shear.swap(shear_);
+    old_touch.swap(touch_);
+  } else if (!saved_valid_) {
+    save_history_from(p);
+  }
   saved_valid_ = false;
   ++builds_;
 
@@ -83,10 +102,20 @@ void NeighborList::build(const Particles& p) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
 
-  // Carry the histories of touching pairs over, by id.
+  // Carry the histories of touching pairs over.
   shear_.assign(j_.size(), Vec3{});
   touch_.assign(j_.size(), 0);
-  if (!saved_.empty()) {
+  if (by_index) {
+    for (std::size_t i = 0; i + 1 < old_start.size(); ++i) {
+      const std::uint32_t o0 = old_start[i], o1 = old_start[i + 1];
+      for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
+        for (std::uint32_t o = o0; o < o1; ++o)
+          if (old_j[o] == j_[k]) {
+            if (old_touch[o]) shear_[k] = old_shear[o], touch_[k] = 1;
+            break;
+          }
+    }
+  } else if (!saved_.empty()) {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
         std::uint64_t a = p.id[i], b = p.id[j_[k]];

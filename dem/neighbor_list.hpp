@@ -15,8 +15,9 @@ class NeighborList {
 
   double skin() const { return skin_; }
 
-  // True when some particle has moved more than half the skin since the last build.
-  bool needs_rebuild(const Particles& p) const;
+  // True when some particle (of those that can have moved, if given) has moved more than half
+  // the skin since the last build.
+  bool needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving = nullptr) const;
 
   // Rebuilds the list for the current positions. Histories of pairs that were touching are
   // carried over by id.

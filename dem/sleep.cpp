@@ -29,6 +29,13 @@ void Sleep::resize(std::size_t n) {
   asleep_.resize(n, 0);
   frozen_.resize(n, 0);
   still_steps_.resize(n, 0);
+  list_active();
+}
+
+void Sleep::list_active() {
+  active_.clear();
+  for (std::size_t i = 0; i < frozen_.size(); ++i)
+    if (!frozen_[i]) active_.push_back(static_cast<std::uint32_t>(i));
 }
 
 void Sleep::permute(const std::vector<std::uint32_t>& order) {
@@ -36,11 +43,13 @@ void Sleep::permute(const std::vector<std::uint32_t>& order) {
   permute_array(asleep_, order);
   permute_array(still_steps_, order);
   frozen_.assign(order.size(), 0);
+  list_active();
 }
 
 void Sleep::thaw_all() {
   if (!cfg_.enabled) return;
   std::fill(frozen_.begin(), frozen_.end(), 0);
+  list_active();
   pending_ = true;
   since_freeze_ = kRefreshSteps;  // renewed at the end of this step
 }
@@ -53,21 +62,24 @@ void Sleep::unfreeze_around(std::size_t i, const NeighborList& nl) {
 
 void Sleep::wake(const Particles& p, const NeighborList& nl) {
   if (!cfg_.enabled) return;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!asleep_[i] || frozen_[i]) continue;
+  bool woke = false;
+  for (const std::uint32_t i : active_) {
+    if (!asleep_[i]) continue;
     const double fw = cfg_.wake_force * p.mass[i] * g_;
     if (norm2(p.f[i]) > fw * fw || norm2(p.torque[i]) > fw * fw * p.radius[i] * p.radius[i]) {
       asleep_[i] = kAwake;
       still_steps_[i] = 0;
       unfreeze_around(i, nl);
+      woke = true;
     }
   }
+  if (woke) list_active();
 }
 
 void Sleep::doze(Particles& p, const NeighborList& nl) {
   if (!cfg_.enabled) return;
   const double vs2 = cfg_.speed * cfg_.speed;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (const std::uint32_t i : active_) {
     if (asleep_[i] == kDrowsy) {
       // This step's forces on it were computed with its speed zero.
       asleep_[i] = kAsleep;
@@ -107,6 +119,7 @@ void Sleep::freeze(const Particles& p, const NeighborList& nl) {
       if (!idle_i || !idle(j)) frozen_[i] = frozen_[j] = 0;
     }
   }
+  list_active();
 }
 
 void Sleep::save(BinaryWriter& out) const {
@@ -126,6 +139,7 @@ void Sleep::load(BinaryReader& in, std::size_t n) {
   const std::size_t want = cfg_.enabled ? n : 0;
   if (asleep_.size() != want || frozen_.size() != want || still_steps_.size() != want)
     in.fail("sleep state of the wrong length (sleep.enabled differs?)");
+  list_active();
 }
 
 }  // namespace hscell::dem

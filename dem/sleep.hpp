@@ -28,6 +28,8 @@ class Sleep {
   // always ran): asleep grains are not integrated, frozen grains not computed at all.
   const std::uint8_t* asleep() const { return cfg_.enabled ? asleep_.data() : nullptr; }
   const std::uint8_t* frozen() const { return cfg_.enabled ? frozen_.data() : nullptr; }
+  // The particles that are not frozen, in index order: the stages loop over these.
+  const std::vector<std::uint32_t>* active() const { return cfg_.enabled ? &active_ : nullptr; }
   std::size_t sleeping() const;
   std::size_t frozen_count() const;
 
@@ -51,6 +53,7 @@ class Sleep {
  private:
   void freeze(const Particles& p, const NeighborList& nl);
   void unfreeze_around(std::size_t i, const NeighborList& nl);
+  void list_active();
 
   SleepConfig cfg_;
   double g_ = 1.0;
@@ -59,6 +62,7 @@ class Sleep {
   bool pending_ = false;  // the frozen set is out of date
   std::vector<std::uint8_t> asleep_, frozen_;
   std::vector<std::uint32_t> still_steps_;
+  std::vector<std::uint32_t> active_;
 };
 
 }  // namespace hscell::dem

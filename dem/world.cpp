@@ -75,15 +75,15 @@ void World::rebuild_neighbors() {
 }
 
 void World::compute_forces(bool update_history) {
-  StepContext ctx{cfg_.dt, update_history, sleep_.frozen()};
+  StepContext ctx{cfg_.dt, update_history, sleep_.frozen(), sleep_.active()};
   {
     StageScope s(timers_, Stage::pair_forces);
     pair_kernel_(p_, nl_, cfg_.pair, ctx, pair_buf_);
   }
   {
     StageScope s(timers_, Stage::gather);
-    gather_pair_forces(p_, nl_, pair_buf_, ctx.frozen);
-    add_gravity(p_, cfg_.gravity, ctx.frozen);
+    gather_pair_forces(p_, nl_, pair_buf_, ctx.active);
+    add_gravity(p_, cfg_.gravity, ctx.active);
   }
   StageScope s(timers_, Stage::walls);
   wall_kernel_(p_, walls_, wall_candidates_, wall_hist_, ctx, loads_);
@@ -101,12 +101,12 @@ void World::step() {
   if (!ready_) setup();
   {
     StageScope s(timers_, Stage::integrate);
-    integrator_.before_forces(p_, cfg_.dt, sleep_.asleep());
+    integrator_.before_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active()});
   }
   bool rebuild;
   {
     StageScope s(timers_, Stage::neighbors);
-    rebuild = nl_.needs_rebuild(p_);
+    rebuild = nl_.needs_rebuild(p_, sleep_.active());
   }
   if (rebuild) {
     if (cfg_.sort_every > 0 && nl_.builds() % static_cast<std::size_t>(cfg_.sort_every) == 0) sort_for_locality();
@@ -116,7 +116,7 @@ void World::step() {
   {
     StageScope s(timers_, Stage::integrate);
     sleep_.wake(p_, nl_);
-    integrator_.after_forces(p_, cfg_.dt, sleep_.asleep());
+    integrator_.after_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active()});
     sleep_.doze(p_, nl_);
   }
   ++step_;
@@ -134,9 +134,11 @@ void World::save(BinaryWriter& out) const {
   integrator_.save(out);
   sleep_.save(out);
   if (sleep_.enabled()) {
-    // Frozen pairs are not computed again: their forces are state.
+    // Frozen pairs and wall contacts are not computed again: their forces are state.
     out.vec(pair_buf_.force);
     out.vec(pair_buf_.torque);
+    out.pod<std::uint64_t>(wall_candidates_.kept.size());
+    for (const auto& k : wall_candidates_.kept) out.vec(k);
   }
   out.pod(ready_);
   out.pod<std::uint64_t>(unstarted_from_);
@@ -168,6 +170,13 @@ void World::load(BinaryReader& in) {
     in.vec(pair_buf_.torque);
     if (pair_buf_.force.size() != nl_.pairs() || pair_buf_.torque.size() != nl_.pairs())
       in.fail("pair forces of the wrong length");
+    const auto walls_kept = in.pod<std::uint64_t>();
+    if (walls_kept != 0 && walls_kept != walls_.size()) in.fail("kept wall forces for another number of walls");
+    wall_candidates_.kept.assign(walls_kept, {});
+    for (std::size_t w = 0; w < wall_candidates_.kept.size(); ++w) {
+      in.vec(wall_candidates_.kept[w]);
+      if (wall_candidates_.kept[w].size() != wall_candidates_.of_wall[w].size()) in.fail("kept wall forces of the wrong length");
+    }
   }
   in.pod(ready_);
   unstarted_from_ = in.pod<std::uint64_t>();

@@ -154,6 +154,35 @@ TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
   EXPECT_GT(compared, 20u);
 }
 
+// Without a permutation since the last build the histories are carried by index, within each
+// owner's old list; they must be exactly those carried by id, also with grains appended.
+TEST(NeighborList, HistoryCarriedByIndexEqualsHistoryCarriedById) {
+  WorldConfig cfg;
+  World w(cfg, box_walls(2.5));
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
+  for (int s = 0; s < 3000; ++s) w.step();
+  for (int appended : {0, 5}) {
+    Particles p = w.particles();
+    for (int a = 0; a < appended; ++a) p.add({{0.3 * a, 0.0, 9.0}, {}, {}, 1.0, 1.0});
+    for (std::size_t i = 0; i < p.size(); ++i) p.x[i].x += 0.1 * u(rng);  // moved: the lists differ
+    NeighborList by_index = w.neighbors(), by_id = w.neighbors();
+    by_id.save_history(p);  // as before a permutation: forces the carry by id
+    by_index.build(p);
+    by_id.build(p);
+    ASSERT_EQ(by_index.partner(), by_id.partner());
+    std::size_t carried = 0;
+    for (std::size_t k = 0; k < by_id.pairs(); ++k) {
+      ASSERT_EQ(by_index.touching()[k], by_id.touching()[k]) << k;
+      ASSERT_EQ(by_index.shear()[k].x, by_id.shear()[k].x) << k;
+      ASSERT_EQ(by_index.shear()[k].z, by_id.shear()[k].z) << k;
+      carried += by_id.touching()[k];
+    }
+    EXPECT_GT(carried, 30u) << appended;
+  }
+}
+
 // Sorting along the Morton curve at rebuilds changes only where each grain sits in memory: a
 // heap poured with sorting at every rebuild ends where the unsorted one does, grain by grain
 // (to rounding: the forces are summed in another order), and the arrays were really reordered.

@@ -98,6 +98,18 @@ TEST(Sleep, ASettledBedFallsAsleepAndFreezes) {
   for (std::size_t i = 0; i < n; ++i)
     if (w.sleep().asleep()[i]) ASSERT_EQ(norm2(w.particles().v[i]), 0.0) << i;
   EXPECT_LT(frozen_mismatch(w), 1e-9);
+  // Every grain asleep: the walls' loads, mostly kept forces of frozen grains, are those of a
+  // full computation.
+  for (int s = 0; s < 5000 && w.sleep().sleeping() < n; ++s) w.step();
+  ASSERT_EQ(w.sleep().sleeping(), n);
+  World full = w;
+  full.setup();
+  for (std::size_t k = 0; k < w.wall_loads().size(); ++k) {
+    EXPECT_LT(norm(w.wall_loads()[k].normal - full.wall_loads()[k].normal), 1e-9) << k;
+    EXPECT_LT(norm(w.wall_loads()[k].tangential - full.wall_loads()[k].tangential), 1e-9) << k;
+    EXPECT_EQ(w.wall_loads()[k].contacts, full.wall_loads()[k].contacts) << k;
+  }
+  EXPECT_GT(w.wall_loads()[0].contacts, 20u);
 }
 
 TEST(Sleep, FrozenForcesAreThoseOfAFullComputationThroughAnImpact) {
