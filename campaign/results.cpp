@@ -74,7 +74,7 @@ const std::vector<std::string>& result_quantities() {
   static const std::vector<std::string> q = {
       "N", "t", "F_b", "F_v_front", "F_v_rear", "F_v", "F_s", "L", "H", "theta_deg", "sigma_b", "sigma_v",
       "sigma_s", "kappa", "ke_per_grain", "weight", "wall_friction_z", "theta_err_deg", "balance_residual",
-      "packing_fraction", "at_rest", "grains_off_plate", "rollers_removed", "grains_lost", "batch", "steps",
+      "packing_fraction", "at_rest", "grains_off_plate", "rollers_removed", "grains_lost", "asleep", "batch", "steps",
       "wall_time_s", "ns_per_particle_step"};
   return q;
 }

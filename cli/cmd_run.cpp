@@ -71,6 +71,7 @@ void print_pour_table(const BatchRecord& r, const nlohmann::json& engine) {
   row("kappa", r.stresses.kappa);
   row("packing_fraction", r.packing_fraction);
   row("grains_lost", static_cast<double>(r.grains_lost()));
+  if (r.asleep > 0) row("asleep", static_cast<double>(r.asleep));
   row("wall_time_s", engine.value("wall_time_s", 0.0));
   row("ns_per_particle_step", engine.value("ns_per_particle_step", 0.0));
 }

@@ -11,7 +11,7 @@ const std::vector<std::string>& batch_columns() {
       "sigma_s", "kappa", "ke_per_grain", "weight", "wall_friction_z",
       // extras
       "theta_err_deg", "balance_residual", "packing_fraction", "at_rest", "grains_off_plate", "rollers_removed",
-      "grains_lost"};
+      "grains_lost", "asleep"};
   return cols;
 }
 
@@ -21,7 +21,7 @@ std::vector<double> batch_row(const BatchRecord& r) {
           r.stresses.sigma_b, r.stresses.sigma_v, r.stresses.sigma_s, r.stresses.kappa, r.ke_per_grain, r.weight,
           r.forces.wall_friction_z, r.shape.theta_err_deg, r.balance_residual, r.packing_fraction,
           r.at_rest ? 1.0 : 0.0, static_cast<double>(r.grains_off_plate), static_cast<double>(r.rollers_removed),
-          static_cast<double>(r.grains_lost())};
+          static_cast<double>(r.grains_lost()), static_cast<double>(r.asleep)};
 }
 
 nlohmann::json batch_json(const BatchRecord& r) {
@@ -35,6 +35,7 @@ nlohmann::json batch_json(const BatchRecord& r) {
   j["grains_lost"] = r.grains_lost();
   j["grains_off_plate"] = r.grains_off_plate;
   j["rollers_removed"] = r.rollers_removed;
+  j["asleep"] = r.asleep;
   return j;
 }
 

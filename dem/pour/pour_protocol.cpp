@@ -149,6 +149,7 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
   rec.at_rest = at_rest;
   rec.grains_off_plate = off_plate_;
   rec.rollers_removed = rollers_;
+  rec.asleep = world.sleep().sleeping();
   pile_top_ = st.top;
   return rec;
 }

@@ -31,6 +31,7 @@ struct BatchRecord {
   bool at_rest = false;
   std::size_t grains_off_plate = 0;
   std::size_t rollers_removed = 0;
+  std::size_t asleep = 0;  // grains asleep when measured (sleep.enabled)
   std::size_t grains_lost() const { return grains_off_plate + rollers_removed; }
 };
 
