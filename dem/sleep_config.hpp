@@ -5,10 +5,11 @@ namespace hscell::dem {
 
 struct SleepConfig {
   bool enabled = false;
-  double speed = 1e-3;       // sqrt(g d): slower (and spinning slower, omega r) grains are still...
-  double force = 0.01;       // ... if the net force on them is below this, in m g (torque: m g r)
-  double time = 0.5;         // still for this long (tau): asleep
-  double wake_force = 0.02;  // a sleeper pushed by more than this (in m g) wakes
+  // Measured against seed noise on the study's base pour (bench/README.md, "Sleeping grains").
+  double speed = 0.01;      // sqrt(g d): slower (and spinning slower, omega r) grains are still...
+  double force = 0.05;      // ... if the net force on them is below this, in m g (torque: m g r)
+  double time = 0.5;        // still for this long (tau): asleep
+  double wake_force = 0.1;  // a sleeper pushed by more than this (in m g) wakes
 };
 
 }  // namespace hscell::dem

@@ -148,7 +148,7 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   EXPECT_NE(bad("output.profile_x1=0").find("output.profile_x1: must be larger than output.profile_x0 = 0"), std::string::npos);
   EXPECT_NE(bad("output.profile_x0=-1").find("output.profile_x0: must be zero or positive"), std::string::npos);
   EXPECT_NE(bad("output.profile_width=0").find("output.profile_width: must be positive"), std::string::npos);
-  EXPECT_NE(bad("sleep.wake_force=0.005").find("sleep.wake_force: must be larger than sleep.force = 0.01"), std::string::npos);
+  EXPECT_NE(bad("sleep.wake_force=0.04").find("sleep.wake_force: must be larger than sleep.force = 0.05"), std::string::npos);
   EXPECT_NE(bad("sleep.time=0").find("sleep.time: must be positive"), std::string::npos);
   // Sleeping grains are skipped by the Verlet integrator only; with Gear-3 they would drift.
   Scene gear = load_scene_text("", "s");

@@ -35,6 +35,28 @@ World settling_box(std::size_t n) {
   return w;
 }
 
+// A layer of touching rows on the floor, every tenth grain sent sideways: most of the layer
+// falls asleep at once, the moving grains hit and wake others.
+World jostled_layer(std::size_t n, SleepConfig sleep) {
+  WorldConfig cfg;
+  cfg.sleep = sleep;
+  ContactParams wp;
+  const double Lx = 62, Ly = 1.05 * static_cast<double>(n / 62 + 1) + 0.2;
+  std::vector<Wall> walls = {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, wp},
+                             {"front", {0, 0, 0}, {0, 1, 0}, INFINITY, wp},
+                             {"rear", {0, Ly, 0}, {0, -1, 0}, INFINITY, wp},
+                             {"left", {0, 0, 0}, {1, 0, 0}, INFINITY, wp},
+                             {"right", {Lx, 0, 0}, {-1, 0, 0}, INFINITY, wp}};
+  World w(cfg, walls);
+  for (std::size_t k = 0; k < n; ++k)
+    w.add_particle({{0.5 + static_cast<double>(k % 62), 0.6 + 1.05 * static_cast<double>(k / 62), 0.5},
+                    k % 10 == 0 ? Vec3{0.0, 0.5, 0.0} : Vec3{},
+                    {},
+                    1.0,
+                    1.0});
+  return w;
+}
+
 }  // namespace
 
 TEST(Threads, OneAndTwoThreadsAgreeBitForBit) {
@@ -53,6 +75,30 @@ TEST(Threads, OneAndTwoThreadsAgreeBitForBit) {
     ASSERT_EQ(a.particles().x[i].x, b.particles().x[i].x) << i;
     ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
     ASSERT_EQ(a.particles().omega[i].y, b.particles().omega[i].y) << i;
+  }
+  for (std::size_t k = 0; k < a.wall_loads().size(); ++k) EXPECT_EQ(a.wall_loads()[k].normal.z, b.wall_loads()[k].normal.z);
+}
+
+// With sleeping grains the stages loop over the particles that are not frozen, split by count:
+// still independent of the number of threads.
+TEST(Threads, OneAndTwoThreadsAgreeBitForBitWithSleepingGrains) {
+  const std::size_t n = 3 * kParallelMin / 2;
+  SleepConfig sleep;
+  sleep.enabled = true;
+  World a = jostled_layer(n, sleep), b = jostled_layer(n, sleep);
+  std::size_t most_frozen = 0;
+  omp_set_num_threads(1);
+  for (int s = 0; s < 800; ++s) a.step();
+  omp_set_num_threads(2);
+  for (int s = 0; s < 800; ++s) b.step(), most_frozen = std::max(most_frozen, b.sleep().frozen_count());
+  omp_set_num_threads(1);
+  EXPECT_GT(b.sleep().sleeping(), n / 2) << b.sleep().sleeping();
+  EXPECT_GT(most_frozen, n / 10) << most_frozen;
+  EXPECT_LT(b.sleep().sleeping(), n) << "nothing woke";
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(a.particles().x[i].x, b.particles().x[i].x) << i;
+    ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
+    ASSERT_EQ(a.sleep().asleep()[i], b.sleep().asleep()[i]) << i;
   }
   for (std::size_t k = 0; k < a.wall_loads().size(); ++k) EXPECT_EQ(a.wall_loads()[k].normal.z, b.wall_loads()[k].normal.z);
 }
