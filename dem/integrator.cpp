@@ -25,6 +25,19 @@ inline void half_spin(Particles& p, std::size_t i, double dtfrotate) {
   p.omega[i].z += dtirotate * p.torque[i].z;
 }
 
+// Calls f(i) for every particle that moves (not fixed, not asleep), over `asleep.active` if given.
+template <class F>
+void for_each_moving(const Particles& p, Asleep asleep, F f) {
+  const std::uint32_t* act = asleep.active ? asleep.active->data() : nullptr;
+  const std::size_t m = act ? asleep.active->size() : p.size();
+#pragma omp parallel for schedule(static) if (m > kParallelMin)
+  for (std::size_t a = 0; a < m; ++a) {
+    const std::size_t i = act ? act[a] : a;
+    if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
+    f(i);
+  }
+}
+
 }  // namespace
 
 void Integrator::resize(std::size_t n) {
@@ -74,18 +87,13 @@ void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-    const std::uint32_t* act = asleep.active ? asleep.active->data() : nullptr;
-    const std::size_t m = act ? asleep.active->size() : n;
-#pragma omp parallel for schedule(static) if (m > kParallelMin)
-    for (std::size_t a = 0; a < m; ++a) {
-      const std::size_t i = act ? act[a] : a;
-      if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
+    for_each_moving(p, asleep, [&](std::size_t i) {
       half_kick(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
       p.x[i].y += dt * p.v[i].y;
       p.x[i].z += dt * p.v[i].z;
       half_spin(p, i, dtfrotate);
-    }
+    });
     return;
   }
   resize(n);
@@ -108,15 +116,10 @@ void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-    const std::uint32_t* act = asleep.active ? asleep.active->data() : nullptr;
-    const std::size_t m = act ? asleep.active->size() : n;
-#pragma omp parallel for schedule(static) if (m > kParallelMin)
-    for (std::size_t a = 0; a < m; ++a) {
-      const std::size_t i = act ? act[a] : a;
-      if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
+    for_each_moving(p, asleep, [&](std::size_t i) {
       half_kick(p, i, dtf);
       half_spin(p, i, dtfrotate);
-    }
+    });
     return;
   }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)

@@ -8,6 +8,7 @@
 
 #include "dem/pour/random_stream.hpp"
 #include "dem/world.hpp"
+#include "box_walls.hpp"
 
 using namespace hscell::dem;
 
@@ -31,11 +32,7 @@ World bed(std::size_t n, const SleepConfig& sleep, bool slippery) {
   ContactParams wp;
   if (slippery) wp.mu = 0.0;
   const double Lx = 8, Ly = 5;
-  std::vector<Wall> walls = {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, wp},
-                             {"front", {0, 0, 0}, {0, 1, 0}, INFINITY, wp},
-                             {"rear", {0, Ly, 0}, {0, -1, 0}, INFINITY, wp},
-                             {"left", {0, 0, 0}, {1, 0, 0}, INFINITY, wp},
-                             {"right", {Lx, 0, 0}, {-1, 0, 0}, INFINITY, wp}};
+  std::vector<Wall> walls = hscell::dem::testing::open_box(Lx, Ly, wp);
   World w(cfg, walls);
   RandomStream rng(5);
   std::size_t k = 0;

@@ -7,6 +7,7 @@
 #include "dem/parallel.hpp"
 #include "dem/pour/random_stream.hpp"
 #include "dem/world.hpp"
+#include "box_walls.hpp"
 
 using namespace hscell::dem;
 
@@ -16,11 +17,7 @@ World settling_box(std::size_t n) {
   WorldConfig cfg;
   ContactParams wp;
   const double Lx = 30, Ly = 6;
-  std::vector<Wall> walls = {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, wp},
-                             {"front", {0, 0, 0}, {0, 1, 0}, INFINITY, wp},
-                             {"rear", {0, Ly, 0}, {0, -1, 0}, INFINITY, wp},
-                             {"left", {0, 0, 0}, {1, 0, 0}, INFINITY, wp},
-                             {"right", {Lx, 0, 0}, {-1, 0, 0}, INFINITY, wp}};
+  std::vector<Wall> walls = hscell::dem::testing::open_box(Lx, Ly, wp);
   World w(cfg, walls);
   RandomStream rng(3);
   std::size_t k = 0;
@@ -42,11 +39,7 @@ World jostled_layer(std::size_t n, SleepConfig sleep) {
   cfg.sleep = sleep;
   ContactParams wp;
   const double Lx = 62, Ly = 1.05 * static_cast<double>(n / 62 + 1) + 0.2;
-  std::vector<Wall> walls = {{"bottom", {0, 0, 0}, {0, 0, 1}, INFINITY, wp},
-                             {"front", {0, 0, 0}, {0, 1, 0}, INFINITY, wp},
-                             {"rear", {0, Ly, 0}, {0, -1, 0}, INFINITY, wp},
-                             {"left", {0, 0, 0}, {1, 0, 0}, INFINITY, wp},
-                             {"right", {Lx, 0, 0}, {-1, 0, 0}, INFINITY, wp}};
+  std::vector<Wall> walls = hscell::dem::testing::open_box(Lx, Ly, wp);
   World w(cfg, walls);
   for (std::size_t k = 0; k < n; ++k)
     w.add_particle({{0.5 + static_cast<double>(k % 62), 0.6 + 1.05 * static_cast<double>(k / 62), 0.5},
