@@ -76,3 +76,22 @@ TEST(Pour, SameSeedSameResultBitForBit) {
   }
   EXPECT_NE(a.back().forces.F_v_front, c.back().forces.F_v_front);
 }
+
+// With sleeping grains the bottom (the fixed layer's kept forces among them) and the walls still
+// carry the weight after every batch, and most of the pile sleeps when measured.
+TEST(Pour, WithSleepingGrainsTheWeightBalanceHolds) {
+  Scene s = small_pour(1000, 125, 1);
+  s.sleep.enabled = true;
+  const auto recs = run_pour(s);
+  ASSERT_EQ(recs.size(), 8u);
+  for (const BatchRecord& r : recs) {
+    EXPECT_TRUE(r.at_rest) << "batch " << r.batch;
+    EXPECT_LT(std::fabs(r.balance_residual), 0.01) << "batch " << r.batch;
+  }
+  const BatchRecord& r = recs.back();
+  EXPECT_GT(r.asleep, r.N / 3) << r.asleep << " of " << r.N;
+  EXPECT_EQ(r.grains_lost(), 0u);
+  // One seed against one seed: the same pile within the spread of seeds (README "Sleeping").
+  EXPECT_NEAR(r.shape.theta_deg, base_pour().back().shape.theta_deg, 3.0);
+  EXPECT_NEAR(r.stresses.kappa, base_pour().back().stresses.kappa, 0.06);
+}
