@@ -193,7 +193,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
     WallCandidates::Kept* kept = nullptr;
     if (ctx.frozen) {
       cand.kept.resize(nw);
-      cand.kept[w].resize(n);  // sized at the first step on a new list, when no grain is frozen
+      cand.kept[w].resize(n);  // sized here after a build that did not carry them: nothing is frozen then
       kept = cand.kept[w].data();
     }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
@@ -259,16 +259,28 @@ void WallHistory::permute(const std::vector<std::uint32_t>& order) {
   for (auto& s : shear) permute_array(s, order);
 }
 
-void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, double skin) {
+void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept) {
   of_wall.resize(walls.size());
+  carry_kept = carry_kept && kept.size() == walls.size();
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const Wall& wall = walls[w];
     auto& list = of_wall[w];
+    std::vector<std::uint32_t> old_list;
+    std::vector<Kept> old_kept;
+    const bool carry = carry_kept && kept[w].size() == list.size();
+    if (carry) old_list.swap(list), old_kept.swap(kept[w]);
     list.clear();
     for (std::uint32_t i = 0; i < p.size(); ++i) {
       if (p.fixed[i]) continue;
       const double h = dot(p.x[i] - wall.point, wall.normal);
       if (h < p.radius[i] + skin && p.x[i].x <= wall.x_max + skin) list.push_back(i);
+    }
+    if (!carry) continue;
+    // Both lists are in index order: a merge.
+    kept[w].assign(list.size(), Kept{});
+    for (std::size_t m = 0, o = 0; m < list.size(); ++m) {
+      while (o < old_list.size() && old_list[o] < list[m]) ++o;
+      if (o < old_list.size() && old_list[o] == list[m]) kept[w][m] = old_kept[o];
     }
   }
 }

@@ -59,7 +59,9 @@ struct WallCandidates {
   };
   std::vector<std::vector<Kept>> kept;
   mutable std::vector<WallLoad> partial;  // scratch for the per-chunk sums, kept to avoid allocation
-  void build(const Particles& p, const std::vector<Wall>& walls, double skin);
+  // `carry_kept`: particles have kept their indices since the last build, so each candidate's
+  // kept force follows it into the new list.
+  void build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept = false);
 };
 
 struct StepContext {

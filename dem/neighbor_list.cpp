@@ -105,13 +105,16 @@ void NeighborList::build(const Particles& p) {
   // Carry the histories of touching pairs over.
   shear_.assign(j_.size(), Vec3{});
   touch_.assign(j_.size(), 0);
+  carried_from_.clear();
   if (by_index) {
+    carried_from_.assign(j_.size(), kNotCarried);
     for (std::size_t i = 0; i + 1 < old_start.size(); ++i) {
       const std::uint32_t o0 = old_start[i], o1 = old_start[i + 1];
       for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
         for (std::uint32_t o = o0; o < o1; ++o)
           if (old_j[o] == j_[k]) {
             if (old_touch[o]) shear_[k] = old_shear[o], touch_[k] = 1;
+            carried_from_[k] = o;
             break;
           }
     }

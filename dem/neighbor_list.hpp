@@ -42,6 +42,10 @@ class NeighborList {
   // History u of pair k, oriented from j to i (as del = x_i - x_j); zero when not touching.
   std::vector<Vec3>& shear() { return shear_; }
   const std::vector<Vec3>& shear() const { return shear_; }
+  // For each pair of the last build, the index it had in the list before, or kNotCarried; empty
+  // when the last build followed a permutation (histories were then carried by id).
+  static constexpr std::uint32_t kNotCarried = 0xffffffffu;
+  const std::vector<std::uint32_t>& carried_from() const { return carried_from_; }
   std::vector<std::uint8_t>& touching() { return touch_; }
   const std::vector<std::uint8_t>& touching() const { return touch_; }
 
@@ -70,6 +74,7 @@ class NeighborList {
   std::vector<std::uint32_t> start_, i_, j_, rstart_, rpair_;
   std::vector<Vec3> shear_;
   std::vector<std::uint8_t> touch_;
+  std::vector<std::uint32_t> carried_from_;
   std::vector<Vec3> x_at_build_;
   std::vector<SavedContact> saved_;
   bool saved_valid_ = false;

@@ -47,6 +47,10 @@ class Sleep {
   // every few steps (it only grows then, and a sleeper not yet frozen is merely computed).
   void doze(Particles& p, const NeighborList& nl);
 
+  // After a rebuild that carried the pair and wall forces over (same indices): the frozen set for
+  // the new list, at once.
+  void renew(const Particles& p, const NeighborList& nl) { freeze(p, nl); }
+
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in, std::size_t n);
 

@@ -70,8 +70,21 @@ void World::sort_for_locality() {
 void World::rebuild_neighbors() {
   StageScope s(timers_, Stage::neighbors);
   nl_.build(p_);
-  wall_candidates_.build(p_, walls_, cfg_.skin);
-  sleep_.thaw_all();
+  // With the same indices as before, frozen grains stay frozen across the rebuild: their pair
+  // and wall forces follow them into the new lists. After a permutation everything is computed
+  // once more.
+  const bool carried = sleep_.enabled() && !nl_.carried_from().empty();
+  wall_candidates_.build(p_, walls_, cfg_.skin, carried);
+  if (!sleep_.enabled()) return;
+  if (!carried) return sleep_.thaw_all();
+  const auto& from = nl_.carried_from();
+  std::vector<Vec3> force(from.size()), torque(from.size());
+  for (std::size_t k = 0; k < from.size(); ++k)
+    if (from[k] != NeighborList::kNotCarried && from[k] < pair_buf_.force.size())
+      force[k] = pair_buf_.force[from[k]], torque[k] = pair_buf_.torque[from[k]];
+  pair_buf_.force.swap(force);
+  pair_buf_.torque.swap(torque);
+  sleep_.renew(p_, nl_);
 }
 
 void World::compute_forces(bool update_history) {

@@ -57,7 +57,13 @@ void drop_grains(World& w, int count, double z0, RandomStream& rng) {
 // neighbours are at rest, so the set-up evaluation (no history advanced) must reproduce them.
 double frozen_mismatch(const World& w) {
   World full = w;
-  full.setup();  // a new list: its pairs are matched to the old ones by the grains' ids
+  // A permutation (the identity) thaws everything: the set-up then computes every force anew, on
+  // a new list whose pairs are matched to the old ones by the grains' ids.
+  std::vector<std::uint32_t> same(w.particles().size());
+  for (std::uint32_t i = 0; i < same.size(); ++i) same[i] = i;
+  full.reorder(same);
+  full.setup();
+  if (full.sleep().frozen_count() != 0) return INFINITY;
   auto touching_pairs = [](const World& x) {
     std::map<std::pair<std::uint64_t, std::uint64_t>, Vec3> out;
     const NeighborList& nl = x.neighbors();
@@ -100,7 +106,11 @@ TEST(Sleep, ASettledBedFallsAsleepAndFreezes) {
   for (int s = 0; s < 5000 && w.sleep().sleeping() < n; ++s) w.step();
   ASSERT_EQ(w.sleep().sleeping(), n);
   World full = w;
+  std::vector<std::uint32_t> same(n);
+  for (std::uint32_t i = 0; i < n; ++i) same[i] = i;
+  full.reorder(same);
   full.setup();
+  ASSERT_EQ(full.sleep().frozen_count(), 0u);
   for (std::size_t k = 0; k < w.wall_loads().size(); ++k) {
     EXPECT_LT(norm(w.wall_loads()[k].normal - full.wall_loads()[k].normal), 1e-9) << k;
     EXPECT_LT(norm(w.wall_loads()[k].tangential - full.wall_loads()[k].tangential), 1e-9) << k;
