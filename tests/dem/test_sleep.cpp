@@ -98,8 +98,11 @@ TEST(Sleep, ASettledBedFallsAsleepAndFreezes) {
   const std::size_t n = w.particles().size();
   EXPECT_GT(w.sleep().sleeping(), 9 * n / 10) << w.sleep().sleeping() << " of " << n;
   EXPECT_GT(w.sleep().frozen_count(), 8 * n / 10) << w.sleep().frozen_count() << " of " << n;
-  for (std::size_t i = 0; i < n; ++i)
-    if (w.sleep().asleep()[i]) ASSERT_EQ(norm2(w.particles().v[i]), 0.0) << i;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (w.sleep().asleep()[i]) {
+      ASSERT_EQ(norm2(w.particles().v[i]), 0.0) << i;
+    }
+  }
   EXPECT_LT(frozen_mismatch(w), 1e-9);
   // Every grain asleep: the walls' loads, mostly kept forces of frozen grains, are those of a
   // full computation.
