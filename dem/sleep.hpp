@@ -7,7 +7,7 @@
 // Sleepers next to a moving grain are computed every step, and one pushed by more than
 // wake_force m g wakes, which unfreezes its neighbours: a landing grain's load travels down a
 // layer per step, faster than sound in the pile. Off by default; its cost in accuracy is measured
-// (bench/README.md, "Sleeping").
+// (bench/README.md, "Sleeping grains"): the weight balance and the foot of the pile move.
 #include <cstdint>
 #include <vector>
 
