@@ -52,17 +52,22 @@ void drop_grains(World& w, int count, double z0, RandomStream& rng) {
                     1.0});
 }
 
-// The largest gap between what the world holds for its frozen grains (forces on them, forces of
-// their pairs) and what a full computation of the same state gives. A frozen grain and all its
-// neighbours are at rest, so the set-up evaluation (no history advanced) must reproduce them.
-double frozen_mismatch(const World& w) {
+// A copy of `w` with every force computed anew: a permutation (the identity) thaws everything,
+// and the set-up then computes on a new list whose pairs are matched to the old ones by ids.
+World fully_computed(const World& w) {
   World full = w;
-  // A permutation (the identity) thaws everything: the set-up then computes every force anew, on
-  // a new list whose pairs are matched to the old ones by the grains' ids.
   std::vector<std::uint32_t> same(w.particles().size());
   for (std::uint32_t i = 0; i < same.size(); ++i) same[i] = i;
   full.reorder(same);
   full.setup();
+  return full;
+}
+
+// The largest gap between what the world holds for its frozen grains (forces on them, forces of
+// their pairs) and what a full computation of the same state gives. A frozen grain and all its
+// neighbours are at rest, so the set-up evaluation (no history advanced) must reproduce them.
+double frozen_mismatch(const World& w) {
+  const World full = fully_computed(w);
   if (full.sleep().frozen_count() != 0) return INFINITY;
   auto touching_pairs = [](const World& x) {
     std::map<std::pair<std::uint64_t, std::uint64_t>, Vec3> out;
@@ -108,11 +113,7 @@ TEST(Sleep, ASettledBedFallsAsleepAndFreezes) {
   // full computation.
   for (int s = 0; s < 5000 && w.sleep().sleeping() < n; ++s) w.step();
   ASSERT_EQ(w.sleep().sleeping(), n);
-  World full = w;
-  std::vector<std::uint32_t> same(n);
-  for (std::uint32_t i = 0; i < n; ++i) same[i] = i;
-  full.reorder(same);
-  full.setup();
+  const World full = fully_computed(w);
   ASSERT_EQ(full.sleep().frozen_count(), 0u);
   for (std::size_t k = 0; k < w.wall_loads().size(); ++k) {
     EXPECT_LT(norm(w.wall_loads()[k].normal - full.wall_loads()[k].normal), 1e-9) << k;
