@@ -34,6 +34,7 @@ target_sources(hscell_dem PRIVATE
   pour/contact_clusters.cpp
   pour/release_box.cpp
   pour/pour_protocol.cpp
+  pour/batch_eta.cpp
   io/pour_outputs.cpp
   io/profile_output.cpp
 )

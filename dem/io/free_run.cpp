@@ -78,6 +78,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   if (s.output.trajectory_every > 0) traj.emplace(dir / "trajectory.csv", s.output.trajectory_ids, from(at.trajectory_bytes));
   if (s.output.walls_every > 0) walls.emplace(dir / "walls.csv", from(at.walls_bytes));
   const auto steps = static_cast<std::uint64_t>(std::llround(s.run.duration / s.run.dt));
+  if (steps > 0) progress.start_at(static_cast<double>(world.steps()) / static_cast<double>(steps));
   const WatchdogLimits limits = at.limits;
   if (!resumed) {
     check_world(world, limits);

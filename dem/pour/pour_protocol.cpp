@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dem/pour/batch_eta.hpp"
 #include "dem/pour/contact_clusters.hpp"
 #include "dem/pour/release_box.hpp"
 #include "dem/scene_world.hpp"
@@ -187,6 +188,16 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
   // Energy enters only with a batch; from the first look after it (neighbours and forces then
   // fresh) until the next batch, it can only fall. Also after a resume.
   bool rebase_energy = true;
+  const double grains = static_cast<double>(s_.pour.grains), batch = static_cast<double>(s_.pour.batch);
+  progress.start_at(static_cast<double>(released_) / grains);
+  BatchEta eta;
+  bool partial_batch = settling_;  // resumed while a batch settled: this process sees only its end
+  double batch_wall_start = progress.elapsed_s();
+  auto eta_now = [&] {
+    if (eta.empty()) return -1.0;
+    const double in_batch = progress.elapsed_s() - batch_wall_start;
+    return eta.remaining(released_, batch, grains) + std::max(0.0, eta.cost(released_) - in_batch);
+  };
   while (released_ < s_.pour.grains || settling_) {
     if (!settling_) {
       const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
@@ -194,6 +205,7 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
       rebase_energy = true;
       batch_t0_ = world.time();
       settling_ = true;
+      batch_wall_start = progress.elapsed_s();
     }
     const bool last = released_ >= s_.pour.grains;
     bool at_rest = false;
@@ -203,9 +215,10 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
       if (rebase_energy) limits_.max_energy = energy_ceiling(world), rebase_energy = false;
       check_world(world, limits_);
       PileState st = inspect(world, elapsed >= s_.pour.min_settle_time);
-      progress.update(static_cast<double>(released_) / s_.pour.grains,
+      progress.update(static_cast<double>(released_) / grains,
                       "grains " + std::to_string(released_) + "/" + std::to_string(s_.pour.grains) + "  batch " +
-                          std::to_string(batch_) + "  t = " + std::to_string(static_cast<long>(world.time())));
+                          std::to_string(batch_) + "  t = " + std::to_string(static_cast<long>(world.time())),
+                      eta_now());
       if (s_.pour.interval > 0 && !last && elapsed >= s_.pour.interval) break;
       if (elapsed >= s_.pour.min_settle_time && st.ke_per_grain < s_.pour.settle_ke) {
         at_rest = true;
@@ -230,7 +243,9 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
     std::string said = line;
     if (world.sleep().enabled())
       said += ", asleep " + std::to_string(world.sleep().sleeping()) + " (frozen " + std::to_string(world.sleep().frozen_count()) + ")";
-    progress.milestone(static_cast<double>(released_) / s_.pour.grains, said);
+    if (!partial_batch) eta.add(static_cast<double>(released_), progress.elapsed_s() - batch_wall_start);
+    partial_batch = false;
+    progress.milestone(static_cast<double>(released_) / grains, said, eta.remaining(released_, batch, grains));
   }
   return true;
 }
