@@ -160,7 +160,7 @@ void World::save(BinaryWriter& out) const {
   out.pod(time_);
 }
 
-void World::load(BinaryReader& in) {
+void World::load(BinaryReader& in, bool with_sleep_state) {
   if (in.pod<std::uint64_t>() != walls_.size()) in.fail("made for another scene (number of walls)");
   if (in.pod<double>() != cfg_.dt) in.fail("made for another scene (run.dt)");
   p_.load(in);
@@ -177,7 +177,8 @@ void World::load(BinaryReader& in) {
       if (i >= p_.size()) in.fail("wall candidate out of range");
   }
   integrator_.load(in);
-  sleep_.load(in, p_.size());
+  if (with_sleep_state) sleep_.load(in, p_.size());
+  else if (sleep_.enabled()) in.fail("checkpoint version 2 holds no sleep state: it continues with sleep.enabled = false");
   if (sleep_.enabled()) {
     in.vec(pair_buf_.force);
     in.vec(pair_buf_.torque);

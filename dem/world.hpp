@@ -62,7 +62,9 @@ class World {
   // wall histories and candidates, integrator state, counters. The configuration and walls are
   // the scene's and must be the same when loading (checked where it can be).
   void save(BinaryWriter& out) const;
-  void load(BinaryReader& in);
+  // with_sleep_state false: a checkpoint of version 2, written before sleeping grains existed
+  // (nothing asleep; refused when sleep.enabled).
+  void load(BinaryReader& in, bool with_sleep_state = true);
 
   // Total kinetic energy, translational plus rotational.
   double kinetic_energy() const;

@@ -1,5 +1,7 @@
 #include "dem/io/checkpoint.hpp"
 
+#include <cstddef>
+#include <cstring>
 #include <functional>
 
 #include "common/atomic_file.hpp"
@@ -13,13 +15,26 @@ namespace {
 
 constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
 // 2: the protocol's tag after the scene hash, the World before the protocol's part.
-// 3: the World's sleep state after the integrator's.
+// 3: the World's sleep state after the integrator's; BatchRecord::asleep.
 constexpr std::uint32_t kVersion = 3;
+// Still read: a run started before sleeping grains existed goes on with a newer hscell.
+constexpr std::uint32_t kOldestReadable = 2;
 enum class Kind : std::uint32_t { pour = 1, free = 2 };
 
 std::uint64_t scene_hash(const Scene& s) {
   const std::string text = scene_to_toml(s);
   return fnv1a64(text.data(), text.size());
+}
+
+// Whether `hash` names this scene: as this hscell writes it, or as the folder's scene.toml
+// holds it - written, every key resolved, by the hscell that started the run, which may have
+// known fewer keys (the ones added since take their defaults, which keep the old behaviour).
+bool made_for(std::uint64_t hash, const Scene& s, const std::filesystem::path& dir) {
+  if (hash == scene_hash(s)) return true;
+  std::error_code ec;
+  if (!std::filesystem::exists(dir / "scene.toml", ec)) return false;
+  const std::string text = read_input_file(dir / "scene.toml", "scene");
+  return hash == fnv1a64(text.data(), text.size());
 }
 
 void write_envelope(const std::filesystem::path& path, const Scene& s, const World& w, Kind kind,
@@ -38,7 +53,7 @@ void write_envelope(const std::filesystem::path& path, const Scene& s, const Wor
 }
 
 void read_envelope(const std::filesystem::path& path, const Scene& s, World& w, Kind kind,
-                   const std::function<void(BinaryReader&)>& protocol_part) {
+                   const std::function<void(BinaryReader&, std::uint32_t version)>& protocol_part) {
   const std::string bytes = read_input_file(path, "checkpoint");
   const std::string where = path.string();
   BinaryReader head(bytes, where);
@@ -46,9 +61,9 @@ void read_envelope(const std::filesystem::path& path, const Scene& s, World& w, 
   for (char& c : magic) c = head.pod<char>();
   if (std::string(magic, 8) != std::string(kMagic, 8)) throw_input_error(where, "not an hscell checkpoint");
   const auto version = head.pod<std::uint32_t>();
-  if (version != kVersion)
-    throw_input_error(where, "checkpoint version " + std::to_string(version) + ", this hscell reads version " +
-                                 std::to_string(kVersion));
+  if (version < kOldestReadable || version > kVersion)
+    throw_input_error(where, "checkpoint version " + std::to_string(version) + ", this hscell reads versions " +
+                                 std::to_string(kOldestReadable) + " to " + std::to_string(kVersion));
   const auto size = head.pod<std::uint64_t>();
   const auto sum = head.pod<std::uint64_t>();
   const std::size_t header = sizeof(kMagic) + sizeof(std::uint32_t) + 2 * sizeof(std::uint64_t);
@@ -56,12 +71,24 @@ void read_envelope(const std::filesystem::path& path, const Scene& s, World& w, 
   const std::string body_bytes = bytes.substr(header);
   if (fnv1a64(body_bytes.data(), body_bytes.size()) != sum) throw_input_error(where, "checkpoint is damaged (checksum)");
   BinaryReader body(body_bytes, where);
-  if (body.pod<std::uint64_t>() != scene_hash(s))
+  if (!made_for(body.pod<std::uint64_t>(), s, path.parent_path()))
     throw_input_error(where, "checkpoint was written for another scene than " + (path.parent_path() / "scene.toml").string());
   if (body.pod<Kind>() != kind) throw_input_error(where, "checkpoint was written by another protocol");
-  w.load(body);
-  protocol_part(body);
+  w.load(body, version >= 3);
+  protocol_part(body, version);
   if (!body.at_end()) throw_input_error(where, "checkpoint has trailing data");
+}
+
+// Version 2's BatchRecord ended before `asleep` (nothing slept then).
+BatchRecord read_batch_record_v2(BinaryReader& in) {
+  static_assert(offsetof(BatchRecord, asleep) + sizeof(BatchRecord::asleep) == sizeof(BatchRecord),
+                "asleep is BatchRecord's last member, the only one version 2 lacked");
+  BatchRecord r{};
+  char bytes[offsetof(BatchRecord, asleep)];
+  for (char& c : bytes) c = in.pod<char>();
+  std::memcpy(static_cast<void*>(&r), bytes, sizeof bytes);
+  r.asleep = 0;
+  return r;
 }
 
 }  // namespace
@@ -78,10 +105,10 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
 
 CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, PourProtocol& pour) {
   CheckpointProgress p;
-  read_envelope(path, s, w, Kind::pour, [&](BinaryReader& in) {
+  read_envelope(path, s, w, Kind::pour, [&](BinaryReader& in, std::uint32_t version) {
     p.batch_rows = in.pod<std::uint64_t>();
     const bool has_last = in.pod<bool>();
-    const BatchRecord last = in.pod<BatchRecord>();
+    const BatchRecord last = version >= 3 ? in.pod<BatchRecord>() : read_batch_record_v2(in);
     if (has_last) p.last = last;
     pour.load(in);
   });
@@ -94,7 +121,7 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
 
 FreeRunProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w) {
   FreeRunProgress p;
-  read_envelope(path, s, w, Kind::free, [&](BinaryReader& in) { in.pod(p); });
+  read_envelope(path, s, w, Kind::free, [&](BinaryReader& in, std::uint32_t) { in.pod(p); });
   return p;
 }
 

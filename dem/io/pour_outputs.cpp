@@ -44,11 +44,15 @@ void PourOutputs::resume(std::size_t rows, const std::optional<BatchRecord>& las
   last_ = last;
   if (rows == 0) return;
   CsvTable old = CsvTable::read(dir_ / "batches.csv");
-  if (old.columns() != batch_columns() || old.rows() < rows)
+  // A run started before sleeping grains existed has no `asleep` column: nothing slept.
+  std::vector<std::string> before_sleep = batch_columns();
+  before_sleep.pop_back();
+  const bool legacy = old.columns() == before_sleep;
+  if ((old.columns() != batch_columns() && !legacy) || old.rows() < rows)
     throw_input_error((dir_ / "batches.csv").string(), "does not hold the " + std::to_string(rows) + " rows the checkpoint counts");
-  std::vector<double> row(old.columns().size());
+  std::vector<double> row(batch_columns().size(), 0.0);
   for (std::size_t i = 0; i < rows; ++i) {
-    for (std::size_t j = 0; j < row.size(); ++j) row[j] = old.at(i, j);
+    for (std::size_t j = 0; j < old.columns().size(); ++j) row[j] = old.at(i, j);
     table_.add_row(row);
   }
 }

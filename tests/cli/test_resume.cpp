@@ -301,3 +301,40 @@ TEST(Resume, OrRestartSetsADamagedPourCheckpointAsideAndStartsAgain) {
   EXPECT_NE(r.output.find("--or-restart: goes with --resume"), std::string::npos) << r.output;
   fs::remove_all(d);
 }
+
+// A run started by an older hscell goes on with this one. tests/cli/data/pour_v2/ was written by
+// the hscell of 1f2cb0a (checkpoint version 2, before sleeping grains; its scene.toml knows no
+// [sleep] table and no output.profile keys): `interrupted/` stopped with Ctrl-C while batch 4
+// settled, `uninterrupted_batches.csv` the same pour run to the end by that hscell. Resumed
+// here, the pour ends with the older code's numbers, every column of every batch to the last
+// digit, and the column it did not have (asleep) says 0.
+TEST(Resume, ACheckpointOfVersion2ContinuesTheOlderRunExactly) {
+  const fs::path data = fs::path(HSCELL_SOURCE_DIR) / "tests" / "cli" / "data" / "pour_v2";
+  fs::path d = fresh_dir("resume_v2");
+  fs::create_directories(d);
+  fs::copy(data / "interrupted", d, fs::copy_options::recursive);
+  auto r = run_hscell("run --resume '" + d.string() + "' --threads 1 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Row by row as text (the first batch's sigma_v is NaN, equal to nothing as a number).
+  std::istringstream got(read_text(d / "batches.csv")), want(read_text(data / "uninterrupted_batches.csv"));
+  std::string g, w;
+  int rows = 0;
+  while (std::getline(want, w)) {
+    ASSERT_TRUE(std::getline(got, g)) << "missing row " << rows;
+    EXPECT_EQ(g, w + (rows == 0 ? ",asleep" : ",0")) << "row " << rows;
+    ++rows;
+  }
+  EXPECT_FALSE(std::getline(got, g)) << "extra row " << g;
+  EXPECT_EQ(rows, 5);
+  // Its scene file edited after the fact is still another scene.
+  fs::remove_all(d);
+  fs::create_directories(d);
+  fs::copy(data / "interrupted", d, fs::copy_options::recursive);
+  std::string scene = read_text(d / "scene.toml");
+  scene.replace(scene.find("mu = 0.5"), 8, "mu = 0.4");
+  std::ofstream(d / "scene.toml", std::ios::trunc) << scene;
+  r = run_hscell("run --resume '" + d.string() + "' --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("another scene"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
