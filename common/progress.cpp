@@ -44,17 +44,17 @@ void Progress::draw(double fraction, const std::string& text, double eta_s) {
   last_draw_ = clock::now();
 }
 
-void Progress::update(double fraction, const std::string& text, double eta_s) {
+void Progress::update(double fraction, const std::string& text, std::optional<double> eta_s) {
   if (mode_ != Mode::bar) return;
   if (drawn_ && clock::now() - last_draw_ < std::chrono::milliseconds(100)) return;
-  draw(fraction, text, eta_s >= 0 ? eta_s : linear_eta(elapsed_s(), start_fraction_, fraction));
+  draw(fraction, text, eta_s.value_or(linear_eta(elapsed_s(), start_fraction_, fraction)));
 }
 
-void Progress::milestone(double fraction, const std::string& text, double eta_s) {
-  if (eta_s < 0) eta_s = linear_eta(elapsed_s(), start_fraction_, fraction);
-  if (mode_ == Mode::bar) draw(fraction, text, eta_s);
+void Progress::milestone(double fraction, const std::string& text, std::optional<double> eta_s) {
+  const double rest = eta_s.value_or(linear_eta(elapsed_s(), start_fraction_, fraction));
+  if (mode_ == Mode::bar) draw(fraction, text, rest);
   if (mode_ == Mode::lines) {
-    std::fprintf(stderr, "%s  (%.0f s, %s)\n", text.c_str(), elapsed_s(), eta_text(eta_s).c_str());
+    std::fprintf(stderr, "%s  (%.0f s, %s)\n", text.c_str(), elapsed_s(), eta_text(rest).c_str());
     std::fflush(stderr);
   }
 }

@@ -2,6 +2,7 @@
 // Progress of a long run: a bar redrawn in place on a terminal, a plain line per milestone
 // otherwise (logs), nothing when quiet.
 #include <chrono>
+#include <optional>
 #include <string>
 
 namespace hscell {
@@ -22,10 +23,11 @@ class Progress {
   // from the progress made since, not from work an earlier process did.
   void start_at(double fraction) { start_fraction_ = fraction; }
   // fraction in [0, 1]; text after the bar. Redraws at most ten times a second. eta_s: the
-  // caller's own estimate of the seconds left; when negative, the rate so far is extrapolated.
-  void update(double fraction, const std::string& text, double eta_s = -1.0);
+  // caller's own estimate of the seconds left (negative: none yet, "ETA --"); without it the
+  // rate so far is extrapolated.
+  void update(double fraction, const std::string& text, std::optional<double> eta_s = std::nullopt);
   // A milestone: printed as a line in lines mode, redraws the bar in bar mode.
-  void milestone(double fraction, const std::string& text, double eta_s = -1.0);
+  void milestone(double fraction, const std::string& text, std::optional<double> eta_s = std::nullopt);
   void finish();
   double elapsed_s() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
 
