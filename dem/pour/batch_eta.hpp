@@ -31,6 +31,7 @@ class BatchEta {
  private:
   double exponent_;
   std::vector<double> log_level_;  // log(seconds / N^a) of the recent batches
+  double mean_log_level_ = 0;      // their mean, kept by add(): cost() runs at every look at the pile
 };
 
 }  // namespace hscell::dem
