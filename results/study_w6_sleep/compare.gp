@@ -1,6 +1,6 @@
 # The base pour with sleeping grains against the exact one, batch by batch: kappa, theta,
 # sigma_b and sigma_v against N, with the study's kappa = 0.51 at N = 40 000.
-#   gnuplot -e "exact='results/study_w6_partial/batches.csv'; sleeping='results/study_w6_sleep/batches.csv'; outfile='results/study_w6_sleep/compare.png'" results/study_w6_sleep/compare.gp
+#   gnuplot -e "exact='results/study_w6/batches.csv'; sleeping='results/study_w6_sleep/batches.csv'; outfile='results/study_w6_sleep/compare.png'" results/study_w6_sleep/compare.gp
 if (!exists("outfile")) outfile = 'compare.png'
 set terminal pngcairo enhanced color size 1100,800 font 'Sans,11' linewidth 1.5
 set output outfile
