@@ -9,6 +9,8 @@
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
+#include "dem/io/pour_outputs.hpp"
+
 namespace hscell::campaign {
 namespace {
 
@@ -71,11 +73,14 @@ MeanErr mean_err(const std::vector<double>& v) {
 }
 
 const std::vector<std::string>& result_quantities() {
-  static const std::vector<std::string> q = {
-      "N", "t", "F_b", "F_v_front", "F_v_rear", "F_v", "F_s", "L", "H", "theta_deg", "sigma_b", "sigma_v",
-      "sigma_s", "kappa", "ke_per_grain", "weight", "wall_friction_z", "theta_err_deg", "balance_residual",
-      "packing_fraction", "at_rest", "grains_off_plate", "rollers_removed", "grains_lost", "asleep", "batch", "steps",
-      "wall_time_s", "ns_per_particle_step"};
+  // The pour's batch columns (its summary.json holds the last batch under the same names), then
+  // what the engine adds to the summary.
+  static const std::vector<std::string> q = [] {
+    const auto& cols = dem::batch_columns();
+    std::vector<std::string> out(cols.begin() + 1, cols.end());
+    for (const char* k : {"batch", "steps", "wall_time_s", "ns_per_particle_step"}) out.emplace_back(k);
+    return out;
+  }();
   return q;
 }
 

@@ -69,6 +69,9 @@ void print_pour_table(const BatchRecord& r, const nlohmann::json& engine) {
   row("sigma_v", r.stresses.sigma_v);
   row("sigma_s", r.stresses.sigma_s);
   row("kappa", r.stresses.kappa);
+  row("H_fit", r.line.H_fit);
+  row("L_fit", r.line.L_fit);
+  row("kappa_fit", r.stresses_fit.kappa);
   row("packing_fraction", r.packing_fraction);
   row("grains_lost", static_cast<double>(r.grains_lost()));
   if (r.asleep > 0) row("asleep", static_cast<double>(r.asleep));

@@ -63,12 +63,15 @@ struct Scene {
     double settle_ke = 1e-4;
     double min_settle_time = 2.0;
     double max_batch_time = 200.0;
-    std::string release = "follow";  // follow (a gap above the pile) | top (from cell.height)
+    // follow: a gap above the pile, at the speed of a fall from cell.height; rest: there, at rest;
+    // box: at rest in a box hanging from cell.height; top: at rest from cell.height - 4 up.
+    std::string release = "follow";
     double release_gap = 2.0;
     double box_length = 8.0;
+    double box_height = 0.0;  // release = box: the box's height; 0: as tall as a batch needs
     double interval = 0.0;  // > 0: continuous pouring, a batch every `interval`
     double measure_window = 0.5;
-    double roller_distance = 3.0;  // lone grains this far beyond the foot are removed
+    double roller_distance = 5.0;  // flat plate: lone grains on it this far beyond the foot are removed
     bool rough_bottom = true;  // the study's "fixed rough walls"; see README "The bottom"
   } pour;
 

@@ -6,6 +6,7 @@
 
 #include "common/input_error.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/pour/release_box.hpp"
 
 namespace hscell::dem {
 namespace {
@@ -189,6 +190,17 @@ std::vector<std::string> validate_scene(const Scene& s) {
     if (!s.particles.empty()) bad("particle", "explicit particles need protocol = \"free\"");
     if (!(s.gravity.z < 0.0)) bad("gravity", "a pour needs gravity pointing down (negative z)");
     if (s.pour.release == "top" && s.cell.height < 6.0) bad("cell.height", "too low to hold the release box");
+    non_negative("pour.box_height", s.pour.box_height);
+    if (s.pour.release == "box") {
+      if (s.pour.box_height > 0 && s.pour.box_height < 2.0)
+        bad("pour.box_height", num(s.pour.box_height) + " cannot hold a grain: 0 (as tall as a batch needs) or at least 2");
+      const ReleaseBox box{0.5, s.pour.box_length - 0.5, 0.5, s.cell.w - 0.5, 0.0};
+      const double tall = s.pour.box_height > 0 ? s.pour.box_height : fill_height(box, static_cast<int>(std::min<std::int64_t>(s.pour.batch, s.pour.grains)), 1.0) + 1.0;
+      const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
+      if (s.cell.height - tall < floor + 2.0)
+        bad("cell.height", num(s.cell.height) + " leaves no room below a release box " + num(tall) +
+                               " tall (pour.release = box hangs the box from cell.height)");
+    }
   } else {
     positive("run.duration", s.run.duration);
     if (s.particles.empty() && s.particles_from.empty()) bad("particle", "a free run needs particles ([[particle]] or particles.from)");

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstring>
 #include <functional>
+#include <vector>
 
 #include "common/atomic_file.hpp"
 #include "common/binary_io.hpp"
@@ -16,7 +17,8 @@ namespace {
 constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
 // 2: the protocol's tag after the scene hash, the World before the protocol's part.
 // 3: the World's sleep state after the integrator's; BatchRecord::asleep.
-constexpr std::uint32_t kVersion = 3;
+// 4: BatchRecord::line and stresses_fit (the fitted surface line).
+constexpr std::uint32_t kVersion = 4;
 // Still read: a run started before sleeping grains existed goes on with a newer hscell.
 constexpr std::uint32_t kOldestReadable = 2;
 enum class Kind : std::uint32_t { pour = 1, free = 2 };
@@ -79,15 +81,22 @@ void read_envelope(const std::filesystem::path& path, const Scene& s, World& w, 
   if (!body.at_end()) throw_input_error(where, "checkpoint has trailing data");
 }
 
-// Version 2's BatchRecord ended before `asleep` (nothing slept then).
-BatchRecord read_batch_record_v2(BinaryReader& in) {
-  static_assert(offsetof(BatchRecord, asleep) + sizeof(BatchRecord::asleep) == sizeof(BatchRecord),
-                "asleep is BatchRecord's last member, the only one version 2 lacked");
+// Older versions' BatchRecord is a prefix of today's: version 2 ended before `asleep` (nothing
+// slept then), version 3 before `line` (the fitted surface line was not measured).
+BatchRecord read_batch_record(BinaryReader& in, std::uint32_t version) {
+  static_assert(offsetof(BatchRecord, stresses_fit) + sizeof(BatchRecord::stresses_fit) == sizeof(BatchRecord),
+                "stresses_fit is BatchRecord's last member");
+  static_assert(offsetof(BatchRecord, asleep) + sizeof(BatchRecord::asleep) == offsetof(BatchRecord, line),
+                "the members version 3 lacked follow `asleep`");
+  if (version >= 4) return in.pod<BatchRecord>();
   BatchRecord r{};
-  char bytes[offsetof(BatchRecord, asleep)];
+  const std::size_t size = version >= 3 ? offsetof(BatchRecord, line) : offsetof(BatchRecord, asleep);
+  std::vector<char> bytes(size);
   for (char& c : bytes) c = in.pod<char>();
-  std::memcpy(static_cast<void*>(&r), bytes, sizeof bytes);
-  r.asleep = 0;
+  std::memcpy(static_cast<void*>(&r), bytes.data(), size);
+  if (version < 3) r.asleep = 0;
+  r.line = SurfaceLine{};
+  r.stresses_fit = pile_stresses(r.forces, r.line.L_fit, r.line.H_fit, 1.0);
   return r;
 }
 
@@ -108,7 +117,7 @@ CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scen
   read_envelope(path, s, w, Kind::pour, [&](BinaryReader& in, std::uint32_t version) {
     p.batch_rows = in.pod<std::uint64_t>();
     const bool has_last = in.pod<bool>();
-    const BatchRecord last = version >= 3 ? in.pod<BatchRecord>() : read_batch_record_v2(in);
+    const BatchRecord last = read_batch_record(in, version);
     if (has_last) p.last = last;
     pour.load(in);
   });

@@ -1,5 +1,7 @@
 #include "dem/io/pour_outputs.hpp"
 
+#include <algorithm>
+
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 
@@ -11,7 +13,8 @@ const std::vector<std::string>& batch_columns() {
       "sigma_s", "kappa", "ke_per_grain", "weight", "wall_friction_z",
       // extras
       "theta_err_deg", "balance_residual", "packing_fraction", "at_rest", "grains_off_plate", "rollers_removed",
-      "grains_lost", "asleep"};
+      "grains_lost", "asleep", "H_fit", "L_fit", "sigma_b_fit", "sigma_v_fit", "sigma_s_fit", "kappa_fit",
+      "fit_x0", "fit_x1"};
   return cols;
 }
 
@@ -21,7 +24,9 @@ std::vector<double> batch_row(const BatchRecord& r) {
           r.stresses.sigma_b, r.stresses.sigma_v, r.stresses.sigma_s, r.stresses.kappa, r.ke_per_grain, r.weight,
           r.forces.wall_friction_z, r.shape.theta_err_deg, r.balance_residual, r.packing_fraction,
           r.at_rest ? 1.0 : 0.0, static_cast<double>(r.grains_off_plate), static_cast<double>(r.rollers_removed),
-          static_cast<double>(r.grains_lost()), static_cast<double>(r.asleep)};
+          static_cast<double>(r.grains_lost()), static_cast<double>(r.asleep), r.line.H_fit, r.line.L_fit,
+          r.stresses_fit.sigma_b, r.stresses_fit.sigma_v, r.stresses_fit.sigma_s, r.stresses_fit.kappa, r.line.x0,
+          r.line.x1};
 }
 
 nlohmann::json batch_json(const BatchRecord& r) {
@@ -44,15 +49,18 @@ void PourOutputs::resume(std::size_t rows, const std::optional<BatchRecord>& las
   last_ = last;
   if (rows == 0) return;
   CsvTable old = CsvTable::read(dir_ / "batches.csv");
-  // A run started before sleeping grains existed has no `asleep` column: nothing slept.
-  std::vector<std::string> before_sleep = batch_columns();
-  before_sleep.pop_back();
-  const bool legacy = old.columns() == before_sleep;
-  if ((old.columns() != batch_columns() && !legacy) || old.rows() < rows)
+  // A run started by an older hscell has fewer columns, the first ones in the same order: before
+  // sleeping grains, nothing slept; before the fitted surface line, it was not measured.
+  const auto& cols = batch_columns();
+  const auto oldest = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "asleep") - cols.begin());
+  const auto& had = old.columns();
+  const bool prefix = had.size() >= oldest && had.size() <= cols.size() && std::equal(had.begin(), had.end(), cols.begin());
+  if (!prefix || old.rows() < rows)
     throw_input_error((dir_ / "batches.csv").string(), "does not hold the " + std::to_string(rows) + " rows the checkpoint counts");
-  std::vector<double> row(batch_columns().size(), 0.0);
+  std::vector<double> row(cols.size());
+  for (std::size_t j = had.size(); j < cols.size(); ++j) row[j] = cols[j] == "asleep" ? 0.0 : SurfaceLine::kNaN;
   for (std::size_t i = 0; i < rows; ++i) {
-    for (std::size_t j = 0; j < old.columns().size(); ++j) row[j] = old.at(i, j);
+    for (std::size_t j = 0; j < had.size(); ++j) row[j] = old.at(i, j);
     table_.add_row(row);
   }
 }

@@ -38,4 +38,12 @@ std::vector<std::uint8_t> largest_contact_cluster(const Particles& p, const Neig
   return in;
 }
 
+std::vector<std::uint32_t> grain_contacts(const Particles& p, const NeighborList& nl) {
+  std::vector<std::uint32_t> count(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k)
+      if (nl.touching()[k]) ++count[i], ++count[nl.partner()[k]];
+  return count;
+}
+
 }  // namespace hscell::dem

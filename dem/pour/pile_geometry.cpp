@@ -43,6 +43,37 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   return f;
 }
 
+SurfaceLine fit_surface_line(const SurfaceProfile& p) {
+  constexpr double kBulkHeight = 2.0;  // diameters: thicker than a monolayer
+  constexpr double kLo = 0.2, kHi = 0.8;
+  constexpr int kMaxMoves = 50;
+  SurfaceLine out;
+  std::size_t bulk = 0;
+  while (bulk < p.h.size() && p.h[bulk] >= kBulkHeight) ++bulk;
+  double length = static_cast<double>(bulk) * p.bin;
+  std::vector<std::size_t> window, last;
+  for (int move = 0; move < kMaxMoves && length > 0; ++move) {
+    window.clear();
+    for (std::size_t k = 0; k < p.h.size(); ++k) {
+      const double xc = (static_cast<double>(k) + 0.5) * p.bin;
+      if (xc >= kLo * length && xc <= kHi * length && p.h[k] > 0) window.push_back(k);
+    }
+    if (window == last) break;
+    std::vector<double> xs, hs;
+    for (std::size_t k : window) xs.push_back((static_cast<double>(k) + 0.5) * p.bin), hs.push_back(p.h[k]);
+    const LineFit f = fit_line(xs, hs);
+    if (f.n < 3 || !(f.slope < 0) || !(f.intercept > 0)) return SurfaceLine{};
+    out.H_fit = f.intercept;
+    out.L_fit = -f.intercept / f.slope;
+    out.x0 = kLo * length;
+    out.x1 = kHi * length;
+    out.points = f.n;
+    last = window;
+    length = out.L_fit;
+  }
+  return out;
+}
+
 PileShape pile_shape(const std::vector<double>& x, const std::vector<double>& z, const std::vector<double>& r,
                      double bin) {
   PileShape s;

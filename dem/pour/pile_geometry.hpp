@@ -10,6 +10,11 @@
 //  - theta: from a least-squares straight line through h(x) over the columns whose centres lie
 //    between 0.2 L and 0.8 L (away from the rounded top and the foot), theta = atan(-slope);
 //    its uncertainty is the slope's standard error carried through atan.
+//  - H_fit, L_fit: the intercepts of a least-squares line through the straight part of h(x),
+//    with the spacer (x = 0) and with the floor (h = 0): the triangle of area L H / 2 that the
+//    study's sigma_v = 2 F_v / (L H) assumes (fit_surface_line below). A crater at the spacer,
+//    a rounded top or a monolayer of grains rolled out beyond the foot move H and L, not these.
+#include <limits>
 #include <vector>
 
 namespace hscell::dem {
@@ -30,6 +35,19 @@ SurfaceProfile surface_profile(const std::vector<double>& x, const std::vector<d
                                double bin = 1.0);
 PileShape pile_shape(const std::vector<double>& x, const std::vector<double>& z, const std::vector<double>& r,
                      double bin = 1.0);
+
+// The straight part of the surface as h = H_fit (1 - x / L_fit), over the columns whose centres
+// lie in [x0, x1] = [0.2, 0.8] L_fit: a window that is its own answer. It starts from the bulk of
+// the pile (the columns from the spacer on that are at least two diameters high, so that a
+// rolled-out monolayer does not count) and moves with L_fit until the columns in it no longer
+// change. NaN where no line falling away from the spacer fits (fewer than 3 columns).
+struct SurfaceLine {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double H_fit = kNaN, L_fit = kNaN;
+  double x0 = kNaN, x1 = kNaN;  // the fitting window
+  int points = 0;
+};
+SurfaceLine fit_surface_line(const SurfaceProfile& p);
 
 struct LineFit {
   double intercept = 0, slope = 0, slope_err = 0;

@@ -15,11 +15,15 @@ namespace {
 
 constexpr double kCheckInterval = 0.1;  // time between looks at the pile while it settles
 constexpr double kRollerSpeed = 0.01;   // sqrt(g d): slower lone grains are taken as at rest
+constexpr double kRollerCheckInterval = 1.0;  // t0: how often the flat plate's rollers are deleted
+constexpr double kOnThePlate = 0.75;          // d: a centre this low over a flat plate lies on it
 
 // `floor`: the height grains rest on (the plate, or the top of the rough layer).
 bool touches_bottom(const Particles& p, std::size_t i, double floor) { return p.x[i].z - floor < 1.5 * p.radius[i]; }
 
 }  // namespace
+
+
 
 PourProtocol::PourProtocol(const Scene& s)
     : s_(s), rng_(static_cast<std::uint64_t>(s.run.seed)), g_(norm(s.gravity)) {
@@ -37,12 +41,29 @@ void PourProtocol::lay_rough_bottom(World& world, const Scene& s, RandomStream& 
       world.add_particle({{x, y, 0.5 - 0.1 * rng.uniform()}, {}, {}, 1.0, 1.0, true});
 }
 
-void PourProtocol::release_batch(World& world, int count) {
+ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
   const double r = 0.5;
+  ReleaseBox box{r, s.pour.box_length - r, r, s.cell.w - r, 0.0};
+  const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
+  if (s.pour.release == "follow" || s.pour.release == "rest") {
+    box.z0 = std::max(pile_top, floor) + s.pour.release_gap + r;
+  } else if (s.pour.release == "box") {
+    // The box hangs from the top of the cell: its walls at cell.height - box_height and cell.height.
+    box.height = s.pour.box_height > 0 ? s.pour.box_height - 2 * r : fill_height(box, count, 2 * r);
+    box.z0 = s.cell.height - r - box.height;
+    if (box.z0 - r < pile_top)
+      throw std::runtime_error("the pile (top at z = " + std::to_string(pile_top) + ") has grown into the release box (bottom at z = " +
+                               std::to_string(box.z0 - r) + "): raise cell.height");
+  } else {
+    box.z0 = s.cell.height - 4.0;
+  }
+  return box;
+}
+
+void PourProtocol::release_batch(World& world, int count) {
   const bool follow = s_.pour.release == "follow";
-  const double floor = s_.pour.rough_bottom ? 1.0 : 0.0;
-  double z0 = follow ? std::max(pile_top_, floor) + s_.pour.release_gap + r : s_.cell.height - 4.0;
-  ReleaseBox box{r, s_.pour.box_length - r, r, s_.cell.w - r, z0};
+  const ReleaseBox box = release_box_of(s_, count, pile_top_);
+  const double z0 = box.z0;
   std::vector<Vec3> near;
   const Particles& p = world.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -73,21 +94,28 @@ PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers)
   bool any = false;
   double ke = 0;
   std::size_t counted = 0;
+  // The flat plate's rule of the LAMMPS pour, once per time unit: a grain that touches no other
+  // grain, lies on the plate and is more than pour.roller_distance beyond the foot rolls on for
+  // ever and is deleted. (On a rough bottom lone grains stop by themselves and are waited for.)
+  const bool roller_check = remove_rollers && !s_.pour.rough_bottom &&
+                            std::floor(world.time() / kRollerCheckInterval) !=
+                                std::floor((world.time() - kCheckInterval) / kRollerCheckInterval);
+  const std::vector<std::uint32_t> contacts = roller_check ? grain_contacts(p, world.neighbors()) : std::vector<std::uint32_t>{};
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.fixed[i]) continue;
     if (p.x[i].x > s_.cell.length + p.radius[i] || p.x[i].z < -1.0) {
       remove[i] = 1, any = true, ++off_plate_;
       continue;
     }
-    // A lone grain at rest beyond the foot is part of the heap's scatter and stays; one that
-    // still moves along a flat floor there is a roller and would roll on for ever. On a rough
-    // bottom lone grains stop by themselves and are waited for.
-    const bool roller = !s_.pour.rough_bottom && !st.in_pile[i] && p.x[i].z - floor < 2.5 * p.radius[i] && p.x[i].x > st.foot &&
-                        norm2(p.v[i]) > kRollerSpeed * kRollerSpeed;
-    if (roller) {
-      if (remove_rollers && p.x[i].x > st.foot + s_.pour.roller_distance) remove[i] = 1, any = true, ++rollers_;
+    if (roller_check && contacts[i] == 0 && p.x[i].z - floor < kOnThePlate && p.x[i].x > st.foot + s_.pour.roller_distance) {
+      remove[i] = 1, any = true, ++rollers_;
       continue;
     }
+    // A lone grain still moving along a flat floor beyond the foot is a roller: the pile's rest
+    // does not wait for it. A lone grain at rest there is part of the heap's scatter and counts.
+    const bool roller = !s_.pour.rough_bottom && !st.in_pile[i] && p.x[i].z - floor < 2.5 * p.radius[i] && p.x[i].x > st.foot &&
+                        norm2(p.v[i]) > kRollerSpeed * kRollerSpeed;
+    if (roller) continue;
     ke += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]);
     ++counted;
   }
@@ -142,6 +170,8 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
   rec.t = world.time();
   rec.shape = pile_shape(x, z, r);
   rec.stresses = pile_stresses(rec.forces, rec.shape.L, rec.shape.H, s_.cell.w);
+  rec.line = fit_surface_line(surface_profile(x, z, r));
+  rec.stresses_fit = pile_stresses(rec.forces, rec.line.L_fit, rec.line.H_fit, s_.cell.w);
   rec.ke_per_grain = st.ke_per_grain;
   rec.weight = weight;
   rec.balance_residual = weight > 0 ? (rec.forces.F_b + rec.forces.wall_friction_z - weight) / weight : 0.0;

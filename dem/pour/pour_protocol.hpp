@@ -10,6 +10,7 @@
 #include "dem/pour/pile_geometry.hpp"
 #include "dem/pour/pile_stresses.hpp"
 #include "dem/pour/random_stream.hpp"
+#include "dem/pour/release_box.hpp"
 #include "dem/scene.hpp"
 #include "dem/watchdog.hpp"
 #include "dem/world.hpp"
@@ -32,8 +33,16 @@ struct BatchRecord {
   std::size_t grains_off_plate = 0;
   std::size_t rollers_removed = 0;
   std::size_t asleep = 0;  // grains asleep when measured (sleep.enabled)
+  // The same stresses on the triangle of the fitted surface line (pile_geometry.hpp): the
+  // measurement that a crater at the spacer or a rolled-out foot cannot bias.
+  SurfaceLine line;
+  PileStresses stresses_fit;
   std::size_t grains_lost() const { return grains_off_plate + rollers_removed; }
 };
+
+// Where a batch of `count` grains is placed (pour.release), with the pile's top at `pile_top`.
+// release = box with the pile grown into the box is a runtime_error.
+ReleaseBox release_box_of(const Scene& s, int count, double pile_top);
 
 class PourProtocol {
  public:

@@ -5,13 +5,17 @@
 
 namespace hscell::dem {
 
+double fill_height(const ReleaseBox& box, int count, double diameter) {
+  const double area = (box.x1 - box.x0 + diameter) * (box.y1 - box.y0 + diameter);
+  const double grain_volume = std::numbers::pi / 6.0 * diameter * diameter * diameter;
+  return std::max(diameter, count * grain_volume / (0.25 * area));
+}
+
 std::vector<Vec3> place_batch(const ReleaseBox& box, int count, double diameter, RandomStream& rng,
                               const std::vector<Vec3>& occupied) {
   std::vector<Vec3> placed;
   placed.reserve(count);
-  const double area = (box.x1 - box.x0 + diameter) * (box.y1 - box.y0 + diameter);
-  const double grain_volume = std::numbers::pi / 6.0 * diameter * diameter * diameter;
-  double height = std::max(diameter, count * grain_volume / (0.25 * area));
+  double height = box.height > 0 ? box.height : fill_height(box, count, diameter);
   const double d2 = diameter * diameter * 1.0001;
   auto free_at = [&](Vec3 c) {
     for (const Vec3& q : placed)

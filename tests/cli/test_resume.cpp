@@ -319,9 +319,20 @@ TEST(Resume, ACheckpointOfVersion2ContinuesTheOlderRunExactly) {
   std::istringstream got(read_text(d / "batches.csv")), want(read_text(data / "uninterrupted_batches.csv"));
   std::string g, w;
   int rows = 0;
+  // The columns added since follow: `asleep` 0, and the fitted surface line, which the older
+  // code did not measure (nan) for the 3 batches it poured and this one measured for the others.
+  const std::string old_header = read_text(data / "uninterrupted_batches.csv").substr(0, read_text(data / "uninterrupted_batches.csv").find('\n'));
+  const auto old_columns = static_cast<std::size_t>(std::count(old_header.begin(), old_header.end(), ',')) + 1;
   while (std::getline(want, w)) {
     ASSERT_TRUE(std::getline(got, g)) << "missing row " << rows;
-    EXPECT_EQ(g, w + (rows == 0 ? ",asleep" : ",0")) << "row " << rows;
+    std::size_t cut = 0;
+    for (std::size_t c = 0; c < old_columns + 1 && cut != std::string::npos; ++c) cut = g.find(',', cut + (c > 0));
+    ASSERT_NE(cut, std::string::npos) << g;
+    EXPECT_EQ(g.substr(0, cut), w + (rows == 0 ? ",asleep" : ",0")) << "row " << rows;
+    const std::string added = g.substr(cut + 1);
+    if (rows == 0) EXPECT_EQ(added.substr(0, 6), "H_fit,") << added;
+    else if (rows <= 3) EXPECT_EQ(added.substr(0, 4), "nan,") << "row " << rows << ": " << added;
+    else EXPECT_EQ(std::count(added.begin(), added.end(), ','), 7) << "row " << rows << ": " << added;
     ++rows;
   }
   EXPECT_FALSE(std::getline(got, g)) << "extra row " << g;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "dem/pour/release_box.hpp"
 #include "pour_runner.hpp"
 
 using namespace hscell::dem;
@@ -51,4 +52,94 @@ TEST(PourRelease, FollowingThePileGivesTheSamePileAsTheFullFall) {
   EXPECT_LT(std::fabs(tt), 3.0);
   EXPECT_LT(std::fabs(tk), 3.0);
   EXPECT_LT(std::fabs(tp), 3.0);
+}
+
+// pour.release = box (the study's): a box hanging from the top of the cell, grains at random in
+// it without overlap and at rest; its height from pour.box_height or, at 0, from the batch.
+TEST(PourRelease, TheBoxHangsFromTheTopOfTheCell) {
+  Scene s = small_pour(400, 100, 1);
+  s.pour.release = "box";
+  s.pour.box_height = 12.0;
+  resolve_defaults(s);
+  validate_scene(s);
+  const ReleaseBox box = release_box_of(s, 100, 3.0);
+  EXPECT_DOUBLE_EQ(box.z0, s.cell.height - 12.0 + 0.5);  // the lowest centre a radius above the box's floor
+  EXPECT_DOUBLE_EQ(box.height, 11.0);                     // the highest a radius below cell.height
+  RandomStream rng(7);
+  const std::vector<Vec3> pos = place_batch(box, 100, 1.0, rng, {});
+  ASSERT_EQ(pos.size(), 100u);
+  for (std::size_t a = 0; a < pos.size(); ++a) {
+    EXPECT_GE(pos[a].z, box.z0);
+    EXPECT_LE(pos[a].z, s.cell.height - 0.5);
+    EXPECT_GE(pos[a].x, 0.5);
+    EXPECT_LE(pos[a].x, s.pour.box_length - 0.5);
+    for (std::size_t b = 0; b < a; ++b) EXPECT_GE(norm(pos[a] - pos[b]), 1.0);
+  }
+  // At 0 the box is as tall as the batch needs, a quarter filled, still below cell.height.
+  s.pour.box_height = 0.0;
+  const ReleaseBox fitted = release_box_of(s, 100, 3.0);
+  EXPECT_DOUBLE_EQ(fitted.height, fill_height(fitted, 100, 1.0));
+  EXPECT_DOUBLE_EQ(fitted.z0 + fitted.height, s.cell.height - 0.5);
+  // A pile grown into the box cannot be poured on from it.
+  EXPECT_THROW(release_box_of(s, 100, s.cell.height - 2.0), std::runtime_error);
+}
+
+// pour.release = rest: where follow releases (a gap above the pile), at rest; top: at rest from
+// cell.height - 4 up.
+TEST(PourRelease, RestAndFollowShareTheBoxTopIsHigh) {
+  Scene s = small_pour(400, 100, 1);
+  resolve_defaults(s);
+  s.pour.release = "follow";
+  const double follow_z0 = release_box_of(s, 100, 7.25).z0;
+  EXPECT_DOUBLE_EQ(follow_z0, 7.25 + s.pour.release_gap + 0.5);
+  s.pour.release = "rest";
+  EXPECT_DOUBLE_EQ(release_box_of(s, 100, 7.25).z0, follow_z0);
+  s.pour.release = "top";
+  EXPECT_DOUBLE_EQ(release_box_of(s, 100, 7.25).z0, s.cell.height - 4.0);
+}
+
+// The release velocity: follow gives each grain the speed of a fall from cell.height, the
+// others none. Seen on the first batch: its kinetic energy just after release.
+TEST(PourRelease, OnlyFollowReleasesGrainsWithTheSpeedOfAFall) {
+  for (const char* mode : {"follow", "rest", "box", "top"}) {
+    Scene s = small_pour(100, 100, 3);
+    s.pour.release = mode;
+    resolve_defaults(s);
+    validate_scene(s);
+    World w = make_world(s);
+    PourProtocol pour(s);
+    std::atomic<bool> stop{true};  // stops at the first look at the pile, 0.1 after release
+    hscell::Progress quiet(hscell::Progress::Mode::quiet);
+    pour.run(w, stop, [](const BatchRecord&, const World&) {}, quiet);
+    double vz_min = 0, vz_mean = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < w.particles().size(); ++i) {
+      if (w.particles().fixed[i]) continue;
+      vz_min = std::min(vz_min, w.particles().v[i].z);
+      vz_mean += w.particles().v[i].z, ++n;
+    }
+    ASSERT_EQ(n, 100u) << mode;
+    vz_mean /= static_cast<double>(n);
+    if (std::string(mode) == "follow") {
+      // released a few diameters above the floor: about the fall from cell.height = 25
+      EXPECT_LT(vz_mean, -0.7 * std::sqrt(2.0 * s.cell.height)) << mode;
+    } else {
+      // 0.1 of free fall from rest: v = -g t (grains still in the air)
+      EXPECT_NEAR(vz_mean, -w.time() * std::fabs(s.gravity.z), 1e-6) << mode;
+    }
+  }
+}
+
+// A pour from the study's box: at rest at the end, weight balance held, no grain lost.
+TEST(PourRelease, APourFromTheBoxSettlesAndBalances) {
+  Scene s = small_pour(400, 100, 2);
+  s.pour.release = "box";
+  const std::vector<BatchRecord> recs = run_pour(s);
+  ASSERT_EQ(recs.size(), 4u);
+  for (const BatchRecord& r : recs) {
+    EXPECT_TRUE(r.at_rest) << r.batch;
+    EXPECT_LT(std::fabs(r.balance_residual), 0.01) << r.batch;
+  }
+  EXPECT_EQ(recs.back().grains_lost(), 0u);
+  EXPECT_GT(recs.back().shape.theta_deg, 15.0);
 }
