@@ -32,6 +32,7 @@ target_sources(hscell_dem PRIVATE
   pour/pile_stresses.cpp
   pour/depth_profile.cpp
   pour/contact_clusters.cpp
+  pour/flat_plate_rollers.cpp
   pour/release_box.cpp
   pour/pour_protocol.cpp
   pour/batch_eta.cpp

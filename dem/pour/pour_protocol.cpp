@@ -6,6 +6,7 @@
 
 #include "dem/pour/batch_eta.hpp"
 #include "dem/pour/contact_clusters.hpp"
+#include "dem/pour/flat_plate_rollers.hpp"
 #include "dem/pour/release_box.hpp"
 #include "dem/scene_world.hpp"
 #include "dem/watchdog.hpp"
@@ -16,7 +17,6 @@ namespace {
 constexpr double kCheckInterval = 0.1;  // time between looks at the pile while it settles
 constexpr double kRollerSpeed = 0.01;   // sqrt(g d): slower lone grains are taken as at rest
 constexpr double kRollerCheckInterval = 1.0;  // t0: how often the flat plate's rollers are deleted
-constexpr double kOnThePlate = 0.75;          // d: a centre this low over a flat plate lies on it
 
 // `floor`: the height grains rest on (the plate, or the top of the rough layer).
 bool touches_bottom(const Particles& p, std::size_t i, double floor) { return p.x[i].z - floor < 1.5 * p.radius[i]; }
@@ -94,20 +94,21 @@ PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers)
   bool any = false;
   double ke = 0;
   std::size_t counted = 0;
-  // The flat plate's rule of the LAMMPS pour, once per time unit: a grain that touches no other
-  // grain, lies on the plate and is more than pour.roller_distance beyond the foot rolls on for
-  // ever and is deleted. (On a rough bottom lone grains stop by themselves and are waited for.)
+  // The flat plate's rule of the LAMMPS pour for grains that roll away, once per time unit (on a
+  // rough bottom lone grains stop by themselves and are waited for).
   const bool roller_check = remove_rollers && !s_.pour.rough_bottom &&
                             std::floor(world.time() / kRollerCheckInterval) !=
                                 std::floor((world.time() - kCheckInterval) / kRollerCheckInterval);
-  const std::vector<std::uint32_t> contacts = roller_check ? grain_contacts(p, world.neighbors()) : std::vector<std::uint32_t>{};
+  const std::vector<std::uint8_t> gone =
+      roller_check ? rolled_away(p, grain_contacts(p, world.neighbors()), floor, st.foot, s_.pour.roller_distance)
+                   : std::vector<std::uint8_t>(p.size(), 0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.fixed[i]) continue;
     if (p.x[i].x > s_.cell.length + p.radius[i] || p.x[i].z < -1.0) {
       remove[i] = 1, any = true, ++off_plate_;
       continue;
     }
-    if (roller_check && contacts[i] == 0 && p.x[i].z - floor < kOnThePlate && p.x[i].x > st.foot + s_.pour.roller_distance) {
+    if (gone[i]) {
       remove[i] = 1, any = true, ++rollers_;
       continue;
     }

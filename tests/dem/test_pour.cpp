@@ -95,3 +95,22 @@ TEST(Pour, WithSleepingGrainsTheWeightBalanceHolds) {
   EXPECT_NEAR(r.shape.theta_deg, base_pour().back().shape.theta_deg, 3.0);
   EXPECT_NEAR(r.stresses.kappa, base_pour().back().stresses.kappa, 0.06);
 }
+
+// On a flat plate (no rolling resistance) the first batches spread as a monolayer and lose
+// grains to the roller rule; once a heap stands it keeps what is poured on it: the later
+// batches lose few grains, come to rest, balance their weight, and the heap has a slope.
+TEST(Pour, OnAFlatPlateTheHeapKeepsItsBatches) {
+  Scene s = small_pour(1000, 125, 1);
+  s.pour.rough_bottom = false;
+  s.pour.release = "rest";
+  const auto recs = run_pour(s);
+  ASSERT_EQ(recs.size(), 8u);
+  for (std::size_t k = 4; k < recs.size(); ++k) {
+    const BatchRecord& r = recs[k];
+    EXPECT_TRUE(r.at_rest) << "batch " << r.batch;
+    EXPECT_LT(std::fabs(r.balance_residual), 0.01) << "batch " << r.batch;
+    EXPECT_LT(r.grains_lost() - recs[k - 1].grains_lost(), 125u / 5) << "batch " << r.batch;
+  }
+  EXPECT_GT(recs.back().shape.theta_deg, 12.0);
+  EXPECT_GT(recs.back().N, 600u);
+}

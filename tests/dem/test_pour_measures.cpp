@@ -7,6 +7,7 @@
 
 #include "dem/pour/pile_geometry.hpp"
 #include "dem/pour/pile_stresses.hpp"
+#include "dem/pour/flat_plate_rollers.hpp"
 
 using namespace hscell::dem;
 
@@ -161,4 +162,23 @@ TEST(SurfaceLine, KappaFitIsTheTrianglesWhereKappaIsBiased) {
   EXPECT_NEAR(line.H_fit, H0, 1e-9);
   EXPECT_NEAR(fitted.kappa, 2.0 * w * 60.0 / (H0 * 500.0), 1e-12);
   EXPECT_GT(biased.kappa, fitted.kappa * 1.15);  // H at the spacer is 3 + 0.5 t lower
+}
+
+// The flat plate's roller rule on hand-made grains: only the lone grain lying on the plate far
+// enough beyond the foot goes.
+TEST(FlatPlateRollers, OnlyALoneGrainOnThePlateFarBeyondTheFootGoes) {
+  Particles p;
+  const double foot = 10.0, distance = 5.0;
+  p.add({{16.0, 3.0, 0.5}, {}, {}, 1.0, 1.0});          // 0: lone, on the plate, 6 beyond: goes
+  p.add({{16.0, 3.0, 0.9}, {}, {}, 1.0, 1.0});          // 1: bouncing over the plate
+  p.add({{14.0, 3.0, 0.5}, {}, {}, 1.0, 1.0});          // 2: only 4 beyond the foot
+  p.add({{20.0, 3.0, 0.5}, {}, {}, 1.0, 1.0});          // 3: touches grain 4
+  p.add({{21.0, 3.0, 0.5}, {}, {}, 1.0, 1.0});          // 4: touches grain 3
+  p.add({{30.0, 3.0, 0.5}, {}, {}, 1.0, 1.0, true});    // 5: fixed
+  const std::vector<std::uint32_t> contacts = {0, 0, 0, 1, 1, 0};
+  const std::vector<std::uint8_t> gone = rolled_away(p, contacts, 0.0, foot, distance);
+  EXPECT_EQ(gone, (std::vector<std::uint8_t>{1, 0, 0, 0, 0, 0}));
+  // Over a floor one diameter up (the top of a layer), heights count from there.
+  for (auto& x : p.x) x.z += 1.0;
+  EXPECT_EQ(rolled_away(p, contacts, 1.0, foot, distance), gone);
 }
