@@ -102,6 +102,17 @@ double packing_limit_dt(const Scene& s) {
   return damped_limit({std::sqrt(omega2), 12.0 * m[0].c + 3.0 * m[1].c});
 }
 
+double gear_dashpot_limit_dt(const Scene& s) {
+  constexpr double kPileContacts = 6.0;
+  constexpr double kSpin = 2.5;  // R^2 m / I of a solid sphere
+  // Grain-grain (equal grains, m_eff = m/2) and grain-wall (m_eff = m): the same rate.
+  const double pair = s.contact.gamma_t * 0.5 * (2.0 + 2.0 * kSpin);
+  const double wall = s.wall.gamma_t * (1.0 + kSpin);
+  const double normal = std::max(s.contact.gamma_n, s.wall.gamma_n);
+  const double c = std::max({pair, wall, normal});
+  return c > 0 ? kGearDashpotLimit / (kPileContacts * c) : INFINITY;
+}
+
 double shortest_contact_time(const Scene& s) {
   MassRange m = mass_range(s);
   auto tc = [](double k, double meff, double g) {
@@ -160,13 +171,13 @@ std::vector<std::string> validate_scene(const Scene& s) {
   // numerical stability), which no measurement at rest survives.
   if (s.protocol == "pour" && s.run.dt > dt_packing)
     bad("run.dt", above_packing + " (a pour is a dense pile)");
-  // Measured, not derived: Gear-3 pours of the default scene at dt 0.002 (0.82 of the packing
-  // bound) came to rest at theta 14 deg where Verlet, and Gear-3 at 0.001, give 25
-  // (campaigns/work_precision.toml, bench/README.md).
-  if (s.protocol == "pour" && s.run.integrator == "gear3" && s.run.dt > 0.5 * dt_packing)
-    warnings.push_back("run.dt = " + num(s.run.dt) + " with run.integrator = gear3 is above half the packing bound (" +
-                       num(0.5 * dt_packing) + "): Gear-3 pours were seen to flatten there (theta 14 instead of 25 deg "
-                       "at 0.002); use a smaller dt");
+  // Gear-3 pours of the default scene at dt 0.002 came to rest at theta 14 deg where Verlet
+  // gives 25, and at 0.001 did not come to rest (weight balance off by 1-2%): both above this.
+  const double dt_gear = gear_dashpot_limit_dt(s);
+  if (s.protocol == "pour" && s.run.integrator == "gear3" && s.run.dt > dt_gear)
+    warnings.push_back("run.dt = " + num(s.run.dt) + " with run.integrator = gear3 is above " + num(dt_gear) +
+                       ", where Gear-3's predictor-corrector becomes unstable on the tangential dashpots of a grain with "
+                       "6 contacts: the pile chatters instead of coming to rest (README, numerical stability); use a smaller dt");
   if (s.run.dt > dt_packing)
     warnings.push_back("run.dt = " + above_packing +
                        ": a dense pile may chatter or be stopped by the watchdog (README, numerical stability)");

@@ -33,4 +33,14 @@ double packing_limit_dt(const Scene& s);
 // The shortest contact time of the scene (PHYSICS.md: pi / omega).
 double shortest_contact_time(const Scene& s);
 
+// Gear-3's predictor-corrector (one correction, hscell's coefficients) on a dashpot alone,
+// x'' = -c x' or w' = -c w, is stable for c dt below this (Verlet as LAMMPS runs it: 2). A test
+// measures it on the integrator itself (tests/dem/test_integrator_stability.cpp).
+constexpr double kGearDashpotLimit = 0.546;
+// The time step above which Gear-3 lets a pile chatter instead of coming to rest: the fastest
+// damped motion of a grain is its contacts' sliding (and spinning) against their tangential
+// dashpot, c = gamma_t m_eff (1/m_i + 1/m_j + R_i^2/I_i + R_j^2/I_j) per contact, 175 for
+// Table 1, and a grain of a pile at rest has about 6 contacts: kGearDashpotLimit / (6 c).
+double gear_dashpot_limit_dt(const Scene& s);
+
 }  // namespace hscell::dem

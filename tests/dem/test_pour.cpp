@@ -114,3 +114,25 @@ TEST(Pour, OnAFlatPlateTheHeapKeepsItsBatches) {
   EXPECT_GT(recs.back().shape.theta_deg, 12.0);
   EXPECT_GT(recs.back().N, 600u);
 }
+
+// Gear-3 below its dashpot bound (scene_check.hpp) settles a pour as Verlet does; above it, at
+// the dt the study's text suggests for it, the pile chatters and the walls and bottom do not
+// carry its weight (README, numerical stability).
+TEST(Pour, GearSettlesBelowItsDashpotBoundAndChattersAbove) {
+  Scene s = small_pour(200, 100, 1);
+  s.cell.length = 20;
+  s.cell.height = 15;
+  s.run.integrator = "gear3";
+  s.pour.max_batch_time = 40;
+  s.run.dt = 0.0005;
+  double worst_below = 0;
+  for (const BatchRecord& r : run_pour(s)) {
+    EXPECT_TRUE(r.at_rest) << "batch " << r.batch;
+    worst_below = std::max(worst_below, std::fabs(r.balance_residual));
+  }
+  EXPECT_LT(worst_below, 0.004);
+  s.run.dt = 0.001;
+  double worst_above = 0;
+  for (const BatchRecord& r : run_pour(s)) worst_above = std::max(worst_above, std::fabs(r.balance_residual));
+  EXPECT_GT(worst_above, 2.0 * worst_below) << worst_below;
+}

@@ -184,15 +184,19 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   // The study's dt is below both.
   apply_override(s, "run.dt=0.002");
   EXPECT_TRUE(validate_scene(s).empty());
-  // Gear-3 flattens a pour at the study's dt (measured, bench/README.md): a warning there, none
-  // at half of it.
+  // Gear-3 lets a pour chatter above its dashpot bound (5.2e-4 for Table 1): a warning at the
+  // study's dt and at half of it, none below the bound.
   Scene g;
   resolve_defaults(g);
   apply_override(g, "run.integrator=gear3");
-  warnings = validate_scene(g);
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("Gear-3 pours were seen to flatten"), std::string::npos) << warnings[0];
-  apply_override(g, "run.dt=0.001");
+  for (const char* dt : {"run.dt=0.002", "run.dt=0.001"}) {
+    apply_override(g, dt);
+    warnings = validate_scene(g);
+    ASSERT_EQ(warnings.size(), 1u) << dt;
+    EXPECT_NE(warnings[0].find("is above 0.00052, where Gear-3's predictor-corrector becomes unstable"), std::string::npos)
+        << warnings[0];
+  }
+  apply_override(g, "run.dt=0.0005");
   EXPECT_TRUE(validate_scene(g).empty());
 }
 
