@@ -21,6 +21,8 @@ target_sources(hscell_dem PRIVATE
   io/run_writers.cpp
   io/free_run.cpp
   io/lammps_files.cpp
+  io/lammps_pour.cpp
+  io/lammps_pour_measure.cpp
   io/scene_particles.cpp
   io/snapshots.cpp
   io/checkpoint.cpp

@@ -178,15 +178,25 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
 
 }  // namespace
 
-std::string lammps_data(const std::vector<ParticleSpec>& particles) {
-  // A box that holds every grain with room to move.
+std::string lammps_pair_style(const Scene& s) {
+  return std::string("pair_style gran/") + (s.contact.model == "hertz" ? "hertz" : "hooke") + "/history " + contact_args(s.contact);
+}
+
+std::string lammps_wall_fix(const Scene& s, const Wall& w, const std::string& id, const std::string& group,
+                            const std::string& extra) {
+  return "fix " + id + " " + group + " wall/gran " + (s.contact.model == "hertz" ? "hertz" : "hooke") + "/history " +
+         contact_args(s.wall) + " " + wall_args(w) + (extra.empty() ? "" : " " + extra);
+}
+
+std::string lammps_data(const std::vector<ParticleSpec>& particles, const LammpsBox* box) {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const ParticleSpec& p : particles) {
     lo = {std::min(lo.x, p.x.x), std::min(lo.y, p.x.y), std::min(lo.z, p.x.z)};
     hi = {std::max(hi.x, p.x.x), std::max(hi.y, p.x.y), std::max(hi.z, p.x.z)};
   }
   if (particles.empty()) lo = hi = {};
-  const double pad = 50.0;
+  double pad = 50.0;
+  if (box) lo = box->lo, hi = box->hi, pad = 0.0;
   std::ostringstream d;
   d << "LAMMPS data file written by hscell export-lammps\n\n"
     << particles.size() << " atoms\n2 atom types\n\n"
@@ -219,7 +229,7 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
      << "units lj\natom_style sphere\ndimension 3\nboundary f f f\ncomm_modify vel yes\nnewton off\n"
      << "atom_modify map array\n"
      << "read_data " << run.data_file << "\n"
-     << "pair_style gran/" << (s.contact.model == "hertz" ? "hertz" : "hooke") << "/history " << contact_args(s.contact) << "\n"
+     << lammps_pair_style(s) << "\n"
      << "pair_coeff * *\n"
      << "neighbor " << f17(s.run.skin) << " bin\nneigh_modify delay 0 every 1 check yes\n"
      << "timestep " << f17(s.run.dt) << "\n";
@@ -235,9 +245,7 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
   if (g > 0)
     in << "fix gravity all gravity " << f17(g) << " vector " << f17(s.gravity.x / g) << " " << f17(s.gravity.y / g) << " "
        << f17(s.gravity.z / g) << "\n";
-  for (std::size_t k = 0; k < walls.size(); ++k)
-    in << "fix wall" << k << " all wall/gran " << (s.contact.model == "hertz" ? "hertz" : "hooke") << "/history "
-       << contact_args(s.wall) << " " << wall_args(walls[k]) << "\n";
+  for (std::size_t k = 0; k < walls.size(); ++k) in << lammps_wall_fix(s, walls[k], "wall" + std::to_string(k), "all") << "\n";
   in << "thermo_modify lost ignore\nthermo " << std::max<std::int64_t>(1, steps / 10) << "\n"
      << "dump out all custom " << dump_every << " " << run.dump_file
      << " id x y z vx vy vz omegax omegay omegaz diameter mass\n"

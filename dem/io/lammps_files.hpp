@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dem/scene.hpp"
+#include "dem/wall.hpp"
 
 namespace hscell::dem {
 
@@ -27,8 +28,19 @@ struct LammpsRunSpec {
 // (x_max) is exported as an infinite plane, which is exact as long as no grain passes its end.
 LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run);
 
+// "pair_style gran/hooke/history kn kt gamma_n gamma_t mu 1" (or hertz) for the scene's contacts.
+std::string lammps_pair_style(const Scene& s);
+// "fix ID GROUP wall/gran hooke/history ... zplane 0 NULL" for one of the scene's planes, with
+// `extra` after it (e.g. "contacts").
+std::string lammps_wall_fix(const Scene& s, const Wall& w, const std::string& id, const std::string& group,
+                            const std::string& extra = "");
+
 // A data file (atom_style sphere, with velocities) of these particles; fixed ones are type 2.
-std::string lammps_data(const std::vector<ParticleSpec>& particles);
+// The box: [lo, hi] if given, else one that holds every grain with room to move.
+struct LammpsBox {
+  Vec3 lo, hi;
+};
+std::string lammps_data(const std::vector<ParticleSpec>& particles, const LammpsBox* box = nullptr);
 
 // Fixed grains are atom type 2.
 // Reads "Atoms # sphere" (id type diameter density x y z) and the optional Velocities section.
