@@ -236,7 +236,9 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
   const bool any_fixed = std::any_of(particles.begin(), particles.end(), [](const ParticleSpec& p) { return p.fixed; });
   if (any_fixed) {
     // Type 2 grains are the fixed ones: frozen, and meff = the other grain's mass as in hscell.
-    in << "group frozen type 2\ngroup mobile type 1\n"
+    // Frozen grains never move: their own pairs need no neighbour list (as hscell skips them).
+    in << "neigh_modify exclude type 2 2\n"
+       << "group frozen type 2\ngroup mobile type 1\n"
        << "fix integrate mobile nve/sphere\nfix hold frozen freeze\n";
   } else {
     in << "fix integrate all nve/sphere\n";
