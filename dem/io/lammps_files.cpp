@@ -15,11 +15,7 @@
 namespace hscell::dem {
 namespace {
 
-std::string f17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string f17(double v) { return lammps_number(v); }
 
 std::string contact_args(const ContactSpec& c) {
   return f17(c.kn) + " " + f17(c.kt) + " " + f17(c.gamma_n) + " " + f17(c.gamma_t) + " " + f17(c.mu) + " 1";
@@ -177,6 +173,12 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
 }
 
 }  // namespace
+
+std::string lammps_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 std::string lammps_pair_style(const Scene& s) {
   return std::string("pair_style gran/") + (s.contact.model == "hertz" ? "hertz" : "hooke") + "/history " + contact_args(s.contact);

@@ -28,6 +28,9 @@ struct LammpsRunSpec {
 // (x_max) is exported as an infinite plane, which is exact as long as no grain passes its end.
 LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run);
 
+// A number as LAMMPS input reads it back exactly (%.17g).
+std::string lammps_number(double v);
+
 // "pair_style gran/hooke/history kn kt gamma_n gamma_t mu 1" (or hertz) for the scene's contacts.
 std::string lammps_pair_style(const Scene& s);
 // "fix ID GROUP wall/gran hooke/history ... zplane 0 NULL" for one of the scene's planes, with

@@ -14,11 +14,7 @@
 namespace hscell::dem {
 namespace {
 
-std::string f17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string f17(double v) { return lammps_number(v); }
 
 void check_exportable(const Scene& s) {
   if (s.protocol != "pour") throw_input_error("protocol", "export-lammps --pour exports a pour, not protocol = \"" + s.protocol + "\"");
