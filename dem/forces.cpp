@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <omp.h>
 
-#include "dem/contact_law.hpp"
 
 namespace hscell::dem {
 namespace {
@@ -15,14 +14,25 @@ inline double effective_mass(const Particles& p, std::size_t i, std::size_t j) {
   return p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
 }
 
-// The set-up evaluation (history not advanced) and scenes without friction: one pass, one
-// pair at a time.
-template <bool Friction, bool Hertz>
+// Moment of inertia of the relative rolling about the contact point, 1/I_r = 1/(I_i + m_i R_i^2)
+// + 1/(I_j + m_j R_j^2); a fixed grain's is infinite.
+inline double rolling_inertia(const Particles& p, std::size_t i) { return p.inertia(i) + p.mass[i] * p.radius[i] * p.radius[i]; }
+inline double rolling_inertia(const Particles& p, std::size_t i, std::size_t j) {
+  if (p.fixed[i]) return rolling_inertia(p, j);
+  if (p.fixed[j]) return rolling_inertia(p, i);
+  const double a = rolling_inertia(p, i), b = rolling_inertia(p, j);
+  return a * b / (a + b);
+}
+
+// The set-up evaluation (history not advanced), scenes without friction and evaluators without
+// a block loop: one pass, one pair at a time.
+template <class E, bool Friction>
 void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
                         PairForceBuffer& buf) {
+  constexpr std::size_t W = E::kHistoryWidth;
   const std::size_t n = p.size();
   const auto& partner = nl.partner();
-  auto& shear = nl.shear();
+  Vec3* hist = nl.history().data();
   auto& touch = nl.touching();
   const std::uint32_t* act = ctx.active ? ctx.active->data() : nullptr;
   const std::size_t m = act ? ctx.active->size() : n;
@@ -39,17 +49,20 @@ void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm
       const double radsum = ri + p.radius[j];
       if (rsq >= radsum * radsum) {
         touch[k] = 0;
-        shear[k] = {};
+        for (std::size_t s = 0; s < W; ++s) hist[W * k + s] = {};
         buf.force[k] = {};
         buf.torque[k] = {};
+        if constexpr (E::kRolling) buf.roll[k] = {};
         continue;
       }
       touch[k] = 1;
       ContactGeometry g{del, rsq, radsum, ri * p.radius[j] / radsum};
       ContactKinematics kin{p.v[i] - p.v[j], p.omega[i] * ri + p.omega[j] * p.radius[j], effective_mass(p, i, j)};
-      ContactResult r = contact_law<Friction, Hertz>(prm, ctx.dt, ctx.update_history, g, kin, shear[k]);
+      if constexpr (E::kRolling) kin.wdiff = p.omega[i] - p.omega[j], kin.irot = rolling_inertia(p, i, j);
+      ContactResult r = E::template evaluate<Friction>(prm, ctx.dt, ctx.update_history, g, kin, hist + W * k);
       buf.force[k] = r.force;
       buf.torque[k] = r.torque;
+      if constexpr (E::kRolling) buf.roll[k] = r.roll;
       fi += r.force;
       ti += r.torque;
     }
@@ -60,13 +73,14 @@ void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm
 
 // A step with friction, in two passes per thread: find the pairs in contact (and clear the
 // others), then run the branch-free law over that compact list, a loop the compiler vectorises.
-template <bool Hertz>
+template <class E>
 void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactParams& prm,
                                  const StepContext& ctx, PairForceBuffer& buf) {
   const std::size_t n = p.size();
   const std::uint32_t* partner = nl.partner().data();
   const std::uint32_t* owner = nl.owner().data();
-  Vec3* shear = nl.shear().data();
+  static_assert(E::kHistoryWidth == 1, "the block loop stages one history vector per contact");
+  Vec3* shear = nl.history().data();
   std::uint8_t* touch = nl.touching().data();
   Vec3* force = buf.force.data();
   Vec3* torque = buf.torque.data();
@@ -141,10 +155,9 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
       for (std::size_t m = 0; m < nb; ++m) {
         const double rsq = blk.dx[m] * blk.dx[m] + blk.dy[m] * blk.dy[m] + blk.dz[m] * blk.dz[m];
         const double radsum = blk.ri[m] + blk.rj[m];
-        contact_law_advance<Hertz>(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], rsq, radsum, blk.ri[m] * blk.rj[m] / radsum,
-                                   blk.vx[m], blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], blk.meff[m],
-                                   blk.ux[m], blk.uy[m], blk.uz[m], blk.fx[m], blk.fy[m], blk.fz[m], blk.tx[m],
-                                   blk.ty[m], blk.tz[m]);
+        E::advance_lane(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], rsq, radsum, blk.ri[m] * blk.rj[m] / radsum,
+                        blk.vx[m], blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], blk.meff[m], blk.ux[m],
+                        blk.uy[m], blk.uz[m], blk.fx[m], blk.fy[m], blk.fz[m], blk.tx[m], blk.ty[m], blk.tz[m]);
       }
       // Each pair's owner was handled by this thread, so its sums are this thread's to write;
       // contacts come in pair order, the order of the owner's own list.
@@ -161,22 +174,23 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   }
 }
 
-template <bool Friction, bool Hertz>
+template <class E, bool Friction>
 void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
                  PairForceBuffer& buf) {
   buf.force.resize(nl.pairs());
   buf.torque.resize(nl.pairs());
-  if constexpr (Friction) {
-    if (ctx.update_history) return pair_kernel_frictional_step<Hertz>(p, nl, prm, ctx, buf);
+  if constexpr (E::kRolling) buf.roll.resize(nl.pairs());
+  if constexpr (Friction && E::kBlockLoop) {
+    if (ctx.update_history) return pair_kernel_frictional_step<E>(p, nl, prm, ctx, buf);
   }
-  pair_kernel_scalar<Friction, Hertz>(p, nl, prm, ctx, buf);
+  pair_kernel_scalar<E, Friction>(p, nl, prm, ctx, buf);
 }
 
 // Wall loads are summed per fixed chunk of particles and the chunks then in order, so the sums
 // do not depend on the number of threads.
 constexpr std::size_t kWallChunk = 512;
 
-template <bool Friction, bool Hertz>
+template <class E, bool Friction>
 void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& cand, WallHistory& hist,
                  const StepContext& ctx, std::vector<WallLoad>& loads) {
   const std::size_t nw = walls.size();
@@ -189,7 +203,8 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
     const std::size_t n = list.size();
     const std::size_t chunks = (n + kWallChunk - 1) / kWallChunk;
     cand.partial.assign(chunks, WallLoad{});
-    std::vector<Vec3>& shear_w = hist.shear[w];
+    constexpr std::size_t W = E::kHistoryWidth;
+    Vec3* hist_w = hist.shear[w].data();
     WallCandidates::Kept* kept = nullptr;
     if (ctx.frozen) {
       cand.kept.resize(nw);
@@ -209,18 +224,20 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
           continue;
         }
         const double ri = p.radius[i];
-        Vec3& shear = shear_w[i];
+        Vec3* history = hist_w + W * i;
         const double h = dot(p.x[i] - wall.point, wall.normal);
         if (h >= ri || p.x[i].x > wall.x_max) {
-          shear = {};
+          for (std::size_t s = 0; s < W; ++s) history[s] = {};
           if (kept) kept[m] = {};
           continue;
         }
         ContactGeometry g{wall.normal * h, h * h, ri, ri};
         ContactKinematics kin{p.v[i], p.omega[i] * ri, p.mass[i]};
-        ContactResult r = contact_law<Friction, Hertz>(wall.params, ctx.dt, ctx.update_history, g, kin, shear);
+        if constexpr (E::kRolling) kin.wdiff = p.omega[i], kin.irot = rolling_inertia(p, i);
+        ContactResult r = E::template evaluate<Friction>(wall.params, ctx.dt, ctx.update_history, g, kin, history);
         p.f[i] += r.force;
         p.torque[i] -= r.torque * ri;
+        if constexpr (E::kRolling) p.torque[i] += r.roll;
         const Vec3 fn = wall.normal * dot(r.force, wall.normal);
         L.normal += fn;
         L.tangential += r.force - fn;
@@ -252,11 +269,20 @@ ContactBlock& PairForceBuffer::block_for_thread() {
 
 void WallHistory::resize(std::size_t walls, std::size_t particles) {
   shear.resize(walls);
-  for (auto& s : shear) s.resize(particles);
+  for (auto& s : shear) s.resize(particles * width);
 }
 
 void WallHistory::permute(const std::vector<std::uint32_t>& order) {
-  for (auto& s : shear) permute_array(s, order);
+  if (width == 1) {
+    for (auto& s : shear) permute_array(s, order);
+    return;
+  }
+  for (auto& s : shear) {
+    std::vector<Vec3> out(order.size() * width);
+    for (std::size_t k = 0; k < order.size(); ++k)
+      for (std::size_t c = 0; c < width; ++c) out[k * width + c] = s[order[k] * width + c];
+    s.swap(out);
+  }
 }
 
 void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept) {
@@ -285,14 +311,31 @@ void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, d
   }
 }
 
-PairKernel select_pair_kernel(ContactModel model, bool friction) {
-  if (model == ContactModel::hertz) return friction ? pair_kernel<true, true> : pair_kernel<false, true>;
-  return friction ? pair_kernel<true, false> : pair_kernel<false, false>;
+bool any_wall_friction(const std::vector<Wall>& walls) {
+  for (const Wall& w : walls)
+    if (w.params.has_friction()) return true;
+  return false;
 }
 
-WallKernel select_wall_kernel(ContactModel model, bool friction) {
-  if (model == ContactModel::hertz) return friction ? wall_kernel<true, true> : wall_kernel<false, true>;
-  return friction ? wall_kernel<true, false> : wall_kernel<false, false>;
+bool any_wall_rolling(const std::vector<Wall>& walls) {
+  for (const Wall& w : walls)
+    if (w.params.has_rolling()) return true;
+  return false;
+}
+
+// The instantiations: every evaluator of with_evaluator, with and without friction.
+PairKernel select_pair_kernel(ContactModel model, const ContactParams& pair) {
+  const bool friction = pair.has_friction();
+  return with_evaluator(model, pair.has_rolling(), [&]<class E>() -> PairKernel {
+    return friction ? pair_kernel<E, true> : pair_kernel<E, false>;
+  });
+}
+
+WallKernel select_wall_kernel(ContactModel model, const std::vector<Wall>& walls) {
+  const bool friction = any_wall_friction(walls);
+  return with_evaluator(model, any_wall_rolling(walls), [&]<class E>() -> WallKernel {
+    return friction ? wall_kernel<E, true> : wall_kernel<E, false>;
+  });
 }
 
 ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>* active,
@@ -306,6 +349,7 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
                         const std::vector<std::uint32_t>* active) {
   const std::size_t n = active ? active->size() : p.size();
   const auto& rpair = nl.rpair();
+  const bool rolling = buf.roll.size() == nl.pairs() && nl.pairs() > 0;
 #pragma omp parallel if (n > kParallelMin)
   {
     const auto team = static_cast<std::size_t>(omp_get_num_threads());
@@ -321,6 +365,12 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
       }
       p.f[i] = f;
       p.torque[i] = t * (-p.radius[i]);
+      if (rolling) {
+        Vec3 roll{};
+        for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) roll += buf.roll[k];
+        for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) roll -= buf.roll[nl.rpair()[m]];
+        p.torque[i] += roll;
+      }
     }
   }
 }

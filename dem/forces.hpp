@@ -1,12 +1,13 @@
 #pragma once
 // The force stages of a step. Pair forces are computed per pair first and then gathered onto
 // particles in a fixed order, so no two threads write the same particle and the result is the
-// same for any number of threads. Each kernel is a template on what the scene uses (friction,
-// Hertz), chosen once per run: no run-time feature test per contact.
+// same for any number of threads. There is one pair kernel and one wall kernel, each a template
+// on the contact evaluator (dem/contact/) and on friction, chosen once per run: no run-time
+// feature test per contact.
 #include <memory>
 #include <vector>
 
-#include "dem/contact_params.hpp"
+#include "dem/contact/models.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/wall.hpp"
@@ -24,7 +25,8 @@ struct ContactBlock {
 
 struct PairForceBuffer {
   std::vector<Vec3> force;   // on the pair's first particle
-  std::vector<Vec3> torque;  // n x F_t (see contact_law.hpp)
+  std::vector<Vec3> torque;  // n x F_t (see dem/contact/contact.hpp)
+  std::vector<Vec3> roll;    // rolling torque on the first particle (empty without rolling)
   // Per-thread lists of the pairs in contact, kept between steps to avoid allocation.
   std::vector<std::vector<std::uint32_t>> contacts;
   std::vector<std::unique_ptr<ContactBlock>> blocks;
@@ -32,16 +34,19 @@ struct PairForceBuffer {
   std::vector<std::uint32_t>& scratch_for_thread();
   ContactBlock& block_for_thread();
   PairForceBuffer() = default;
-  PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque) {}
+  PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque), roll(o.roll) {}
   PairForceBuffer& operator=(const PairForceBuffer& o) {
     force = o.force;
     torque = o.torque;
+    roll = o.roll;
     return *this;
   }
 };
 
-// Per wall, per particle tangential history (zero where the grain does not touch the wall).
+// Per wall, per particle contact history, `width` Vec3s each (the wall evaluator's
+// kHistoryWidth; zero where the grain does not touch the wall).
 struct WallHistory {
+  std::size_t width = 1;
   std::vector<std::vector<Vec3>> shear;
   void resize(std::size_t walls, std::size_t particles);
   void permute(const std::vector<std::uint32_t>& order);
@@ -81,8 +86,11 @@ using PairKernel = void (*)(Particles&, NeighborList&, const ContactParams&, con
 using WallKernel = void (*)(Particles&, const std::vector<Wall>&, WallCandidates&, WallHistory&,
                             const StepContext&, std::vector<WallLoad>&);
 
-PairKernel select_pair_kernel(ContactModel model, bool friction);
-WallKernel select_wall_kernel(ContactModel model, bool friction);
+// The kernels of the evaluator with_evaluator(model, params' rolling) (any wall's, for walls).
+PairKernel select_pair_kernel(ContactModel model, const ContactParams& pair);
+WallKernel select_wall_kernel(ContactModel model, const std::vector<Wall>& walls);
+bool any_wall_friction(const std::vector<Wall>& walls);
+bool any_wall_rolling(const std::vector<Wall>& walls);
 
 // Completes f and torque of every particle (of `active` ones, if given) with the pairs in which
 // it is the partner.

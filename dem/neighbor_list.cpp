@@ -29,15 +29,14 @@ void NeighborList::save_history(const Particles& p) {
 
 void NeighborList::save_history_from(const Particles& p) {
   saved_.clear();
+  saved_hist_.clear();
   const std::size_t n = std::min(p.size(), start_.empty() ? 0 : start_.size() - 1);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
       if (!touch_[k]) continue;
       std::uint64_t a = p.id[i], b = p.id[j_[k]];
-      if (a < b)
-        saved_.push_back({a, b, shear_[k]});
-      else
-        saved_.push_back({b, a, -shear_[k]});
+      saved_.push_back({std::min(a, b), std::max(a, b), saved_hist_.size()});
+      for (std::size_t c = 0; c < width_; ++c) saved_hist_.push_back(a < b ? hist_[width_ * k + c] : -hist_[width_ * k + c]);
     }
   }
   std::sort(saved_.begin(), saved_.end(),
@@ -50,12 +49,12 @@ void NeighborList::build(const Particles& p) {
   // permutation, by ids.
   const bool by_index = !saved_valid_ && !start_.empty() && start_.size() <= p.size() + 1;
   std::vector<std::uint32_t> old_start, old_j;
-  std::vector<Vec3> old_shear;
+  std::vector<Vec3> old_hist;
   std::vector<std::uint8_t> old_touch;
   if (by_index) {
     old_start.swap(start_);
     old_j.swap(j_);
-    old_shear.swap(shear_);
+    old_hist.swap(hist_);
     old_touch.swap(touch_);
   } else if (!saved_valid_) {
     save_history_from(p);
@@ -103,7 +102,8 @@ void NeighborList::build(const Particles& p) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
 
   // Carry the histories of touching pairs over.
-  shear_.assign(j_.size(), Vec3{});
+  const std::size_t w = width_;
+  hist_.assign(j_.size() * w, Vec3{});
   touch_.assign(j_.size(), 0);
   carried_from_.clear();
   if (by_index) {
@@ -113,7 +113,10 @@ void NeighborList::build(const Particles& p) {
       for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
         for (std::uint32_t o = o0; o < o1; ++o)
           if (old_j[o] == j_[k]) {
-            if (old_touch[o]) shear_[k] = old_shear[o], touch_[k] = 1;
+            if (old_touch[o]) {
+              for (std::size_t c = 0; c < w; ++c) hist_[w * k + c] = old_hist[w * o + c];
+              touch_[k] = 1;
+            }
             carried_from_[k] = o;
             break;
           }
@@ -123,18 +126,22 @@ void NeighborList::build(const Particles& p) {
       for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
         std::uint64_t a = p.id[i], b = p.id[j_[k]];
         bool flip = a > b;
-        SavedContact key{flip ? b : a, flip ? a : b, {}};
+        SavedContact key{flip ? b : a, flip ? a : b, 0};
         auto it = std::lower_bound(saved_.begin(), saved_.end(), key, [](const SavedContact& u, const SavedContact& v) {
           return u.lo != v.lo ? u.lo < v.lo : u.hi < v.hi;
         });
         if (it != saved_.end() && it->lo == key.lo && it->hi == key.hi) {
-          shear_[k] = flip ? -it->shear : it->shear;
+          for (std::size_t c = 0; c < w; ++c) {
+            const Vec3 h = saved_hist_[it->at + c];
+            hist_[w * k + c] = flip ? -h : h;
+          }
           touch_[k] = 1;
         }
       }
     }
   }
   saved_.clear();
+  saved_hist_.clear();
 
   // Reverse index: for each particle, the pairs in which it is the partner.
   rstart_.assign(n + 1, 0);
@@ -155,7 +162,7 @@ void NeighborList::save(BinaryWriter& out) const {
   out.vec(j_);
   out.vec(rstart_);
   out.vec(rpair_);
-  out.vec(shear_);
+  out.vec(hist_);
   out.vec(touch_);
   out.vec(x_at_build_);
   out.pod<std::uint64_t>(builds_);
@@ -168,13 +175,13 @@ void NeighborList::load(BinaryReader& in) {
   in.vec(j_);
   in.vec(rstart_);
   in.vec(rpair_);
-  in.vec(shear_);
+  in.vec(hist_);
   in.vec(touch_);
   in.vec(x_at_build_);
   builds_ = in.pod<std::uint64_t>();
   saved_valid_ = false;
   const std::size_t n = x_at_build_.size();
-  if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || shear_.size() != j_.size() ||
+  if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || hist_.size() != j_.size() * width_ ||
       touch_.size() != j_.size() || rpair_.size() != j_.size() || (n && start_[n] != j_.size()))
     in.fail("inconsistent neighbour list");
   for (std::uint32_t j : j_)

@@ -1,7 +1,8 @@
 #pragma once
 // Verlet list with a skin over a cell grid: a half list (each pair once, under the lower index)
-// in CSR form, with each pair's tangential history beside it. The history is keyed by the
-// pair's stable ids, so it survives rebuilds, sorting and removal of particles.
+// in CSR form, with each pair's contact history beside it: history_width() Vec3s per pair, as
+// many as the contact evaluator's kHistoryWidth. The history is keyed by the pair's stable
+// ids, so it survives rebuilds, sorting and removal of particles.
 #include <cstdint>
 #include <vector>
 
@@ -11,9 +12,10 @@ namespace hscell::dem {
 
 class NeighborList {
  public:
-  explicit NeighborList(double skin = 0.3) : skin_(skin) {}
+  explicit NeighborList(double skin = 0.3, std::size_t history_width = 1) : skin_(skin), width_(history_width) {}
 
   double skin() const { return skin_; }
+  std::size_t history_width() const { return width_; }
 
   // True when some particle (of those that can have moved, if given) has moved more than half
   // the skin since the last build.
@@ -39,9 +41,11 @@ class NeighborList {
   const std::vector<std::uint32_t>& roffsets() const { return rstart_; }
   const std::vector<std::uint32_t>& rpair() const { return rpair_; }
 
-  // History u of pair k, oriented from j to i (as del = x_i - x_j); zero when not touching.
-  std::vector<Vec3>& shear() { return shear_; }
-  const std::vector<Vec3>& shear() const { return shear_; }
+  // History of pair k: history()[history_width() k + c], c < history_width(), each oriented
+  // from j to i (as del = x_i - x_j, changing sign with it); zero when not touching. Slot 0 is
+  // the tangential displacement u.
+  std::vector<Vec3>& history() { return hist_; }
+  const std::vector<Vec3>& history() const { return hist_; }
   // For each pair of the last build, the index it had in the list before, or kNotCarried; empty
   // when the last build followed a permutation (histories were then carried by id).
   static constexpr std::uint32_t kNotCarried = 0xffffffffu;
@@ -66,17 +70,19 @@ class NeighborList {
  private:
   struct SavedContact {
     std::uint64_t lo, hi;  // ids
-    Vec3 shear;            // oriented from hi to lo (del = x_lo - x_hi)
+    std::size_t at;        // its history in saved_hist_, oriented from hi to lo (del = x_lo - x_hi)
   };
   void save_history_from(const Particles& p);
 
   double skin_;
+  std::size_t width_;
   std::vector<std::uint32_t> start_, i_, j_, rstart_, rpair_;
-  std::vector<Vec3> shear_;
+  std::vector<Vec3> hist_;
   std::vector<std::uint8_t> touch_;
   std::vector<std::uint32_t> carried_from_;
   std::vector<Vec3> x_at_build_;
   std::vector<SavedContact> saved_;
+  std::vector<Vec3> saved_hist_;
   bool saved_valid_ = false;
   std::size_t builds_ = 0;
 };

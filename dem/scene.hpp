@@ -6,18 +6,21 @@
 #include <string>
 #include <vector>
 
+#include "dem/contact/models.hpp"
+#include "dem/integrator.hpp"
 #include "dem/sleep_config.hpp"
 #include "dem/vec3.hpp"
 
 namespace hscell::dem {
 
 struct ContactSpec {
-  std::string model = "hooke";  // hooke | hertz (grain-grain and grain-wall alike)
+  ContactModel model = ContactModel::hooke;  // grain-grain and grain-wall alike (contact.model)
   double kn = 2000.0;
   double kt = std::numeric_limits<double>::quiet_NaN();  // unset: 2/7 kn
   double gamma_n = 50.0;
   double gamma_t = 50.0;
   double mu = 0.5;
+  RollingParams roll;  // mu_roll, k_roll, eta_roll (dem/contact/rolling_epsd.hpp)
 };
 
 struct PlaneSpec {
@@ -48,7 +51,7 @@ struct Scene {
 
   struct Run {
     double dt = 0.002;
-    std::string integrator = "verlet";  // verlet | gear3
+    IntegratorKind integrator = IntegratorKind::verlet;
     std::int64_t seed = 1;
     double duration = 10.0;  // protocol free
     double skin = 0.3;

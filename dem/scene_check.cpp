@@ -6,6 +6,7 @@
 
 #include "common/input_error.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/scene_world.hpp"
 
 namespace hscell::dem {
 namespace {
@@ -33,6 +34,12 @@ void check_contact(const std::string& prefix, const ContactSpec& c) {
   non_negative(prefix + ".mu", c.mu);
   if (c.mu > 0.0 && c.gamma_t > 0.0 && !(c.kt > 0.0))
     bad(prefix + ".kt", "must be positive when " + prefix + ".mu and " + prefix + ".gamma_t are (the Coulomb rescale divides by it)");
+  non_negative(prefix + ".mu_roll", c.roll.mu);
+  non_negative(prefix + ".eta_roll", c.roll.eta);
+  if (c.roll.mu > 0.0) {
+    positive(prefix + ".k_roll", c.roll.k);
+    if (!(c.kt > 0.0)) bad(prefix + ".kt", "must be positive when " + prefix + ".mu_roll is (the rolling stiffness is k_roll kt R^2)");
+  }
 }
 
 struct MassRange {
@@ -52,22 +59,22 @@ MassRange mass_range(const Scene& s) {
   return r;
 }
 
-// A contact as the integrator sees it: undamped angular frequency omega_0 = sqrt(k/m_eff) and
-// damping rate c (LAMMPS's dashpot is m_eff gamma_n v, so c = gamma_n). For Hertz the stiffness
-// and the dashpot grow with the overlap: both are taken at an overlap of 5% of a diameter.
-struct ContactMode {
-  double omega0, c;
+// The contacts as the integrator sees them (ContactMode: omega_0 = sqrt(k/m_eff) and damping
+// rate c), from the evaluator: the lightest and largest grains; overlap-dependent laws (Hertz)
+// at an overlap of 5% of a diameter. The first mode of each is the normal one.
+struct ContactModes {
+  std::vector<ContactMode> pair, wall;
 };
 
-std::vector<ContactMode> contact_modes(const Scene& s) {
+ContactModes contact_modes(const Scene& s) {
   MassRange m = mass_range(s);
-  double kpair = s.contact.kn, kwall = s.wall.kn, cpair = s.contact.gamma_n, cwall = s.wall.gamma_n;
-  if (s.contact.model == "hertz") {
-    double d = m.max_diameter;
-    const double fp = std::sqrt(0.05 * d * 0.25 * d), fw = std::sqrt(0.05 * d * 0.5 * d);
-    kpair *= 1.5 * fp, kwall *= 1.5 * fw, cpair *= fp, cwall *= fw;
-  }
-  return {{std::sqrt(kpair / (0.5 * m.min_mass)), cpair}, {std::sqrt(kwall / m.min_mass), cwall}};
+  const double d = m.max_diameter;
+  // A solid sphere's I + m R^2 = 7/5 m R^2 about its contact point; half that for a pair.
+  const double irot = 1.4 * m.min_mass * 0.25 * d * d;
+  const ModeScale pair{0.5 * m.min_mass, 0.25 * d, 0.05 * d, 0.5 * irot}, wall{m.min_mass, 0.5 * d, 0.05 * d, irot};
+  const ContactParams cp = contact_params(s.contact), cw = contact_params(s.wall);
+  return {with_evaluator(s.contact.model, cp.has_rolling(), [&]<class E>() { return E::modes(cp, pair); }),
+          with_evaluator(s.contact.model, cw.has_rolling(), [&]<class E>() { return E::modes(cw, wall); })};
 }
 
 // Velocity Verlet (central differences with the dashpot fed the half-step velocity, as LAMMPS
@@ -88,7 +95,9 @@ void resolve_defaults(Scene& s) {
 
 double stability_limit_dt(const Scene& s) {
   double dt = INFINITY;
-  for (const ContactMode& m : contact_modes(s)) dt = std::min(dt, damped_limit(m));
+  const ContactModes modes = contact_modes(s);
+  for (const auto* list : {&modes.pair, &modes.wall})
+    for (const ContactMode& m : *list) dt = std::min(dt, damped_limit(m));
   return dt;
 }
 
@@ -96,7 +105,8 @@ double packing_limit_dt(const Scene& s) {
   // Gershgorin's bound on the highest frequency (and on its damping) of a grain touching 12
   // others and 3 walls, the most a monodisperse packing in a cell corner allows: a pair contact
   // adds 2 k_pair/m to the row sum (omega_0^2 = 2 k_pair/m), a wall k_wall/m.
-  const std::vector<ContactMode> m = contact_modes(s);
+  const ContactModes modes = contact_modes(s);
+  const ContactMode m[2] = {modes.pair[0], modes.wall[0]};
   const double omega2 = 12.0 * 2.0 * 0.5 * m[0].omega0 * m[0].omega0 + 3.0 * m[1].omega0 * m[1].omega0;
   return damped_limit({std::sqrt(omega2), 12.0 * m[0].c + 3.0 * m[1].c});
 }
@@ -129,7 +139,7 @@ std::vector<std::string> validate_scene(const Scene& s) {
   positive("output.profile_width", s.output.profile_width);
 
   if (s.sleep.enabled) {
-    if (s.run.integrator != "verlet") bad("sleep.enabled", "sleeping grains need run.integrator = verlet");
+    if (s.run.integrator != IntegratorKind::verlet) bad("sleep.enabled", "sleeping grains need run.integrator = verlet");
     if (!(norm(s.gravity) > 0)) bad("sleep.enabled", "sleeping grains need gravity (their thresholds are in m g)");
   }
   positive("sleep.speed", s.sleep.speed);
@@ -162,7 +172,7 @@ std::vector<std::string> validate_scene(const Scene& s) {
   // Measured, not derived: Gear-3 pours of the default scene at dt 0.002 (0.82 of the packing
   // bound) came to rest at theta 14 deg where Verlet, and Gear-3 at 0.001, give 25
   // (campaigns/work_precision.toml, bench/README.md).
-  if (s.protocol == "pour" && s.run.integrator == "gear3" && s.run.dt > 0.5 * dt_packing)
+  if (s.protocol == "pour" && s.run.integrator == IntegratorKind::gear3 && s.run.dt > 0.5 * dt_packing)
     warnings.push_back("run.dt = " + num(s.run.dt) + " with run.integrator = gear3 is above half the packing bound (" +
                        num(0.5 * dt_packing) + "): Gear-3 pours were seen to flatten there (theta 14 instead of 25 deg "
                        "at 0.002); use a smaller dt");

@@ -2,18 +2,18 @@
 
 namespace hscell::dem {
 
-ContactParams contact_params(const ContactSpec& c) { return {c.kn, c.kt, c.gamma_n, c.gamma_t, c.mu}; }
+ContactParams contact_params(const ContactSpec& c) { return {c.kn, c.kt, c.gamma_n, c.gamma_t, c.mu, c.roll}; }
 
 WorldConfig world_config(const Scene& s) {
   WorldConfig cfg;
   cfg.pair = contact_params(s.contact);
-  cfg.model = s.contact.model == "hertz" ? ContactModel::hertz : ContactModel::hooke;
+  cfg.model = s.contact.model;
   cfg.dt = s.run.dt;
   cfg.skin = s.run.skin;
   cfg.sort_every = static_cast<int>(s.run.sort_every);
   cfg.gravity = s.gravity;
   cfg.sleep = s.sleep;
-  cfg.integrator = s.run.integrator == "gear3" ? IntegratorKind::gear3 : IntegratorKind::verlet;
+  cfg.integrator = s.run.integrator;
   return cfg;
 }
 

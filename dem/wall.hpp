@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/contact_params.hpp"
+#include "dem/contact/params.hpp"
 #include "dem/vec3.hpp"
 
 namespace hscell::dem {

@@ -77,47 +77,36 @@ double mechanical_energy(const World& w) {
   return w.kinetic_energy() + potential;
 }
 
-namespace {
-
-// Energy of a normal spring at overlap delta, and the factor Hertz puts on both springs.
-double normal_energy(ContactModel model, double kn, double delta, double r_eff) {
-  if (model == ContactModel::hertz) return 0.4 * kn * std::sqrt(r_eff) * delta * delta * std::sqrt(delta);
-  return 0.5 * kn * delta * delta;
-}
-double hertz_factor(ContactModel model, double delta, double r_eff) {
-  return model == ContactModel::hertz ? std::sqrt(delta * r_eff) : 1.0;
-}
-
-}  // namespace
-
 double energy_ceiling(const World& w) {
   const Particles& p = w.particles();
   const ContactModel model = w.config().model;
   double elastic = 0.0;
   const NeighborList& nl = w.neighbors();
   const ContactParams& cp = w.config().pair;
-  if (nl.owner().size() == nl.pairs())
+  // The springs of each contact as its evaluator holds them.
+  with_evaluator(model, cp.has_rolling(), [&]<class E>() {
+    if (nl.owner().size() != nl.pairs() || nl.history_width() != E::kHistoryWidth) return;
     for (std::size_t k = 0; k < nl.pairs(); ++k) {
       const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
       if (i >= p.size() || j >= p.size()) continue;
       const double delta = p.radius[i] + p.radius[j] - norm(p.x[i] - p.x[j]);
       if (delta <= 0.0) continue;
       const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      elastic += normal_energy(model, cp.kn, delta, r_eff);
-      if (nl.touching()[k]) elastic += 0.5 * cp.kt * hertz_factor(model, delta, r_eff) * norm2(nl.shear()[k]);
+      elastic += E::normal_energy(cp, delta, r_eff);
+      if (nl.touching()[k]) elastic += E::history_energy(cp, delta, r_eff, &nl.history()[E::kHistoryWidth * k]);
     }
-  for (const Wall& wall : w.walls())
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.fixed[i] || p.x[i].x > wall.x_max) continue;
-      const double delta = p.radius[i] - dot(p.x[i] - wall.point, wall.normal);
-      if (delta <= 0.0) continue;
-      const double r_eff = p.radius[i];
-      const ContactParams& c = wall.params;
-      elastic += normal_energy(model, c.kn, delta, r_eff);
-      const double kt = c.kt * hertz_factor(model, delta, r_eff);
-      const double fn = c.kn * hertz_factor(model, delta, r_eff) * delta;
-      if (kt > 0.0) elastic += 0.5 * (c.mu * fn) * (c.mu * fn) / kt;
-    }
+  });
+  // Wall histories are not looked at: their springs are bounded by the Coulomb limits.
+  with_evaluator(model, any_wall_rolling(w.walls()), [&]<class E>() {
+    for (const Wall& wall : w.walls())
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.fixed[i] || p.x[i].x > wall.x_max) continue;
+        const double delta = p.radius[i] - dot(p.x[i] - wall.point, wall.normal);
+        if (delta <= 0.0) continue;
+        elastic += E::normal_energy(wall.params, delta, p.radius[i]);
+        elastic += E::history_energy_bound(wall.params, delta, p.radius[i]);
+      }
+  });
   double floor = 0.0;
   const double g = norm(w.config().gravity);
   for (std::size_t i = 0; i < p.size(); ++i)

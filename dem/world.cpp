@@ -6,10 +6,8 @@
 namespace hscell::dem {
 namespace {
 
-bool any_wall_friction(const std::vector<Wall>& walls) {
-  for (const Wall& w : walls)
-    if (w.params.has_friction()) return true;
-  return false;
+std::size_t history_width(ContactModel model, bool rolling) {
+  return with_evaluator(model, rolling, []<class E>() { return E::kHistoryWidth; });
 }
 
 }  // namespace
@@ -17,11 +15,12 @@ bool any_wall_friction(const std::vector<Wall>& walls) {
 World::World(WorldConfig cfg, std::vector<Wall> walls)
     : cfg_(cfg),
       walls_(std::move(walls)),
-      nl_(cfg.skin),
+      nl_(cfg.skin, history_width(cfg.model, cfg.pair.has_rolling())),
       integrator_(cfg.integrator),
       sleep_(cfg.sleep, norm(cfg.gravity), cfg.dt),
-      pair_kernel_(select_pair_kernel(cfg.model, cfg.pair.has_friction())),
-      wall_kernel_(select_wall_kernel(cfg.model, any_wall_friction(walls_))) {
+      pair_kernel_(select_pair_kernel(cfg.model, cfg.pair)),
+      wall_kernel_(select_wall_kernel(cfg.model, walls_)) {
+  wall_hist_.width = history_width(cfg.model, any_wall_rolling(walls_));
   wall_hist_.resize(walls_.size(), 0);
   if (cfg.sleep.enabled && cfg.integrator != IntegratorKind::verlet)
     throw std::invalid_argument("sleeping grains need the Verlet integrator");
@@ -78,12 +77,16 @@ void World::rebuild_neighbors() {
   if (!sleep_.enabled()) return;
   if (!carried) return sleep_.thaw_all();
   const auto& from = nl_.carried_from();
-  std::vector<Vec3> force(from.size()), torque(from.size());
+  const bool rolling = !pair_buf_.roll.empty();
+  std::vector<Vec3> force(from.size()), torque(from.size()), roll(rolling ? from.size() : 0);
   for (std::size_t k = 0; k < from.size(); ++k)
-    if (from[k] != NeighborList::kNotCarried && from[k] < pair_buf_.force.size())
+    if (from[k] != NeighborList::kNotCarried && from[k] < pair_buf_.force.size()) {
       force[k] = pair_buf_.force[from[k]], torque[k] = pair_buf_.torque[from[k]];
+      if (rolling) roll[k] = pair_buf_.roll[from[k]];
+    }
   pair_buf_.force.swap(force);
   pair_buf_.torque.swap(torque);
+  pair_buf_.roll.swap(roll);
   sleep_.renew(p_, nl_);
 }
 
@@ -150,6 +153,7 @@ void World::save(BinaryWriter& out) const {
     // Frozen pairs and wall contacts are not computed again: their forces are state.
     out.vec(pair_buf_.force);
     out.vec(pair_buf_.torque);
+    if (cfg_.pair.has_rolling()) out.vec(pair_buf_.roll);
     out.pod<std::uint64_t>(wall_candidates_.kept.size());
     for (const auto& k : wall_candidates_.kept) out.vec(k);
   }
@@ -168,7 +172,7 @@ void World::load(BinaryReader& in, bool with_sleep_state) {
   wall_hist_.shear.assign(walls_.size(), {});
   for (auto& s : wall_hist_.shear) {
     in.vec(s);
-    if (s.size() != p_.size()) in.fail("wall history of the wrong length");
+    if (s.size() != p_.size() * wall_hist_.width) in.fail("wall history of the wrong length");
   }
   wall_candidates_.of_wall.assign(walls_.size(), {});
   for (auto& c : wall_candidates_.of_wall) {
@@ -182,7 +186,9 @@ void World::load(BinaryReader& in, bool with_sleep_state) {
   if (sleep_.enabled()) {
     in.vec(pair_buf_.force);
     in.vec(pair_buf_.torque);
-    if (pair_buf_.force.size() != nl_.pairs() || pair_buf_.torque.size() != nl_.pairs())
+    if (cfg_.pair.has_rolling()) in.vec(pair_buf_.roll);
+    if (pair_buf_.force.size() != nl_.pairs() || pair_buf_.torque.size() != nl_.pairs() ||
+        (cfg_.pair.has_rolling() && pair_buf_.roll.size() != nl_.pairs()))
       in.fail("pair forces of the wrong length");
     const auto walls_kept = in.pod<std::uint64_t>();
     if (walls_kept != 0 && walls_kept != walls_.size()) in.fail("kept wall forces for another number of walls");

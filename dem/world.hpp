@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "dem/contact_params.hpp"
+#include "dem/contact/models.hpp"
 #include "dem/forces.hpp"
 #include "dem/integrator.hpp"
 #include "dem/neighbor_list.hpp"
@@ -17,7 +17,7 @@ namespace hscell::dem {
 
 struct WorldConfig {
   ContactParams pair;
-  ContactModel model = ContactModel::hooke;
+  ContactModel model = ContactModel::hooke;  // grain-grain and grain-wall alike
   double dt = 0.002;
   double skin = 0.3;
   Vec3 gravity{0.0, 0.0, -1.0};
@@ -38,6 +38,7 @@ class World {
   const std::vector<Wall>& walls() const { return walls_; }
   const NeighborList& neighbors() const { return nl_; }
   const std::vector<WallLoad>& wall_loads() const { return loads_; }
+  const WallHistory& wall_history() const { return wall_hist_; }
   const StageTimers& timers() const { return timers_; }
   const PairForceBuffer& pair_forces() const { return pair_buf_; }
   const Sleep& sleep() const { return sleep_; }

@@ -211,6 +211,11 @@ std::string lammps_data(const std::vector<ParticleSpec>& particles) {
 
 LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run) {
   std::vector<Wall> walls = s.protocol == "pour" ? cell_walls(s) : plane_walls(s);
+  // gran/*/history and wall/gran have no rolling resistance; pair granular's "rolling sds" is
+  // not this model either (README, rolling resistance).
+  if (s.contact.roll.mu > 0.0) throw_input_error("contact.mu_roll", "LAMMPS gran/*/history has no rolling resistance: export needs 0");
+  if (s.wall.roll.mu > 0.0) throw_input_error("wall.mu_roll", "LAMMPS wall/gran has no rolling resistance: export needs 0");
+  const std::string style = with_evaluator(s.contact.model, false, []<class E>() { return std::string(E::kLammpsStyle); });
   const std::string data = lammps_data(particles);
   const std::int64_t steps = run.steps > 0 ? run.steps : std::llround(s.run.duration / s.run.dt);
   const std::int64_t dump_every = run.dump_every > 0 ? run.dump_every : steps;
@@ -219,7 +224,7 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
      << "units lj\natom_style sphere\ndimension 3\nboundary f f f\ncomm_modify vel yes\nnewton off\n"
      << "atom_modify map array\n"
      << "read_data " << run.data_file << "\n"
-     << "pair_style gran/" << (s.contact.model == "hertz" ? "hertz" : "hooke") << "/history " << contact_args(s.contact) << "\n"
+     << "pair_style gran/" << style << " " << contact_args(s.contact) << "\n"
      << "pair_coeff * *\n"
      << "neighbor " << f17(s.run.skin) << " bin\nneigh_modify delay 0 every 1 check yes\n"
      << "timestep " << f17(s.run.dt) << "\n";
@@ -236,8 +241,7 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
     in << "fix gravity all gravity " << f17(g) << " vector " << f17(s.gravity.x / g) << " " << f17(s.gravity.y / g) << " "
        << f17(s.gravity.z / g) << "\n";
   for (std::size_t k = 0; k < walls.size(); ++k)
-    in << "fix wall" << k << " all wall/gran " << (s.contact.model == "hertz" ? "hertz" : "hooke") << "/history "
-       << contact_args(s.wall) << " " << wall_args(walls[k]) << "\n";
+    in << "fix wall" << k << " all wall/gran " << style << " " << contact_args(s.wall) << " " << wall_args(walls[k]) << "\n";
   in << "thermo_modify lost ignore\nthermo " << std::max<std::int64_t>(1, steps / 10) << "\n"
      << "dump out all custom " << dump_every << " " << run.dump_file
      << " id x y z vx vy vz omegax omegay omegaz diameter mass\n"

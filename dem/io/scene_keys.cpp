@@ -8,6 +8,12 @@ namespace hscell::dem {
   SceneKey { path, IntRef{+[](Scene& s) -> std::int64_t& { return s.member; }}, "", help }
 #define HS_TEXT(path, member, choices, help) \
   SceneKey { path, TextRef{+[](Scene& s) -> std::string& { return s.member; }}, choices, help }
+#define HS_CHOICE(path, member, Enum, choices, help)                                                 \
+  SceneKey {                                                                                        \
+    path, ChoiceRef{+[](const Scene& s) { return static_cast<int>(s.member); },                     \
+                    +[](Scene& s, int v) { s.member = static_cast<Enum>(v); }},                     \
+        choices, help                                                                               \
+  }
 #define HS_BOOL(path, member, help) \
   SceneKey { path, BoolRef{+[](Scene& s) -> bool& { return s.member; }}, "", help }
 #define HS_VEC3(path, member, help) \
@@ -22,7 +28,7 @@ const std::vector<SceneKey>& scene_keys() {
       HS_REAL("cell.w", cell.w, "thickness: front wall y = 0 to rear wall y = w"),
       HS_REAL("cell.length", cell.length, "length of the bottom plate from the spacer (x = 0); open beyond"),
       HS_REAL("cell.height", cell.height, "height of the cell (top of the release box for pour.release = top)"),
-      HS_TEXT("contact.model", contact.model, "hooke|hertz", "contact law, grain-grain and grain-wall"),
+      HS_CHOICE("contact.model", contact.model, ContactModel, kContactModelNames, "contact law, grain-grain and grain-wall"),
       HS_REAL("contact.kn", contact.kn, "grain-grain normal stiffness"),
       HS_REAL("contact.kt", contact.kt, "grain-grain tangential stiffness (default 2/7 kn)"),
       HS_REAL("contact.gamma_n", contact.gamma_n, "grain-grain normal damping"),
@@ -34,7 +40,7 @@ const std::vector<SceneKey>& scene_keys() {
       HS_REAL("wall.gamma_t", wall.gamma_t, "grain-wall tangential damping"),
       HS_REAL("wall.mu", wall.mu, "grain-wall friction mu_w"),
       HS_REAL("run.dt", run.dt, "time step"),
-      HS_TEXT("run.integrator", run.integrator, "verlet|gear3", "time integrator"),
+      HS_CHOICE("run.integrator", run.integrator, IntegratorKind, "verlet|gear3", "time integrator"),
       HS_INT("run.seed", run.seed, "random seed (grain placement)"),
       HS_REAL("run.duration", run.duration, "simulated time of a free run"),
       HS_REAL("run.skin", run.skin, "Verlet-list skin"),
@@ -73,9 +79,26 @@ const std::vector<SceneKey>& scene_keys() {
 #undef HS_REAL
 #undef HS_INT
 #undef HS_TEXT
+#undef HS_CHOICE
 #undef HS_BOOL
 #undef HS_VEC3
 #undef HS_INTLIST
+
+int choice_index(std::string_view choices, std::string_view value) {
+  int index = 0;
+  for (std::size_t at = 0;; ++index) {
+    const std::size_t bar = choices.find('|', at);
+    if (choices.substr(at, bar == std::string_view::npos ? bar : bar - at) == value) return index;
+    if (bar == std::string_view::npos) return -1;
+    at = bar + 1;
+  }
+}
+
+std::string_view choice_name(std::string_view choices, int index) {
+  std::size_t at = 0;
+  for (int k = 0; k < index; ++k) at = choices.find('|', at) + 1;
+  return choices.substr(at, choices.find('|', at) - at);
+}
 
 const SceneKey* find_scene_key(std::string_view name) {
   for (const SceneKey& k : scene_keys())

@@ -17,13 +17,22 @@ using TextRef = std::string& (*)(Scene&);
 using BoolRef = bool& (*)(Scene&);
 using Vec3Ref = Vec3& (*)(Scene&);
 using IntListRef = std::vector<std::int64_t>& (*)(Scene&);
+// A choice held by the scene as an enum: its index in the key's choices.
+struct ChoiceRef {
+  int (*get)(const Scene&);
+  void (*set)(Scene&, int);
+};
 
 struct SceneKey {
   std::string_view name;  // dotted path, e.g. "cell.w"
-  std::variant<RealRef, IntRef, TextRef, BoolRef, Vec3Ref, IntListRef> ref;
-  std::string_view choices;  // "a|b" for text keys with a fixed set of values, else empty
+  std::variant<RealRef, IntRef, TextRef, BoolRef, Vec3Ref, IntListRef, ChoiceRef> ref;
+  std::string_view choices;  // "a|b": the values of a choice (in its enum's order) or of a text key
   std::string_view help;
 };
+
+// The index of `value` among "a|b|c" choices, or -1; the name at an index.
+int choice_index(std::string_view choices, std::string_view value);
+std::string_view choice_name(std::string_view choices, int index);
 
 const std::vector<SceneKey>& scene_keys();
 const SceneKey* find_scene_key(std::string_view name);

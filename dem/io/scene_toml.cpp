@@ -53,6 +53,12 @@ void assign(Scene& s, const SceneKey& key, const toml::node& n, const std::strin
               throw_input_error(where, "'" + name + "' is '" + *t + "', must be one of " + choices);
           }
           ref(s) = *t;
+        } else if constexpr (std::is_same_v<R, ChoiceRef>) {
+          auto t = n.value_exact<std::string>();
+          if (!t) throw_input_error(where, "'" + name + "' must be a string");
+          const int index = choice_index(key.choices, *t);
+          if (index < 0) throw_input_error(where, "'" + name + "' is '" + *t + "', must be one of " + std::string(key.choices));
+          ref.set(s, index);
         } else if constexpr (std::is_same_v<R, BoolRef>) {
           auto b = n.value_exact<bool>();
           if (!b) throw_input_error(where, "'" + name + "' must be true or false");
@@ -242,7 +248,7 @@ void apply_override(Scene& scene, const std::string& assignment) {
   try {
     t = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
-    if (!std::holds_alternative<TextRef>(sk->ref)) throw_input_error(where, "'" + value + "' is not a valid value");
+    if (!std::holds_alternative<TextRef>(sk->ref) && !std::holds_alternative<ChoiceRef>(sk->ref)) throw_input_error(where, "'" + value + "' is not a valid value");
     t = toml::table{{"v", value}};
   }
   // A kn override carries a defaulted kt with it (kt = 2/7 kn unless set).
@@ -278,6 +284,7 @@ std::string scene_to_toml(const Scene& scene_in) {
           if constexpr (std::is_same_v<R, RealRef>) out << real_text(ref(s));
           else if constexpr (std::is_same_v<R, IntRef>) out << ref(s);
           else if constexpr (std::is_same_v<R, TextRef>) out << toml_string(ref(s));
+          else if constexpr (std::is_same_v<R, ChoiceRef>) out << toml_string(std::string(choice_name(k.choices, ref.get(s))));
           else if constexpr (std::is_same_v<R, BoolRef>) out << (ref(s) ? "true" : "false");
           else if constexpr (std::is_same_v<R, Vec3Ref>) out << vec_text(ref(s));
           else {

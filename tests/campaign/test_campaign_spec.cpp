@@ -193,7 +193,7 @@ TEST(CampaignSpec, CaseSceneIsResolvedAndReadsBackUnchanged) {
   std::string text = case_scene_text(spec, cases[0]);
   dem::Scene s = dem::load_scene_text(text, "case");
   EXPECT_DOUBLE_EQ(s.wall.mu, 0.3);
-  EXPECT_EQ(s.contact.model, "hertz");
+  EXPECT_EQ(s.contact.model, dem::ContactModel::hertz);
   EXPECT_EQ(s.pour.grains, 60);
   EXPECT_EQ(s.run.seed, 1);
   // What `hscell run input.toml` writes as scene.toml must equal it, or resume never matches.

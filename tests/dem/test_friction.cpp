@@ -5,7 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "dem/contact_law.hpp"
+#include "dem/contact/hertz.hpp"
+#include "dem/contact/hooke.hpp"
 #include "dem/world.hpp"
 
 using namespace hscell::dem;
@@ -27,7 +28,7 @@ TEST(ContactLaw, CoulombLimitNeverExceeded) {
     ContactGeometry g{n * r, r * r, 1.0, 0.25};
     ContactKinematics k{{3 * u(rng), 3 * u(rng), 3 * u(rng)}, {u(rng), u(rng), u(rng)}, 0.5};
     Vec3 shear{0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng)};
-    ContactResult out = contact_law<true, false>(p, 0.002, true, g, k, shear);
+    ContactResult out = Hooke::evaluate<true>(p, 0.002, true, g, k, &shear);
     double fn = dot(out.force, n);
     Vec3 ft = out.force - n * fn;
     EXPECT_LE(norm(ft), p.mu * std::fabs(fn) * (1 + 1e-12) + 1e-14);
@@ -51,7 +52,7 @@ TEST(ContactLaw, StickingHistoryIsTheIntegratedSlip) {
   Vec3 shear{};
   const double dt = 0.002;
   ContactResult out{};
-  for (int s = 0; s < 10; ++s) out = contact_law<true, false>(p, dt, true, g, k, shear);
+  for (int s = 0; s < 10; ++s) out = Hooke::evaluate<true>(p, dt, true, g, k, &shear);
   EXPECT_NEAR(shear.x, 10 * dt * 1e-3, 1e-15);
   EXPECT_NEAR(out.force.x, -(p.kt * shear.x + 0.5 * p.gamma_t * 1e-3), 1e-12);
   EXPECT_NEAR(out.force.z, p.kn * (1.0 - r), 1e-9);
@@ -64,7 +65,7 @@ TEST(ContactLaw, SlippingHistoryIsRescaledToTheCoulombLimit) {
   ContactGeometry g{n * r, r * r, 1.0, 0.25};
   ContactKinematics k{{0, 0, 0}, {}, 0.5};
   Vec3 shear{1.0, 0, 0};  // far beyond the limit: k_t u = 571 > mu k_n delta = 10
-  ContactResult out = contact_law<true, false>(p, 0.002, true, g, k, shear);
+  ContactResult out = Hooke::evaluate<true>(p, 0.002, true, g, k, &shear);
   const double fn = p.kn * (1.0 - r);
   EXPECT_NEAR(out.force.x, -p.mu * fn, 1e-9);
   EXPECT_NEAR(shear.x, p.mu * fn / p.kt, 1e-12);  // at rest the history is exactly F_t / k_t
@@ -77,7 +78,7 @@ TEST(ContactLaw, HistoryRotatesIntoTheTangentPlane) {
   ContactGeometry g{n * 0.99, 0.99 * 0.99, 1.0, 0.25};
   ContactKinematics k{{}, {}, 0.5};
   Vec3 shear{0.0, 0.0, 1e-3};  // partly along the normal after the contact turned
-  contact_law<true, false>(p, 0.002, true, g, k, shear);
+  Hooke::evaluate<true>(p, 0.002, true, g, k, &shear);
   EXPECT_NEAR(dot(shear, n), 0.0, 1e-15);
   EXPECT_NEAR(shear.y, -1e-3 * n.z * n.y, 1e-15);  // u - (u.n) n
 }
@@ -90,8 +91,8 @@ TEST(ContactLaw, HertzScalesEveryTermBySqrtOfDeltaReff) {
   ContactGeometry g{n * r, r * r, 1.0, reff};
   ContactKinematics k{{0.01, 0, -0.2}, {}, 0.5};
   Vec3 s1{1e-4, 0, 0}, s2 = s1;
-  ContactResult h = contact_law<true, true>(p, 0.002, true, g, k, s1);
-  ContactResult l = contact_law<true, false>(p, 0.002, true, g, k, s2);
+  ContactResult h = Hertz::evaluate<true>(p, 0.002, true, g, k, &s1);
+  ContactResult l = Hooke::evaluate<true>(p, 0.002, true, g, k, &s2);
   const double f = std::sqrt((1.0 - r) * reff);
   EXPECT_NEAR(h.force.x, f * l.force.x, 1e-12);
   EXPECT_NEAR(h.force.z, f * l.force.z, 1e-12);
@@ -164,7 +165,8 @@ TEST(Friction, SlidingSphereStartsRollingAtFiveSevenths) {
   EXPECT_GT(coulomb_end, 0.94 * t_star);
 }
 
-// The branch-free law of the stepping kernel is the LAMMPS law bit for bit, sticking and slipping.
+// The branch-free rescale of the stepping block loop gives the bits of LAMMPS's branches, sticking
+// and slipping (the same law, two rescale policies).
 TEST(ContactLaw, BranchFreeStepLawIsBitForBitTheLammpsLaw) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -178,10 +180,10 @@ TEST(ContactLaw, BranchFreeStepLawIsBitForBitTheLammpsLaw) {
       ContactGeometry g{n * r, dot(n * r, n * r), 1.0, 0.25};
       ContactKinematics k{{2 * u(rng), 2 * u(rng), 2 * u(rng)}, {u(rng), u(rng), u(rng)}, 0.5};
       Vec3 s1{0.01 * u(rng), 0.01 * u(rng), 0.01 * u(rng)}, s2 = s1;
-      ContactResult a = hertz ? contact_law<true, true>(p, 0.002, true, g, k, s1)
-                              : contact_law<true, false>(p, 0.002, true, g, k, s1);
+      ContactResult a = hertz ? Hertz::evaluate<true>(p, 0.002, true, g, k, &s1)
+                              : Hooke::evaluate<true>(p, 0.002, true, g, k, &s1);
       Vec3 f, t;
-      (hertz ? contact_law_advance<true> : contact_law_advance<false>)(
+      (hertz ? Hertz::advance_lane : Hooke::advance_lane)(
           p, 0.002, g.del.x, g.del.y, g.del.z, g.rsq, g.radsum, g.reff, k.vr.x, k.vr.y, k.vr.z, k.wsum.x, k.wsum.y,
           k.wsum.z, k.meff, s2.x, s2.y, s2.z, f.x, f.y, f.z, t.x, t.y, t.z);
       ASSERT_EQ(a.force.x, f.x);

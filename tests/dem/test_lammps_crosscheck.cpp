@@ -23,7 +23,7 @@ bool have_lmp() { return std::system("command -v lmp > /dev/null 2>&1") == 0; }
 Scene box_scene(const std::string& model, std::uint64_t seed) {
   Scene s;
   s.protocol = "free";
-  s.contact.model = model;
+  s.contact.model = model == "hertz" ? ContactModel::hertz : ContactModel::hooke;
   s.contact.kt = s.contact.kn * 2.0 / 7.0;
   s.wall.kt = s.wall.kn * 2.0 / 7.0;
   if (model == "hertz") s.contact.mu = s.wall.mu = 0.3;

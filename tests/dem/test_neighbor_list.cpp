@@ -115,7 +115,7 @@ TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
       for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
         if (!nl.touching()[k]) continue;
         auto a = p.id[i], b = p.id[nl.partner()[k]];
-        h[{std::min(a, b), std::max(a, b)}] = a < b ? nl.shear()[k] : -nl.shear()[k];
+        h[{std::min(a, b), std::max(a, b)}] = a < b ? nl.history()[k] : -nl.history()[k];
       }
     return h;
   };
@@ -175,8 +175,8 @@ TEST(NeighborList, HistoryCarriedByIndexEqualsHistoryCarriedById) {
     std::size_t carried = 0;
     for (std::size_t k = 0; k < by_id.pairs(); ++k) {
       ASSERT_EQ(by_index.touching()[k], by_id.touching()[k]) << k;
-      ASSERT_EQ(by_index.shear()[k].x, by_id.shear()[k].x) << k;
-      ASSERT_EQ(by_index.shear()[k].z, by_id.shear()[k].z) << k;
+      ASSERT_EQ(by_index.history()[k].x, by_id.history()[k].x) << k;
+      ASSERT_EQ(by_index.history()[k].z, by_id.history()[k].z) << k;
       carried += by_id.touching()[k];
     }
     EXPECT_GT(carried, 30u) << appended;

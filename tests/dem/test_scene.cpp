@@ -59,7 +59,7 @@ TEST(Scene, OverridesTakeTomlValuesAndKtFollowsKn) {
   apply_override(s, "contact.kn=3500");
   apply_override(s, "pour.grains=40000");
   EXPECT_EQ(s.wall.mu, 0.3);
-  EXPECT_EQ(s.run.integrator, "gear3");
+  EXPECT_EQ(s.run.integrator, IntegratorKind::gear3);
   EXPECT_EQ(s.gravity.z, -2.0);
   EXPECT_DOUBLE_EQ(s.contact.kt, 1000.0);
   EXPECT_EQ(s.pour.grains, 40000);
