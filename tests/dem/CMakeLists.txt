@@ -2,6 +2,7 @@ hscell_test(test_dem_physics SOURCES
   test_collisions.cpp
   test_conservation.cpp
   test_friction.cpp
+  test_rolling.cpp
   test_neighbor_list.cpp
   test_lammps_crosscheck.cpp
   test_scene.cpp
