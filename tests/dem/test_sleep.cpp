@@ -26,10 +26,12 @@ SleepConfig loose_sleep() {
 
 // A box 8 x 5 with frictional grains; walls frictionless when `slippery`, so that the floor
 // carries the whole weight at rest.
-World bed(std::size_t n, const SleepConfig& sleep, bool slippery) {
+World bed(std::size_t n, const SleepConfig& sleep, bool slippery, double mu_roll = 0.0) {
   WorldConfig cfg;
   cfg.sleep = sleep;
+  cfg.pair.roll.mu = mu_roll;
   ContactParams wp;
+  wp.roll.mu = mu_roll;
   if (slippery) wp.mu = 0.0;
   const double Lx = 8, Ly = 5;
   std::vector<Wall> walls = hscell::dem::testing::open_box(Lx, Ly, wp);
@@ -162,8 +164,9 @@ TEST(Sleep, LoadPutOnASleepingBedReachesTheFloor) {
   EXPECT_NEAR(load / weight, 1.0, 0.01) << "floor " << load << ", weight " << weight;
 }
 
-TEST(Sleep, ACheckpointContinuesBitForBit) {
-  World a = bed(280, loose_sleep(), false);
+// Frozen pairs keep their forces and torques, rolling torques included: they are state.
+void checkpoint_continues_bit_for_bit(double mu_roll) {
+  World a = bed(280, loose_sleep(), false, mu_roll);
   for (int s = 0; s < 6000; ++s) a.step();
   RandomStream rng(13);
   drop_grains(a, 36, 12.0, rng);
@@ -171,7 +174,7 @@ TEST(Sleep, ACheckpointContinuesBitForBit) {
   ASSERT_GT(a.sleep().sleeping(), 0u);
   hscell::BinaryWriter out;
   a.save(out);
-  World b = bed(0, loose_sleep(), false);
+  World b = bed(0, loose_sleep(), false, mu_roll);
   hscell::BinaryReader in(out.bytes(), "memory");
   b.load(in);
   for (int s = 0; s < 2000; ++s) a.step(), b.step();
@@ -183,6 +186,9 @@ TEST(Sleep, ACheckpointContinuesBitForBit) {
   }
   EXPECT_EQ(floor_load(a), floor_load(b));
 }
+
+TEST(Sleep, ACheckpointContinuesBitForBit) { checkpoint_continues_bit_for_bit(0.0); }
+TEST(Sleep, ACheckpointWithRollingResistanceContinuesBitForBit) { checkpoint_continues_bit_for_bit(0.1); }
 
 TEST(Sleep, OffChangesNothing) {
   // The same bed with sleeping off and with thresholds no grain can meet: bit for bit.
