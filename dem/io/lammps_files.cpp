@@ -180,14 +180,26 @@ std::string lammps_number(double v) {
   return buf;
 }
 
+namespace {
+
+std::string evaluator_style(const Scene& s) {
+  return with_evaluator(s.contact.model, false, []<class E>() { return std::string(E::kLammpsStyle); });
+}
+
+}  // namespace
+
+// gran/*/history and wall/gran have no rolling resistance; pair granular's "rolling sds" is
+// not this model either (README, rolling resistance).
 std::string lammps_pair_style(const Scene& s) {
-  return std::string("pair_style gran/") + (s.contact.model == "hertz" ? "hertz" : "hooke") + "/history " + contact_args(s.contact);
+  if (s.contact.roll.mu > 0.0) throw_input_error("contact.mu_roll", "LAMMPS gran/*/history has no rolling resistance: export needs 0");
+  return "pair_style gran/" + evaluator_style(s) + " " + contact_args(s.contact);
 }
 
 std::string lammps_wall_fix(const Scene& s, const Wall& w, const std::string& id, const std::string& group,
                             const std::string& extra) {
-  return "fix " + id + " " + group + " wall/gran " + (s.contact.model == "hertz" ? "hertz" : "hooke") + "/history " +
-         contact_args(s.wall) + " " + wall_args(w) + (extra.empty() ? "" : " " + extra);
+  if (s.wall.roll.mu > 0.0) throw_input_error("wall.mu_roll", "LAMMPS wall/gran has no rolling resistance: export needs 0");
+  return "fix " + id + " " + group + " wall/gran " + evaluator_style(s) + " " + contact_args(s.wall) + " " + wall_args(w) +
+         (extra.empty() ? "" : " " + extra);
 }
 
 std::string lammps_data(const std::vector<ParticleSpec>& particles, const LammpsBox* box) {

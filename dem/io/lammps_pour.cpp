@@ -22,7 +22,7 @@ void check_exportable(const Scene& s) {
     throw_input_error("pour.release", "\"" + s.pour.release +
                                           "\" places each batch by the pile's top, which the LAMMPS input does not follow; use box "
                                           "(the study's) or top");
-  if (s.run.integrator != "verlet") throw_input_error("run.integrator", "LAMMPS's granular integrator is nve/sphere: use verlet");
+  if (s.run.integrator != IntegratorKind::verlet) throw_input_error("run.integrator", "LAMMPS's granular integrator is nve/sphere: use verlet");
   if (s.sleep.enabled) throw_input_error("sleep.enabled", "LAMMPS has no sleeping grains");
   if (s.pour.interval > 0) throw_input_error("pour.interval", "continuous pouring is not exported");
 }

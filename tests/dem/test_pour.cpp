@@ -122,7 +122,7 @@ TEST(Pour, GearSettlesBelowItsDashpotBoundAndChattersAbove) {
   Scene s = small_pour(200, 100, 1);
   s.cell.length = 20;
   s.cell.height = 15;
-  s.run.integrator = "gear3";
+  s.run.integrator = IntegratorKind::gear3;
   s.pour.max_batch_time = 40;
   s.run.dt = 0.0005;
   double worst_below = 0;
