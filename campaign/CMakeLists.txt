@@ -5,6 +5,7 @@ add_library(hscell_campaign
   runner.cpp
   results.cpp
   figures.cpp
+  run_folder_view.cpp
   mpi_runner.cpp
   driver.cpp
 )

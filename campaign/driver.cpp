@@ -17,6 +17,7 @@
 #include "campaign/figures.hpp"
 #include "campaign/mpi_runner.hpp"
 #include "campaign/results.hpp"
+#include "common/build_info.hpp"
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 
@@ -56,6 +57,10 @@ void write_campaign_json(const Part& p, const std::vector<CaseJob>& jobs, const 
     cases.push_back(cj);
   }
   j["cases"] = cases;
+  // The code the tables and figures of this folder come from (each case's summary.json has its
+  // own, with its scene's hash).
+  j["hscell_version"] = std::string(hscell_version());
+  j["git_commit"] = std::string(git_commit());
   (void)o;
   fs::create_directories(p.dir);
   write_file_atomic(p.dir / "campaign.json", j.dump(2) + "\n");
@@ -154,8 +159,8 @@ void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector
     << "# one array task per case not yet done (" << n << " of " << jobs.size() << "), each `hscell run` in its folder.\n"
     << "# Submit with scripts/slurm-campaign.sh (this array, then gather.sbatch after it), or by hand:\n"
     << "#   sbatch " << (dir / "cases.sbatch").string() << "\n"
-    << "# --time: a full-scale case (N = 40 000) is estimated at 2-3 core-hours (campaigns/README.md);\n"
-    << "# measure one case first) and the partition/account lines to your cluster; options given to\n"
+    << "# Set --time from the measured cost of a full-scale case (campaigns/README.md, \"Cost of full\")\n"
+    << "# with room to spare, and the partition/account lines to your cluster; options given to\n"
     << "# sbatch on its command line (e.g. --cpus-per-task=4, used as the case's threads) override these.\n"
     << "#SBATCH --job-name=hscell-" << o.file.stem().string() << "\n"
     << "#SBATCH --array=1-" << n << "\n"

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/run_folder_view.hpp"
 #include "campaign/runner.hpp"
 #include "common/csv_table.hpp"
 #include "common/did_you_mean.hpp"
@@ -107,6 +108,30 @@ std::string capture(const std::vector<std::string>& argv, const fs::path& tmp, i
   std::string out = read_all(tmp);
   fs::remove(tmp, ec);
   return out;
+}
+
+// Whether every point of the figure's tables comes from one seed (the "seeds" column is 1).
+bool one_seed(const fs::path& gdir, const std::vector<std::string>& needs) {
+  for (const auto& need : needs) {
+    if (fs::path(need).extension() != ".csv") continue;
+    try {
+      CsvTable t = CsvTable::read(gdir / need);
+      if (!t.has_column("seeds")) continue;
+      for (double n : t.column("seeds"))
+        if (n > 1) return false;
+      return true;
+    } catch (const std::exception&) {
+    }
+  }
+  return false;
+}
+
+// The first line of a gnuplot log that says "warning", or "".
+std::string first_warning(const fs::path& log) {
+  std::istringstream in(read_all(log));
+  for (std::string line; std::getline(in, line);)
+    if (line.find("warning:") != std::string::npos) return line;
+  return {};
 }
 
 }  // namespace
@@ -214,6 +239,12 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
   const fs::path scripts = figures_dir(opts.scripts);
   const fs::path out = opts.out.empty() ? opts.data / "figures" : opts.out;
   fs::create_directories(out / "logs");
+  // One run's folder: its base-group figures, from tables made of its own files.
+  fs::path data = opts.data;
+  if (is_run_folder(data)) {
+    data = run_folder_view(opts.data, out / "logs" / "run_tables");
+    rep.notes.push_back("one run's folder: the base figures from its batches.csv, summary.json and profile.csv");
+  }
 
   // Which terminals does this gnuplot have?
   int code = 0;
@@ -237,7 +268,7 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
   for (const auto& name : names) {
     if (!done.insert(name).second) continue;
     const FigureDef& f = *find_figure(name);
-    const fs::path gdir = group_dir(opts.data, f.group);
+    const fs::path gdir = group_dir(data, f.group);
     std::string missing;
     for (const auto& need : f.needs) {
       bool ok = readable(gdir / need);
@@ -259,6 +290,8 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
       continue;
     }
     std::vector<std::string> defs = {"datadir = " + gp_string(gdir.string()), "figdir = " + gp_string(scripts.string())};
+    // One seed per point: the error bars are zero, and the figure says so (common.gp).
+    defs.push_back(std::string("single_seed = ") + (one_seed(gdir, f.needs) ? "1" : "0"));
     try {
       if (!f.family.empty()) {
         std::string fam;
@@ -315,6 +348,11 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
       if (!good) {
         ok = false;
         if (why.empty()) why = "gnuplot exit " + std::to_string(rc) + " for " + ext + ", see " + log.string();
+      } else if (const std::string w = first_warning(log); !w.empty()) {
+        // A warning is a figure that lies: "Skipping data file with no valid points" drew a
+        // key entry for a curve that is not there.
+        ok = false;
+        why = "gnuplot warned: " + w + " (" + log.string() + ")";
       }
     }
     if (ok) rep.drawn.push_back(name);

@@ -6,6 +6,7 @@
 
 #include "campaign/driver.hpp"
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 
 namespace hscell::cli {
 namespace {
@@ -21,9 +22,9 @@ void add_campaign_command(CLI::App& app, int& exit_code) {
   sub->add_option("file", o->file, "campaign file (TOML), e.g. campaigns/study.toml")->required();
   sub->add_option("--scale", o->scale, "quick | medium | full (the scales the file defines)")->capture_default_str();
   sub->add_option("--out", o->out, "output folder (default runs/<name>-<scale>)");
-  sub->add_option("--jobs", o->jobs, "cases at once on this machine (default: the cores)")->check(CLI::PositiveNumber);
+  sub->add_option("--jobs", o->jobs, "cases at once on this machine (default: the cores)")->check(at_least_one("cases at once"));
   sub->add_option("--threads", o->threads, "OpenMP threads per case (default 1 when cases run side by side)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one("threads"));
   sub->add_flag("--mpi", o->mpi, "distribute the cases over MPI ranks (mpirun -np K hscell campaign FILE --mpi)");
   sub->add_flag("--emit-slurm", o->emit_slurm, "write a Slurm job array for the cases not done (OUT/slurm/) and stop");
   sub->add_flag("--dry-run", o->dry_run, "list the cases and their state; run nothing");

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/input_error.hpp"
@@ -78,7 +79,7 @@ void add_fit_command(CLI::App& app, int& exit_code) {
   sub->add_option("--curve", args->curve, "write the fitted curve as CSV here (x, y, y_stderr)");
   sub->add_option("--curve-points", args->curve_points, "points of the curve (default 200)")->check(CLI::Range(2, 1000000));
   sub->add_option("--method", args->method, "trust region: lm (default), lmaccel, dogleg, ddogleg, subspace2D");
-  sub->add_option("--max-iter", args->max_iterations, "iteration limit (default 2000)")->check(CLI::PositiveNumber);
+  sub->add_option("--max-iter", args->max_iterations, "iteration limit (default 2000)")->check(at_least_one("iterations"));
   sub->add_flag("--quiet", args->quiet, "print nothing on success");
   sub->callback([args, &exit_code] { exit_code = run_fit(*args); });
 }

@@ -35,7 +35,14 @@ int plot(const PlotArgs& a) {
   for (const auto& s : r.skipped) std::printf("skipped %s\n", s.c_str());
   for (const auto& f : r.failed) std::fprintf(stderr, "hscell plot: failed %s\n", f.c_str());
   std::printf("%zu drawn, %zu skipped, %zu failed\n", r.drawn.size(), r.skipped.size(), r.failed.size());
-  return r.failed.empty() ? 0 : 1;
+  if (!r.failed.empty()) return 1;
+  // Nothing drawn is no success: the folder holds none of the data asked for.
+  if (r.drawn.empty()) {
+    std::fprintf(stderr, "hscell plot: error: nothing drawn from %s (the skipped figures above say which files are missing)\n",
+                 po.data.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // hscell run: one scene, from a file or the built-in default, with overrides; writes the run
-// folder of the contract (DESIGN.md) and prints a short table of results.
+// folder of the contract (docs/outputs.md) and prints a short table of results.
 #include <omp.h>
 
 #include <csignal>
@@ -8,12 +8,14 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
 #include "common/progress.hpp"
 #include "dem/io/checkpoint.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
+#include "dem/io/provenance.hpp"
 #include "dem/io/profile_output.hpp"
 #include "dem/io/scene_particles.hpp"
 #include "dem/io/snapshots.hpp"
@@ -74,6 +76,25 @@ void print_pour_table(const BatchRecord& r, const nlohmann::json& engine) {
   if (r.asleep > 0) row("asleep", static_cast<double>(r.asleep));
   row("wall_time_s", engine.value("wall_time_s", 0.0));
   row("ns_per_particle_step", engine.value("ns_per_particle_step", 0.0));
+}
+
+// A pour whose grains went off the plate's end or were removed as rollers beyond
+// pour.max_lost_share is not the pile asked for: exit 1 with the numbers and the likely cause.
+// The outputs stay, for a look at what happened.
+bool lost_too_many(const BatchRecord& r, const Scene& s, const fs::path& dir) {
+  const std::size_t lost = r.grains_lost();
+  const double poured = static_cast<double>(r.N) + static_cast<double>(lost);
+  if (poured <= 0 || static_cast<double>(lost) <= s.pour.max_lost_share * poured) return false;
+  std::fprintf(stderr,
+               "hscell: error: the pour lost %zu of its %.0f grains (%.0f%%, more than pour.max_lost_share = %g): %zu left "
+               "the end of the plate (cell.length = %g), %zu lone rollers were removed beyond the foot; %s. "
+               "The outputs in %s are kept.\n",
+               lost, poured, 100.0 * static_cast<double>(lost) / poured, s.pour.max_lost_share, r.grains_off_plate,
+               s.cell.length, r.rollers_removed,
+               r.grains_off_plate >= r.rollers_removed ? "make the cell longer or pour fewer grains"
+                                                       : "a flat plate lets rolling grains escape: use pour.rough_bottom = true",
+               dir.c_str());
+  return true;
 }
 
 // Whether the folder's checkpoint is one this run can continue from: loaded into a scratch world,
@@ -138,6 +159,8 @@ int run_scene(const RunOptions& o) {
     const bool from_checkpoint = resuming && fs::exists(dir / kCheckpointFile);
     if (resuming && !from_checkpoint) std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
     nlohmann::json j = run_free(world, s, dir, g_stop, progress, {o.checkpoint_seconds, from_checkpoint});
+    // The state it ended in, as a pour leaves its pile: for a next scene (particles.from) or LAMMPS.
+    write_data_snapshot(dir / "final.data", world);
     if (from_checkpoint) std::cerr << "hscell: resumed " << dir.string() << "\n";
     std::printf("free run: %zu particles, %llu steps, t = %g, %.1f ns per particle-step -> %s\n", world.particles().size(),
                   static_cast<unsigned long long>(world.steps()), world.time(), j.value("ns_per_particle_step", 0.0),
@@ -168,7 +191,9 @@ int run_scene(const RunOptions& o) {
       world, g_stop,
       [&](const BatchRecord& r, const World& w) {
         outputs.add(r);
-        outputs.write_summary(engine_summary(w, elapsed()), false);
+        nlohmann::json engine = engine_summary(w, elapsed());
+        engine.update(provenance_fields(s));
+        outputs.write_summary(engine, false);
         if (s.output.profile) write_depth_profile(dir / kProfileFile, depth_profile(w, profile_spec(s)));
         if (s.output.snapshot_every > 0 && r.batch % s.output.snapshot_every == 0) {
           fs::create_directories(dir / "snapshots");
@@ -181,6 +206,7 @@ int run_scene(const RunOptions& o) {
       progress, on_checkpoint);
   progress.finish();
   nlohmann::json engine = engine_summary(world, elapsed());
+  engine.update(provenance_fields(s));
   outputs.write_summary(engine, complete);
   // The final pile, for a later scene to start from (particles.from) or for LAMMPS.
   write_data_snapshot(dir / "final.data", world);
@@ -188,6 +214,7 @@ int run_scene(const RunOptions& o) {
   if (!outputs.empty()) {
     print_pour_table(outputs.last(), engine);
     std::printf("\noutputs in %s\n", dir.c_str());
+    if (complete && lost_too_many(outputs.last(), s, dir)) return 1;
   }
   return complete ? 0 : 130;
 }
@@ -204,10 +231,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
                 "and the run starts again, instead of exit 2");
   sub->add_option("--checkpoint-every", opts->checkpoint_seconds,
                   "seconds of wall time between checkpoints (a pour writes one after every batch too, a free run at every tenth of its duration)")
-      ->check(CLI::PositiveNumber);
+      ->check(above_zero("a number of seconds"));
   sub->add_option("--out", opts->out, "output folder (default runs/<scene name>)");
   sub->add_option("--set", opts->sets, "override a scene key: --set key=value (repeatable)");
-  sub->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  sub->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(at_least_one("threads"));
   sub->add_flag("--quiet", opts->quiet, "no progress display (the result table is still printed)");
   sub->callback([opts, &exit_code] { exit_code = run_scene(*opts); });
 }

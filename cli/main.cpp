@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   hscell::cli::add_model_command(app, exit_code);
   hscell::cli::add_plot_command(app, exit_code);
   hscell::cli::add_export_lammps_command(app, exit_code);
+  hscell::cli::add_keys_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

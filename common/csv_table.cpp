@@ -1,6 +1,10 @@
 #include "common/csv_table.hpp"
 
+#include <csv.h>
+
 #include <charconv>
+#include <new>
+#include <string_view>
 #include <fstream>
 #include <sstream>
 
@@ -12,27 +16,75 @@
 namespace hscell {
 namespace {
 
-std::string trim(const std::string& s) {
-  std::size_t a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return {};
-  std::size_t b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
+// RFC 4180 records from text, by libcsv (Debian's libcsv-dev): quoted fields, doubled quotes and
+// quoted commas or line breaks are its job, not a split on commas. hscell adds two things a CSV
+// file may carry: a UTF-8 byte-order mark at the start, and comment lines starting with '#'
+// (gnuplot's convention, used for provenance lines) where a record would begin.
+struct Record {
+  std::vector<std::string> fields;
+  std::size_t line = 0;  // where the record ends
+};
+
+struct RecordSink {
+  std::vector<Record> records;
+  Record current;
+  std::size_t line = 0;
+};
+
+extern "C" void on_csv_field(void* text, std::size_t len, void* data) {
+  auto* sink = static_cast<RecordSink*>(data);
+  sink->current.fields.emplace_back(text ? static_cast<const char*>(text) : "", text ? len : 0);
 }
 
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == ',') {
-      out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(trim(cur));
-  return out;
+extern "C" void on_csv_record(int, void* data) {
+  auto* sink = static_cast<RecordSink*>(data);
+  sink->current.line = sink->line;
+  sink->records.push_back(std::move(sink->current));
+  sink->current = {};
 }
+
+class CsvRecords {
+ public:
+  CsvRecords() {
+    if (csv_init(&parser_, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::bad_alloc();
+  }
+  ~CsvRecords() { csv_free(&parser_); }
+  CsvRecords(const CsvRecords&) = delete;
+  CsvRecords& operator=(const CsvRecords&) = delete;
+
+  std::vector<Record> parse(std::string_view text, const std::string& source) {
+    constexpr std::string_view bom = "\xEF\xBB\xBF";
+    if (text.substr(0, bom.size()) == bom) text.remove_prefix(bom.size());
+    std::size_t pos = 0;
+    while (pos < text.size()) {
+      std::size_t end = text.find('\n', pos);
+      end = end == std::string_view::npos ? text.size() : end + 1;
+      std::string_view line = text.substr(pos, end - pos);
+      pos = end;
+      ++sink_.line;
+      // libcsv's state 0 is "no record begun": only there is a '#' line a comment, not data
+      // inside a quoted field that spans lines.
+      if (parser_.pstate == 0 && sink_.current.fields.empty() && is_comment(line)) continue;
+      if (csv_parse(&parser_, line.data(), line.size(), on_csv_field, on_csv_record, &sink_) != line.size())
+        fail(source);
+    }
+    if (csv_fini(&parser_, on_csv_field, on_csv_record, &sink_) != 0) fail(source);
+    return std::move(sink_.records);
+  }
+
+ private:
+  static bool is_comment(std::string_view line) {
+    const std::size_t a = line.find_first_not_of(" \t");
+    return a != std::string_view::npos && line[a] == '#';
+  }
+  [[noreturn]] void fail(const std::string& source) {
+    throw_input_error(source + ":" + std::to_string(sink_.line),
+                      std::string("not valid CSV (RFC 4180): ") + csv_strerror(csv_error(&parser_)) +
+                          " (a quote inside an unquoted field, text after a closing quote, or a quote left open)");
+  }
+  csv_parser parser_{};
+  RecordSink sink_;
+};
 
 // Column names end up as JSON keys and in messages: they must be valid UTF-8, in the strict
 // sense JSON writers check (Unicode's table of well-formed sequences: no overlong forms, no
@@ -143,16 +195,11 @@ std::string CsvTable::to_string() const {
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  std::size_t lineno = 0;
   CsvTable t;
   bool have_header = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (trim(line).empty() || trim(line)[0] == '#') continue;
-    auto fields = split_fields(line);
-    std::string where = source + ":" + std::to_string(lineno);
+  for (const Record& r : CsvRecords().parse(text, source)) {
+    const std::vector<std::string>& fields = r.fields;
+    std::string where = source + ":" + std::to_string(r.line);
     if (!have_header) {
       for (std::size_t k = 0; k < fields.size(); ++k) {
         if (fields[k].empty()) throw_input_error(where, "empty column name in header");

@@ -24,6 +24,7 @@ target_sources(hscell_dem PRIVATE
   io/scene_particles.cpp
   io/snapshots.cpp
   io/checkpoint.cpp
+  io/provenance.cpp
 )
 
 # The study's pour protocol.

@@ -1,6 +1,6 @@
 #pragma once
 // Everything a run is made of, as one plain struct with the study's defaults (Table 1 of
-// ../shared/PHYSICS.md). Read and written by dem/io/scene_toml; checked by validate_scene.
+// docs/study.md). Read and written by dem/io/scene_toml; checked by validate_scene.
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -41,6 +41,10 @@ struct Scene {
     double w = 6.0;
     double length = 60.0;
     double height = 30.0;
+    // A free run builds the cell's walls (with its [[plane]]s) when its scene names a [cell]
+    // key: a pour's final.data run on in its own cell must not fall apart. Set by the loader
+    // and by --set; a pour always has its cell.
+    bool named = false;
   } cell;
 
   ContactSpec contact;
@@ -70,6 +74,9 @@ struct Scene {
     double measure_window = 0.5;
     double roller_distance = 3.0;  // lone grains this far beyond the foot are removed
     bool rough_bottom = true;  // the study's "fixed rough walls"; see README "The bottom"
+    // A pour that loses more than this share of its grains (off the plate's end, or removed as
+    // rollers) ends with exit 1: what stays is not the pile that was asked for.
+    double max_lost_share = 0.05;
   } pour;
 
   struct Output {

@@ -73,10 +73,20 @@ std::vector<ContactMode> contact_modes(const Scene& s) {
 // Velocity Verlet (central differences with the dashpot fed the half-step velocity, as LAMMPS
 // does) on a damped oscillator is stable for dt < (2/omega_0)(sqrt(1 + zeta^2) - zeta), zeta =
 // c/(2 omega_0) (Belytschko, Liu & Moran, Nonlinear Finite Elements, sec. 6.3): the damping lowers
-// the undamped 2/omega_0 of PHYSICS.md, by a third for Table 1's grain-grain contact.
+// the undamped 2/omega_0 of docs/physics.md, by a third for Table 1's grain-grain contact.
 double damped_limit(const ContactMode& m) {
   const double zeta = m.c / (2.0 * m.omega0);
   return 2.0 / m.omega0 * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+// The shortest cell that can hold the pour's grains: a heap against the spacer as steep (35
+// deg, above any repose angle the study or these runs saw) and as dense (0.64, random close
+// packing) as monodisperse spheres get, so a cell shorter than this loses grains off the end
+// whatever happens. Area under the slope: L^2 tan(theta) / 2 = N (pi/6) / (phi w).
+double shortest_cell_for(const Scene& s) {
+  const double theta = 35.0 * std::numbers::pi / 180.0, phi = 0.64;
+  const double area = static_cast<double>(s.pour.grains) * std::numbers::pi / 6.0 / (phi * s.cell.w);
+  return std::sqrt(2.0 * area / std::tan(theta));
 }
 
 }  // namespace
@@ -186,11 +196,31 @@ std::vector<std::string> validate_scene(const Scene& s) {
     non_negative("pour.interval", s.pour.interval);
     if (s.pour.box_length < 1.5 || s.pour.box_length > s.cell.length)
       bad("pour.box_length", num(s.pour.box_length) + " must hold a grain and fit in the cell (1.5 to cell.length)");
+    // Streams a pour does not write are refused, not ignored (a user would wait for them).
+    if (s.output.trajectory_every > 0)
+      bad("output.trajectory_every", "a pour (protocol = \"pour\") writes no trajectory; it writes particle snapshots "
+                                     "every output.snapshot_every batches, or run its final.data with protocol = \"free\"");
+    if (s.output.walls_every > 0)
+      bad("output.walls_every", "a pour (protocol = \"pour\") writes no walls.csv; its wall forces at rest are the "
+                                "F_b, F_v, F_s columns of batches.csv, or run its final.data with protocol = \"free\"");
+    if (!(s.pour.max_lost_share >= 0.0 && s.pour.max_lost_share <= 1.0))
+      bad("pour.max_lost_share", "must be a share between 0 and 1, is " + num(s.pour.max_lost_share));
+    if (const double shortest = shortest_cell_for(s); s.cell.length < shortest)
+      bad("cell.length", num(s.cell.length) + " cannot hold pour.grains = " + std::to_string(s.pour.grains) + " in cell.w = " +
+                             num(s.cell.w) + ": even a heap as steep (35 deg) and dense (packing fraction 0.64) as spheres get "
+                             "reaches " + num(shortest) + " from the spacer; make cell.length at least that or pour fewer grains");
     if (!s.particles.empty()) bad("particle", "explicit particles need protocol = \"free\"");
     if (!(s.gravity.z < 0.0)) bad("gravity", "a pour needs gravity pointing down (negative z)");
     if (s.pour.release == "top" && s.cell.height < 6.0) bad("cell.height", "too low to hold the release box");
   } else {
+    if (s.cell.named) {
+      positive("cell.w", s.cell.w);
+      positive("cell.length", s.cell.length);
+    }
     positive("run.duration", s.run.duration);
+    if (s.output.snapshot_every > 0)
+      bad("output.snapshot_every", "counts batches, which a free run (protocol = \"free\") has none of; use "
+                                   "output.trajectory_every (steps) and final.data");
     if (s.particles.empty() && s.particles_from.empty()) bad("particle", "a free run needs particles ([[particle]] or particles.from)");
   }
 

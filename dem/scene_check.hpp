@@ -24,13 +24,13 @@ std::vector<std::string> validate_scene(const Scene& s);
 void validate_particles(const Scene& s, const std::vector<ParticleSpec>& particles, const std::string& source);
 
 // The stability limit of velocity Verlet for the stiffest contact of the scene with its damping:
-// (2 / omega_0)(sqrt(1 + zeta^2) - zeta), which is PHYSICS.md's 2 / omega_0 when undamped. A dt
+// (2 / omega_0)(sqrt(1 + zeta^2) - zeta), which is the undamped 2 / omega_0 of docs/physics.md when undamped. A dt
 // at or above it is an error.
 double stability_limit_dt(const Scene& s);
 // The same bound for a grain in the densest corner of a packing (12 grains, 3 walls; Gershgorin):
 // a warning above it, since a pile's stiffest modes are faster than one contact's.
 double packing_limit_dt(const Scene& s);
-// The shortest contact time of the scene (PHYSICS.md: pi / omega).
+// The shortest contact time of the scene (docs/physics.md: pi / omega).
 double shortest_contact_time(const Scene& s);
 
 }  // namespace hscell::dem

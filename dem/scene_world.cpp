@@ -33,8 +33,17 @@ std::vector<Wall> plane_walls(const Scene& s) {
   return out;
 }
 
+bool has_cell_walls(const Scene& s) { return s.protocol == "pour" || s.cell.named; }
+
+std::vector<Wall> scene_walls(const Scene& s) {
+  if (s.protocol == "pour") return cell_walls(s);
+  std::vector<Wall> out = s.cell.named ? cell_walls(s) : std::vector<Wall>{};
+  for (Wall& w : plane_walls(s)) out.push_back(std::move(w));
+  return out;
+}
+
 World make_world(const Scene& s, const std::vector<ParticleSpec>& particles) {
-  World w(world_config(s), s.protocol == "pour" ? cell_walls(s) : plane_walls(s));
+  World w(world_config(s), scene_walls(s));
   for (const ParticleSpec& p : particles) w.add_particle({p.x, p.v, p.omega, p.diameter, p.mass, p.fixed});
   return w;
 }

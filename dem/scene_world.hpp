@@ -16,6 +16,11 @@ std::vector<Wall> cell_walls(const Scene& s);
 // The scene's [[plane]] walls, normals made unit.
 std::vector<Wall> plane_walls(const Scene& s);
 
+// Whether the scene has the cell's walls: a pour always, a free run when it names a [cell] key.
+bool has_cell_walls(const Scene& s);
+// The walls a run of the scene has: the cell's (first, in cell_walls() order) and the planes.
+std::vector<Wall> scene_walls(const Scene& s);
+
 // A World with the walls of the protocol and the given particles (scene_particles()).
 World make_world(const Scene& s, const std::vector<ParticleSpec>& particles);
 inline World make_world(const Scene& s) { return make_world(s, s.particles); }

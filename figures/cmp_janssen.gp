@@ -11,9 +11,9 @@ set xlabel "N"
 set ylabel "σ_b / (m g d^{-2})"
 set key bottom right
 if (has_janssen_sigma_b) {
-  ft = sprintf("Janssen fit: σ_{sat} = %.3g ± %.2g, l = %.3g ± %.2g √N;  χ^2/dof = %.2g", \
+  ft = sprintf("Janssen fit: σ_{sat} = %.3g ± %.2g, l = %.3g ± %.2g √N;  %s", \
        janssen_sigma_b__p_y_sat, janssen_sigma_b__e_y_sat, janssen_sigma_b__p_l, janssen_sigma_b__e_l, \
-       janssen_sigma_b__chi2 / (janssen_sigma_b__dof > 0 ? janssen_sigma_b__dof : 1))
+       fit_quality("janssen_sigma_b"))
 } else {
   ft = "Janssen fit: did not converge (no saturation in this range of N)"
   fitc = '+'

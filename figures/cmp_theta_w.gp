@@ -10,15 +10,18 @@ set xlabel "w / d"
 set ylabel "θ (degrees)"
 set key top right
 if (has_theta_courrech) {
-  tc = sprintf("Courrech du Pont: θ_∞ = %.1f°, B = %.2g;  AIC = %.1f", theta_courrech__p_theta_inf, theta_courrech__p_B, theta_courrech__aic)
+  tc = sprintf("Courrech du Pont: θ_∞ = %.1f°, B = %.2g;  AIC = %.1f, %s", theta_courrech__p_theta_inf, theta_courrech__p_B, \
+       theta_courrech__aic, fit_quality("theta_courrech"))
 } else { tc = "Courrech du Pont: fit did not converge"; cc = '+' }
 if (has_theta_exponential) {
-  te = sprintf("exponential: θ_∞ = %.1f°, α = %.2g, Δ = %.2g;  AIC = %.1f", theta_exponential__p_theta_inf, \
-       theta_exponential__p_alpha, theta_exponential__p_Delta, theta_exponential__aic)
+  te = sprintf("exponential: θ_∞ = %.1f°, α = %.2g, Δ = %.2g;  AIC = %.1f, %s", theta_exponential__p_theta_inf, \
+       theta_exponential__p_alpha, theta_exponential__p_Delta, theta_exponential__aic, fit_quality("theta_exponential"))
 } else { te = "exponential: fit did not converge"; ce = '+' }
 if (has_theta_courrech && has_theta_exponential) {
   best = theta_courrech__aic < theta_exponential__aic ? "Courrech du Pont" : "exponential"
-  set label 1 sprintf("smaller AIC: %s (ΔAIC = %.1f)", best, abs(theta_courrech__aic - theta_exponential__aic)) at graph 0.97, graph 0.68 right
+  neither = poor_fit("theta_courrech") && poor_fit("theta_exponential") ? "; both laws miss the data" : ""
+  set label 1 sprintf("smaller AIC: %s (ΔAIC = %.1f)%s", best, abs(theta_courrech__aic - theta_exponential__aic), neither) \
+      at graph 0.97, graph 0.68 right
 }
 hc = has_theta_courrech
 he = has_theta_exponential

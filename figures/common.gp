@@ -5,6 +5,7 @@
 #   outfile  the file to write
 #   fam      (figures with one curve per parameter value) the values, e.g. "0.1 0.3 0.5"
 #   <stem>__<key>, <stem>__p_<param>, <stem>__e_<param>: numbers from the fit JSONs it reads
+#   single_seed  1 when every point comes from one seed: its error bars are zero, said on the figure
 # Run by hand:  gnuplot -e "datadir='runs/study-quick/base'; figdir='figures'; term='pngcairo'; outfile='f.png'" figures/fig03.gp
 if (!exists("term")) term = 'pngcairo'
 if (!exists("outfile")) outfile = 'figure.png'
@@ -27,6 +28,18 @@ set key top left box opaque samplen 2 spacing 1.1
 set border lw 1
 set pointsize 1.3
 set errorbars small
+
+if (exists("single_seed") && single_seed) \
+  set label 99 "one seed per point: no error bars" at screen 0.99, screen 0.015 right font ",9" tc rgb '#666666'
+
+# What a fit's key says of its quality (the numbers of its JSON, <stem>__chi2 etc.). With the
+# y errors given, chi2/dof more than 3 standard deviations (sqrt(2/dof)) above 1 is a poor fit,
+# said on the figure; with errors taken from the scatter (errors_scaled) chi2/dof is 1 by
+# construction and is not printed as if it tested anything.
+chi2_dof(stem) = value(stem.'__dof') > 0 ? value(stem.'__chi2') / value(stem.'__dof') : NaN
+poor_fit(stem) = !value(stem.'__errors_scaled') && chi2_dof(stem) > 1 + 3 * sqrt(2.0 / value(stem.'__dof'))
+fit_quality(stem) = value(stem.'__errors_scaled') ? "errors from the scatter (no χ^2 test)" : \
+  (poor_fit(stem) ? sprintf("POOR FIT: χ^2/dof = %.3g", chi2_dof(stem)) : sprintf("χ^2/dof = %.2g", chi2_dof(stem)))
 
 results = datadir.'/results.csv'
 curves = datadir.'/curves.csv'

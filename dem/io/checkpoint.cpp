@@ -21,11 +21,6 @@ constexpr std::uint32_t kVersion = 3;
 constexpr std::uint32_t kOldestReadable = 2;
 enum class Kind : std::uint32_t { pour = 1, free = 2 };
 
-std::uint64_t scene_hash(const Scene& s) {
-  const std::string text = scene_to_toml(s);
-  return fnv1a64(text.data(), text.size());
-}
-
 // Whether `hash` names this scene: as this hscell writes it, or as the folder's scene.toml
 // holds it - written, every key resolved, by the hscell that started the run, which may have
 // known fewer keys (the ones added since take their defaults, which keep the old behaviour).

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.hpp"
 #include "dem/io/checkpoint.hpp"
+#include "dem/io/provenance.hpp"
 #include "dem/io/run_writers.hpp"
 #include "dem/watchdog.hpp"
 
@@ -124,6 +125,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   j["ke_per_grain"] = world.particles().size() ? world.kinetic_energy() / world.particles().size() : 0.0;
   j["interrupted"] = interrupted;
   j["grains_lost"] = 0;
+  j.update(provenance_fields(s));
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
   // A finished run has nothing to continue: a --resume of its folder would cut its outputs back
   // to the last checkpoint and redo the end.

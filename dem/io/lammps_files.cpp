@@ -55,6 +55,17 @@ double number(const std::string& s, const std::string& where) {
   }
 }
 
+// The one convention for fixed grains in every file hscell writes and reads (data files, dumps):
+// atom type 1 moves, type 2 is fixed. Any other type is refused: a user's second grain type
+// would otherwise be frozen, or set free, without a word.
+bool fixed_of_type(const std::string& s, const std::string& where) {
+  const double t = number(s, where);
+  if (t == kMovingAtomType) return false;
+  if (t == kFixedAtomType) return true;
+  throw_input_error(where, "atom type '" + s + "': hscell reads type " + std::to_string(kMovingAtomType) +
+                               " (a moving grain) and type " + std::to_string(kFixedAtomType) + " (a fixed grain) only");
+}
+
 // An atom id: a whole number (LAMMPS ids are integers; 1.5 is a typo, not atom 2).
 long atom_id(const std::string& s, const std::string& where) {
   const double v = number(s, where);
@@ -103,7 +114,7 @@ std::vector<ParticleSpec> parse_lammps_data(const std::string& text, const std::
       if (w.size() < 7) throw_input_error(where, "an Atoms line needs id type diameter density x y z");
       ParticleSpec p;
       long id = atom_id(w[0], where);
-      p.fixed = number(w[1], where) == 2.0;
+      p.fixed = fixed_of_type(w[1], where);
       p.diameter = number(w[2], where);
       double density = number(w[3], where);
       p.mass = density * std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;
@@ -154,6 +165,10 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
         id = atom_id(w[c], where);
         continue;
       }
+      if (n == "type") {
+        p.fixed = fixed_of_type(w[c], where);
+        continue;
+      }
       double v = number(w[c], where);
       if (n == "x") p.x.x = v, has_x = true;
       else if (n == "y") p.x.y = v;
@@ -188,7 +203,7 @@ std::string lammps_data(const std::vector<ParticleSpec>& particles) {
   if (particles.empty()) lo = hi = {};
   const double pad = 50.0;
   std::ostringstream d;
-  d << "LAMMPS data file written by hscell export-lammps\n\n"
+  d << "LAMMPS data file written by hscell (atom type 1: moving grain, type 2: fixed grain)\n\n"
     << particles.size() << " atoms\n2 atom types\n\n"
     << f17(lo.x - pad) << " " << f17(hi.x + pad) << " xlo xhi\n"
     << f17(lo.y - pad) << " " << f17(hi.y + pad) << " ylo yhi\n"
@@ -210,7 +225,7 @@ std::string lammps_data(const std::vector<ParticleSpec>& particles) {
 }
 
 LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& particles, const LammpsRunSpec& run) {
-  std::vector<Wall> walls = s.protocol == "pour" ? cell_walls(s) : plane_walls(s);
+  std::vector<Wall> walls = scene_walls(s);
   const std::string data = lammps_data(particles);
   const std::int64_t steps = run.steps > 0 ? run.steps : std::llround(s.run.duration / s.run.dt);
   const std::int64_t dump_every = run.dump_every > 0 ? run.dump_every : steps;
@@ -240,7 +255,7 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
        << contact_args(s.wall) << " " << wall_args(walls[k]) << "\n";
   in << "thermo_modify lost ignore\nthermo " << std::max<std::int64_t>(1, steps / 10) << "\n"
      << "dump out all custom " << dump_every << " " << run.dump_file
-     << " id x y z vx vy vz omegax omegay omegaz diameter mass\n"
+     << " id type x y z vx vy vz omegax omegay omegaz diameter mass\n"
      << "dump_modify out format float %.17g sort id\n"
      << "run " << steps << "\n";
   return {data, in.str()};

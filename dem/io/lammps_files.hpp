@@ -9,6 +9,11 @@
 
 namespace hscell::dem {
 
+// Fixed grains in every file hscell writes and reads: atom type 2 is fixed, type 1 moves, any
+// other type is refused (docs/outputs.md).
+inline constexpr int kMovingAtomType = 1;
+inline constexpr int kFixedAtomType = 2;
+
 struct LammpsExport {
   std::string data;   // the data file: atoms and velocities
   std::string input;  // the input script that reads it and runs
@@ -30,10 +35,10 @@ LammpsExport export_lammps(const Scene& s, const std::vector<ParticleSpec>& part
 // A data file (atom_style sphere, with velocities) of these particles; fixed ones are type 2.
 std::string lammps_data(const std::vector<ParticleSpec>& particles);
 
-// Fixed grains are atom type 2.
+// Fixed grains are atom type 2 (kFixedAtomType), in data files and dumps alike.
 // Reads "Atoms # sphere" (id type diameter density x y z) and the optional Velocities section.
 std::vector<ParticleSpec> read_lammps_data(const std::filesystem::path& path);
-// Reads the last snapshot of a text dump with columns id x y z (and, where present, vx vy vz,
+// Reads the last snapshot of a text dump with columns id x y z (and, where present, type, vx vy vz,
 // omegax omegay omegaz, diameter or radius, mass); rows sorted by id.
 std::vector<ParticleSpec> read_lammps_dump(const std::filesystem::path& path);
 // Either of the two, by content.

@@ -1,7 +1,7 @@
 #pragma once
 // profile.csv of a pour: the coarse-grained sigma_zz against depth (dem/pour/depth_profile.hpp)
 // of the last measured state, rewritten atomically after every batch. Columns: z (depth below
-// the free surface, as DESIGN.md's depth profiles), sigma_zz, then height (above the plate or
+// the free surface, as the continuum models' depth profiles), sigma_zz, then height (above the plate or
 // the rough layer) and sigma_zz_kinetic (the part of sigma_zz from the grains' motion).
 #include <filesystem>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The run's streamed outputs (DESIGN.md contracts): trajectory.csv and walls.csv. Each grows
+// The run's streamed outputs (docs/outputs.md): trajectory.csv and walls.csv. Each grows
 // under "<name>.partial" and appears under its own name on finish(); a run resumed from a
 // checkpoint continues them from the length the checkpoint recorded (`resume_bytes`).
 #include <filesystem>

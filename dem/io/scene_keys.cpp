@@ -2,69 +2,70 @@
 
 namespace hscell::dem {
 
-#define HS_REAL(path, member, help) \
-  SceneKey { path, RealRef{+[](Scene& s) -> double& { return s.member; }}, "", help }
-#define HS_INT(path, member, help) \
-  SceneKey { path, IntRef{+[](Scene& s) -> std::int64_t& { return s.member; }}, "", help }
-#define HS_TEXT(path, member, choices, help) \
-  SceneKey { path, TextRef{+[](Scene& s) -> std::string& { return s.member; }}, choices, help }
-#define HS_BOOL(path, member, help) \
-  SceneKey { path, BoolRef{+[](Scene& s) -> bool& { return s.member; }}, "", help }
-#define HS_VEC3(path, member, help) \
-  SceneKey { path, Vec3Ref{+[](Scene& s) -> Vec3& { return s.member; }}, "", help }
-#define HS_INTLIST(path, member, help) \
-  SceneKey { path, IntListRef{+[](Scene& s) -> std::vector<std::int64_t>& { return s.member; }}, "", help }
+#define HS_REAL(path, member, unit, help) \
+  SceneKey { path, RealRef{+[](Scene& s) -> double& { return s.member; }}, "", unit, help }
+#define HS_INT(path, member, unit, help) \
+  SceneKey { path, IntRef{+[](Scene& s) -> std::int64_t& { return s.member; }}, "", unit, help }
+#define HS_TEXT(path, member, choices, unit, help) \
+  SceneKey { path, TextRef{+[](Scene& s) -> std::string& { return s.member; }}, choices, unit, help }
+#define HS_BOOL(path, member, unit, help) \
+  SceneKey { path, BoolRef{+[](Scene& s) -> bool& { return s.member; }}, "", unit, help }
+#define HS_VEC3(path, member, unit, help) \
+  SceneKey { path, Vec3Ref{+[](Scene& s) -> Vec3& { return s.member; }}, "", unit, help }
+#define HS_INTLIST(path, member, unit, help) \
+  SceneKey { path, IntListRef{+[](Scene& s) -> std::vector<std::int64_t>& { return s.member; }}, "", unit, help }
 
 const std::vector<SceneKey>& scene_keys() {
   static const std::vector<SceneKey> keys = {
-      HS_TEXT("protocol", protocol, "pour|free", "pour: the study's protocol; free: explicit particles for run.duration"),
-      HS_VEC3("gravity", gravity, "gravitational acceleration (units of g)"),
-      HS_REAL("cell.w", cell.w, "thickness: front wall y = 0 to rear wall y = w"),
-      HS_REAL("cell.length", cell.length, "length of the bottom plate from the spacer (x = 0); open beyond"),
-      HS_REAL("cell.height", cell.height, "height of the cell (top of the release box for pour.release = top)"),
-      HS_TEXT("contact.model", contact.model, "hooke|hertz", "contact law, grain-grain and grain-wall"),
-      HS_REAL("contact.kn", contact.kn, "grain-grain normal stiffness"),
-      HS_REAL("contact.kt", contact.kt, "grain-grain tangential stiffness (default 2/7 kn)"),
-      HS_REAL("contact.gamma_n", contact.gamma_n, "grain-grain normal damping"),
-      HS_REAL("contact.gamma_t", contact.gamma_t, "grain-grain tangential damping"),
-      HS_REAL("contact.mu", contact.mu, "grain-grain friction mu_p"),
-      HS_REAL("wall.kn", wall.kn, "grain-wall normal stiffness"),
-      HS_REAL("wall.kt", wall.kt, "grain-wall tangential stiffness (default 2/7 kn)"),
-      HS_REAL("wall.gamma_n", wall.gamma_n, "grain-wall normal damping"),
-      HS_REAL("wall.gamma_t", wall.gamma_t, "grain-wall tangential damping"),
-      HS_REAL("wall.mu", wall.mu, "grain-wall friction mu_w"),
-      HS_REAL("run.dt", run.dt, "time step"),
-      HS_TEXT("run.integrator", run.integrator, "verlet|gear3", "time integrator"),
-      HS_INT("run.seed", run.seed, "random seed (grain placement)"),
-      HS_REAL("run.duration", run.duration, "simulated time of a free run"),
-      HS_REAL("run.skin", run.skin, "Verlet-list skin"),
-      HS_INT("run.sort_every", run.sort_every, "sort particles along a Morton curve every n-th neighbour rebuild (0: never)"),
-      HS_BOOL("sleep.enabled", sleep.enabled, "put still grains to sleep and skip the frozen pile (README, Sleeping)"),
-      HS_REAL("sleep.speed", sleep.speed, "a grain slower than this (and spinning slower, omega r) may sleep"),
-      HS_REAL("sleep.force", sleep.force, "... if the net force on it is below this (units of m g)"),
-      HS_REAL("sleep.time", sleep.time, "... for this long"),
-      HS_REAL("sleep.wake_force", sleep.wake_force, "a sleeping grain pushed by more than this (m g) wakes"),
-      HS_INT("pour.grains", pour.grains, "total number of grains N"),
-      HS_INT("pour.batch", pour.batch, "grains per batch"),
-      HS_REAL("pour.settle_ke", pour.settle_ke, "kinetic energy per pile grain below which the pile is at rest"),
-      HS_REAL("pour.min_settle_time", pour.min_settle_time, "least time a batch is given to settle"),
-      HS_REAL("pour.max_batch_time", pour.max_batch_time, "a batch that is not at rest by then is measured anyway (and flagged)"),
-      HS_TEXT("pour.release", pour.release, "follow|top", "release a gap above the pile, or from the top of the cell"),
-      HS_REAL("pour.release_gap", pour.release_gap, "height of the release box's bottom above the pile top"),
-      HS_REAL("pour.box_length", pour.box_length, "length along x of the release box at the spacer"),
-      HS_REAL("pour.interval", pour.interval, "> 0: continuous pouring, a batch at this interval"),
-      HS_REAL("pour.measure_window", pour.measure_window, "time over which wall forces are averaged at rest"),
-      HS_REAL("pour.roller_distance", pour.roller_distance, "lone grains this far beyond the pile foot are removed"),
-      HS_BOOL("pour.rough_bottom", pour.rough_bottom, "bottom plate covered with fixed grains"),
-      HS_INT("output.trajectory_every", output.trajectory_every, "steps between trajectory rows (0: none)"),
-      HS_INT("output.walls_every", output.walls_every, "steps between wall-force rows (0: none)"),
-      HS_INTLIST("output.trajectory_ids", output.trajectory_ids, "ids of the particles to trace (empty: all)"),
-      HS_INT("output.snapshot_every", output.snapshot_every, "batches between particle snapshots (0: none)"),
-      HS_BOOL("output.profile", output.profile, "write profile.csv, the coarse-grained sigma_zz against depth (pour)"),
-      HS_REAL("output.profile_x0", output.profile_x0, "the profile's slab starts at this x"),
-      HS_REAL("output.profile_x1", output.profile_x1, "the profile's slab ends at this x"),
-      HS_REAL("output.profile_width", output.profile_width, "standard deviation of the profile's Gaussian kernel"),
-      SceneKey{"particles.from", TextRef{+[](Scene& s) -> std::string& { return s.particles_from; }}, "",
+      HS_TEXT("protocol", protocol, "pour|free", "-", "pour: the study's protocol; free: explicit particles for run.duration"),
+      HS_VEC3("gravity", gravity, "g", "gravitational acceleration"),
+      HS_REAL("cell.w", cell.w, "d", "thickness: front wall y = 0 to rear wall y = w (a free run naming a cell key gets the cell's walls)"),
+      HS_REAL("cell.length", cell.length, "d", "length of the bottom plate from the spacer (x = 0); open beyond"),
+      HS_REAL("cell.height", cell.height, "d", "height of the cell (top of the release box for pour.release = top)"),
+      HS_TEXT("contact.model", contact.model, "hooke|hertz", "-", "contact law, grain-grain and grain-wall"),
+      HS_REAL("contact.kn", contact.kn, "m g/d", "grain-grain normal stiffness"),
+      HS_REAL("contact.kt", contact.kt, "m g/d", "grain-grain tangential stiffness (default 2/7 kn)"),
+      HS_REAL("contact.gamma_n", contact.gamma_n, "1/t0", "grain-grain normal damping"),
+      HS_REAL("contact.gamma_t", contact.gamma_t, "1/t0", "grain-grain tangential damping"),
+      HS_REAL("contact.mu", contact.mu, "-", "grain-grain friction mu_p"),
+      HS_REAL("wall.kn", wall.kn, "m g/d", "grain-wall normal stiffness"),
+      HS_REAL("wall.kt", wall.kt, "m g/d", "grain-wall tangential stiffness (default 2/7 kn)"),
+      HS_REAL("wall.gamma_n", wall.gamma_n, "1/t0", "grain-wall normal damping"),
+      HS_REAL("wall.gamma_t", wall.gamma_t, "1/t0", "grain-wall tangential damping"),
+      HS_REAL("wall.mu", wall.mu, "-", "grain-wall friction mu_w"),
+      HS_REAL("run.dt", run.dt, "t0", "time step"),
+      HS_TEXT("run.integrator", run.integrator, "verlet|gear3", "-", "time integrator"),
+      HS_INT("run.seed", run.seed, "-", "random seed (grain placement)"),
+      HS_REAL("run.duration", run.duration, "t0", "simulated time of a free run"),
+      HS_REAL("run.skin", run.skin, "d", "Verlet-list skin"),
+      HS_INT("run.sort_every", run.sort_every, "rebuilds", "sort particles along a Morton curve every n-th neighbour rebuild (0: never)"),
+      HS_BOOL("sleep.enabled", sleep.enabled, "-", "put still grains to sleep and skip the frozen pile (README, Sleeping)"),
+      HS_REAL("sleep.speed", sleep.speed, "sqrt(g d)", "a grain slower than this (and spinning slower, omega r) may sleep"),
+      HS_REAL("sleep.force", sleep.force, "m g", "... if the net force on it is below this"),
+      HS_REAL("sleep.time", sleep.time, "t0", "... for this long"),
+      HS_REAL("sleep.wake_force", sleep.wake_force, "m g", "a sleeping grain pushed by more than this wakes"),
+      HS_INT("pour.grains", pour.grains, "grains", "total number of grains N"),
+      HS_INT("pour.batch", pour.batch, "grains", "grains per batch"),
+      HS_REAL("pour.settle_ke", pour.settle_ke, "m g d", "kinetic energy per pile grain below which the pile is at rest"),
+      HS_REAL("pour.min_settle_time", pour.min_settle_time, "t0", "least time a batch is given to settle"),
+      HS_REAL("pour.max_batch_time", pour.max_batch_time, "t0", "a batch that is not at rest by then is measured anyway (and flagged)"),
+      HS_TEXT("pour.release", pour.release, "follow|top", "-", "release a gap above the pile, or from the top of the cell"),
+      HS_REAL("pour.release_gap", pour.release_gap, "d", "height of the release box's bottom above the pile top"),
+      HS_REAL("pour.box_length", pour.box_length, "d", "length along x of the release box at the spacer"),
+      HS_REAL("pour.interval", pour.interval, "t0", "> 0: continuous pouring, a batch at this interval"),
+      HS_REAL("pour.measure_window", pour.measure_window, "t0", "time over which wall forces are averaged at rest"),
+      HS_REAL("pour.roller_distance", pour.roller_distance, "d", "lone grains this far beyond the pile foot are removed"),
+      HS_BOOL("pour.rough_bottom", pour.rough_bottom, "-", "bottom plate covered with fixed grains"),
+      HS_REAL("pour.max_lost_share", pour.max_lost_share, "-", "a pour losing more than this share of its grains exits 1"),
+      HS_INT("output.trajectory_every", output.trajectory_every, "steps", "steps between trajectory.csv rows, free run (0: none)"),
+      HS_INT("output.walls_every", output.walls_every, "steps", "steps between walls.csv rows, free run (0: none)"),
+      HS_INTLIST("output.trajectory_ids", output.trajectory_ids, "-", "ids of the particles to trace (empty: all)"),
+      HS_INT("output.snapshot_every", output.snapshot_every, "batches", "batches between particle snapshots, pour (0: none)"),
+      HS_BOOL("output.profile", output.profile, "-", "write profile.csv, the coarse-grained sigma_zz against depth (pour)"),
+      HS_REAL("output.profile_x0", output.profile_x0, "d", "the profile's slab starts at this x"),
+      HS_REAL("output.profile_x1", output.profile_x1, "d", "the profile's slab ends at this x"),
+      HS_REAL("output.profile_width", output.profile_width, "d", "standard deviation of the profile's Gaussian kernel"),
+      SceneKey{"particles.from", TextRef{+[](Scene& s) -> std::string& { return s.particles_from; }}, "", "path",
                "start from a LAMMPS data or dump file"},
   };
   return keys;
@@ -81,6 +82,18 @@ const SceneKey* find_scene_key(std::string_view name) {
   for (const SceneKey& k : scene_keys())
     if (k.name == name) return &k;
   return nullptr;
+}
+
+std::string_view scene_key_type(const SceneKey& key) {
+  struct Name {
+    std::string_view operator()(RealRef) const { return "number"; }
+    std::string_view operator()(IntRef) const { return "integer"; }
+    std::string_view operator()(TextRef) const { return "string"; }
+    std::string_view operator()(BoolRef) const { return "true|false"; }
+    std::string_view operator()(Vec3Ref) const { return "[x, y, z]"; }
+    std::string_view operator()(IntListRef) const { return "[integers]"; }
+  };
+  return std::visit(Name{}, key.ref);
 }
 
 std::vector<std::string> scene_key_names() {

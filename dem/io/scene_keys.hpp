@@ -22,12 +22,15 @@ struct SceneKey {
   std::string_view name;  // dotted path, e.g. "cell.w"
   std::variant<RealRef, IntRef, TextRef, BoolRef, Vec3Ref, IntListRef> ref;
   std::string_view choices;  // "a|b" for text keys with a fixed set of values, else empty
+  std::string_view unit;     // in the units of docs/physics.md (d, m, g, t0 = sqrt(d/g)); "-": none
   std::string_view help;
 };
 
 const std::vector<SceneKey>& scene_keys();
 const SceneKey* find_scene_key(std::string_view name);
 std::vector<std::string> scene_key_names();
+// The value a key takes, as a user writes it: "number", "integer", "[x, y, z]", ...
+std::string_view scene_key_type(const SceneKey& key);
 // Names of the explicit-object arrays and their fields, for messages.
 inline constexpr std::string_view kParticleFields[] = {"x", "v", "omega", "diameter", "mass", "fixed"};
 inline constexpr std::string_view kPlaneFields[] = {"name", "point", "normal"};

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/binary_io.hpp"
 #include "common/csv_table.hpp"
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
@@ -142,6 +143,11 @@ void for_each_table_of(const toml::node& v, const std::string& key, const std::s
   }
 }
 
+// A free run builds the cell's walls when its scene names the cell (Scene::Cell::named).
+void note_named_section(Scene& s, const std::string& key) {
+  if (key.rfind("cell.", 0) == 0) s.cell.named = true;
+}
+
 void walk(Scene& s, const toml::table& t, const std::string& prefix, const std::string& source) {
   for (auto&& [k, v] : t) {
     std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
@@ -156,9 +162,11 @@ void walk(Scene& s, const toml::table& t, const std::string& prefix, const std::
     }
     if (const SceneKey* sk = find_scene_key(key)) {
       assign(s, *sk, v, where);
+      note_named_section(s, key);
       continue;
     }
     if (const toml::table* sub = v.as_table()) {
+      note_named_section(s, key + ".");
       // A table is known when some key lives below it.
       bool known = false;
       for (const auto& name : scene_key_names())
@@ -213,6 +221,33 @@ std::string toml_string(const std::string& s) {
 
 }  // namespace
 
+std::string scene_key_value_text(const SceneKey& key, const Scene& scene) {
+  Scene& s = const_cast<Scene&>(scene);  // the key table's accessors are not const; nothing is changed
+  std::ostringstream out;
+  std::visit(
+      [&](auto ref) {
+        using R = decltype(ref);
+        if constexpr (std::is_same_v<R, RealRef>) out << real_text(ref(s));
+        else if constexpr (std::is_same_v<R, IntRef>) out << ref(s);
+        else if constexpr (std::is_same_v<R, TextRef>) out << toml_string(ref(s));
+        else if constexpr (std::is_same_v<R, BoolRef>) out << (ref(s) ? "true" : "false");
+        else if constexpr (std::is_same_v<R, Vec3Ref>) out << vec_text(ref(s));
+        else {
+          out << "[";
+          const auto& list = ref(s);
+          for (std::size_t i = 0; i < list.size(); ++i) out << (i ? ", " : "") << list[i];
+          out << "]";
+        }
+      },
+      key.ref);
+  return out.str();
+}
+
+std::uint64_t scene_hash(const Scene& s) {
+  const std::string text = scene_to_toml(s);
+  return fnv1a64(text.data(), text.size());
+}
+
 Scene load_scene_text(const std::string& text, const std::string& source) {
   Scene s;
   toml::table t;
@@ -242,13 +277,22 @@ void apply_override(Scene& scene, const std::string& assignment) {
   try {
     t = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
-    if (!std::holds_alternative<TextRef>(sk->ref)) throw_input_error(where, "'" + value + "' is not a valid value");
+    if (!std::holds_alternative<TextRef>(sk->ref)) {
+      // Say the form that is read, with the default as the example (spaces dropped: one shell word).
+      Scene defaults;
+      resolve_defaults(defaults);
+      std::string example = scene_key_value_text(*sk, defaults);
+      std::erase(example, ' ');
+      throw_input_error(where, "'" + value + "' is not a valid value for " + key + ", which takes " +
+                                   std::string(scene_key_type(*sk)) + " in TOML syntax, e.g. --set " + key + "=" + example);
+    }
     t = toml::table{{"v", value}};
   }
   // A kn override carries a defaulted kt with it (kt = 2/7 kn unless set).
   const bool kt_follows = (key == "contact.kn" && scene.contact.kt == scene.contact.kn * 2.0 / 7.0) ||
                           (key == "wall.kn" && scene.wall.kt == scene.wall.kn * 2.0 / 7.0);
   assign(scene, *sk, *t.get("v"), where);
+  note_named_section(scene, key);
   if (kt_follows) {
     if (key == "contact.kn") scene.contact.kt = scene.contact.kn * 2.0 / 7.0;
     if (key == "wall.kn") scene.wall.kt = scene.wall.kn * 2.0 / 7.0;
@@ -267,28 +311,13 @@ std::string scene_to_toml(const Scene& scene_in) {
     std::string sec = dot == std::string::npos ? "" : name.substr(0, dot);
     std::string leaf = dot == std::string::npos ? name : name.substr(dot + 1);
     if (sec.empty() && !section.empty()) continue;  // top-level keys come first in the list
+    // A free run without the cell's walls says nothing of the cell, so it reads back the same.
+    if (sec == "cell" && s.protocol == "free" && !s.cell.named) continue;
     if (sec != section) {
       out << "\n[" << sec << "]\n";
       section = sec;
     }
-    out << leaf << " = ";
-    std::visit(
-        [&](auto ref) {
-          using R = decltype(ref);
-          if constexpr (std::is_same_v<R, RealRef>) out << real_text(ref(s));
-          else if constexpr (std::is_same_v<R, IntRef>) out << ref(s);
-          else if constexpr (std::is_same_v<R, TextRef>) out << toml_string(ref(s));
-          else if constexpr (std::is_same_v<R, BoolRef>) out << (ref(s) ? "true" : "false");
-          else if constexpr (std::is_same_v<R, Vec3Ref>) out << vec_text(ref(s));
-          else {
-            out << "[";
-            const auto& list = ref(s);
-            for (std::size_t i = 0; i < list.size(); ++i) out << (i ? ", " : "") << list[i];
-            out << "]";
-          }
-        },
-        k.ref);
-    out << "\n";
+    out << leaf << " = " << scene_key_value_text(k, s) << "\n";
   }
   for (const PlaneSpec& p : s.planes)
     out << "\n[[plane]]\nname = " << toml_string(p.name) << "\npoint = " << vec_text(p.point) << "\nnormal = " << vec_text(p.normal) << "\n";

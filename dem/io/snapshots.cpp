@@ -55,7 +55,7 @@ void write_dump_snapshot(const std::filesystem::path& path, const World& w) {
   out << g(lo.x - 1) << " " << g(hi.x + 1) << "\n" << g(lo.y - 1) << " " << g(hi.y + 1) << "\n" << g(lo.z - 1) << " " << g(hi.z + 1) << "\n";
   out << "ITEM: ATOMS id type radius x y z vx vy vz omegax omegay omegaz fx fy fz contacts\n";
   for (std::size_t i : id_order(p)) {
-    out << p.id[i] + 1 << ' ' << (p.fixed[i] ? 2 : 1) << ' ' << g(p.radius[i]);
+    out << p.id[i] + 1 << ' ' << (p.fixed[i] ? kFixedAtomType : kMovingAtomType) << ' ' << g(p.radius[i]);
     for (Vec3 v : {p.x[i], p.v[i], p.omega[i], p.f[i]}) out << ' ' << g(v.x) << ' ' << g(v.y) << ' ' << g(v.z);
     out << ' ' << nc[i] << '\n';
   }

@@ -170,6 +170,10 @@ TEST_F(TinyStudy, EveryFigureIsAValidPng) {
             0)
       << slurp(kRoot / "plot.log");
   EXPECT_NE(slurp(kRoot / "plot.log").find("21 drawn, 0 skipped, 0 failed"), std::string::npos) << slurp(kRoot / "plot.log");
+  // No figure drew with a gnuplot warning (a warning is a failure: issue 17's cmp_kappa_w
+  // datablock, read as no points, drew the study's reference as a key entry with no point).
+  for (const auto& name : campaign::figure_names())
+    EXPECT_EQ(slurp(kRoot / "replot" / "logs" / (name + ".log")).find("warning"), std::string::npos) << name;
   EXPECT_TRUE(campaign::is_png(kRoot / "replot" / "fig17.png"));
 }
 
@@ -187,15 +191,17 @@ TEST_F(TinyStudy, MissingDataIsSkippedWithAMessage) {
   EXPECT_NE(log.find("curves.csv"), std::string::npos) << log;
   EXPECT_TRUE(campaign::is_png(kRoot / "only_mu_w" / "fig07.png"));
   EXPECT_FALSE(fs::exists(kRoot / "only_mu_w" / "fig03.png"));
-  // An empty folder: everything skipped, still success.
+  // An empty folder: everything skipped, which is a failure (issue 17: it said "0 drawn", exit 0).
   fs::create_directories(kRoot / "empty");
-  ASSERT_EQ(sh(kBin + " plot fig14 --data " + (kRoot / "empty").string(), kRoot / "empty.log"), 0);
+  ASSERT_EQ(sh(kBin + " plot fig14 --data " + (kRoot / "empty").string(), kRoot / "empty.log"), 1);
   EXPECT_NE(slurp(kRoot / "empty.log").find("skipped fig14: no data"), std::string::npos);
+  EXPECT_NE(slurp(kRoot / "empty.log").find("hscell plot: error: nothing drawn from"), std::string::npos)
+      << slurp(kRoot / "empty.log");
   // A group whose cases all failed: results.csv has its header only, which is no data either.
   fs::create_directories(kRoot / "header_only");
   std::ofstream(kRoot / "header_only" / "campaign.json") << "{\"name\": \"w\"}";
   std::ofstream(kRoot / "header_only" / "results.csv") << "point,cell.w,kappa,kappa_err\n";
-  ASSERT_EQ(sh(kBin + " plot fig17 --data " + (kRoot / "header_only").string(), kRoot / "header.log"), 0)
+  ASSERT_EQ(sh(kBin + " plot fig17 --data " + (kRoot / "header_only").string(), kRoot / "header.log"), 1)
       << slurp(kRoot / "header.log");
   EXPECT_NE(slurp(kRoot / "header.log").find("skipped fig17: no data"), std::string::npos) << slurp(kRoot / "header.log");
   // A figure that does not exist is bad input.
@@ -235,6 +241,13 @@ TEST_F(TinyStudy, EmitsASlurmJobArray) {
   const std::string array = slurp(out / "slurm" / "cases.sbatch");
   EXPECT_NE(array.find("#SBATCH --array=1-4\n"), std::string::npos) << array;
   EXPECT_NE(array.find(" run \"$CASE_DIR/input.toml\" --out \"$CASE_DIR\""), std::string::npos);
+  // The cost of a full case is one measured number in one place (issue 17: this comment said
+  // "2-3 core-hours" where the README measured 6.3 hours): the comment points there.
+  EXPECT_EQ(array.find("core-hour"), std::string::npos) << array;
+  EXPECT_NE(array.find("campaigns/README.md, \"Cost of full\""), std::string::npos) << array;
+  const std::string readme = slurp(fs::path(HSCELL_SOURCE_DIR) / "campaigns" / "README.md");
+  EXPECT_NE(readme.find("**Cost of `full`.**"), std::string::npos);
+  EXPECT_NE(readme.find("took 22 828 s, 6.3 hours"), std::string::npos);
   std::istringstream list(slurp(out / "slurm" / "cases.txt"));
   std::string line;
   int n = 0;

@@ -2,3 +2,5 @@ hscell_test(test_run_cli SOURCES test_run_cli.cpp LIBS hscell_common nlohmann_js
 add_dependencies(test_run_cli hscell)
 hscell_test(test_resume SOURCES test_resume.cpp LIBS hscell_common nlohmann_json::nlohmann_json)
 add_dependencies(test_resume hscell)
+hscell_test(test_no_silent_settings SOURCES test_no_silent_settings.cpp LIBS hscell_dem nlohmann_json::nlohmann_json)
+add_dependencies(test_no_silent_settings hscell)

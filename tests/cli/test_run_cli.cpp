@@ -1,4 +1,4 @@
-// hscell run end to end: the files of the contract (DESIGN.md), and bad input refused with
+// hscell run end to end: the files of the contract (docs/outputs.md), and bad input refused with
 // exit code 2, a message naming the key, and no output folder.
 #include <gtest/gtest.h>
 

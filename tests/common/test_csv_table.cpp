@@ -99,3 +99,33 @@ TEST(CsvTable, HeaderNamesAreValidUtf8ExactlyWhenJsonCanWriteThem) {
   std::printf("    %zu byte sequences, %zu refused\n", tried, refused);
   EXPECT_GT(refused, tried / 4);
 }
+
+// Issue 17: a spreadsheet's export (a byte-order mark, quoted header names) used to give
+// "no column 'N' (did you mean '"N"'?)": CSV is read by an RFC 4180 parser (libcsv).
+TEST(CsvTable, ReadsQuotedHeadersAfterAByteOrderMark) {
+  CsvTable t = CsvTable::parse("\xEF\xBB\xBF\"N\",\"sigma_b\"\r\n\"100\",2.5\r\n200,\"3.5\"\r\n", "excel.csv");
+  ASSERT_EQ(t.columns(), (std::vector<std::string>{"N", "sigma_b"}));
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.column("N")[0], 100.0);
+  EXPECT_EQ(t.column("sigma_b")[1], 3.5);
+}
+
+TEST(CsvTable, QuotedFieldsMayHoldCommasQuotesAndLineBreaks) {
+  CsvTable t = CsvTable::parse("\"a, b\",\"say \"\"x\"\"\",\"two\nlines\"\n1,2,3\n# a comment between rows\n4,5,6\n", "f.csv");
+  ASSERT_EQ(t.columns(), (std::vector<std::string>{"a, b", "say \"x\"", "two\nlines"}));
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.at(1, 2), 6.0);
+}
+
+TEST(CsvTable, MalformedQuotingIsAnErrorWithItsLine) {
+  for (const char* text : {"x,y\n1,2\n3,\"4\"5\n", "x,y\n1,\"2\n"}) {
+    try {
+      CsvTable::parse(text, "f.csv");
+      FAIL() << text;
+    } catch (const InputError& e) {
+      std::string m = e.what();
+      EXPECT_NE(m.find("f.csv:"), std::string::npos) << m;
+      EXPECT_NE(m.find("RFC 4180"), std::string::npos) << m;
+    }
+  }
+}

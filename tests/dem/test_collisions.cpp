@@ -1,4 +1,4 @@
-// Single contacts against the analytic linear spring-dashpot (../shared/PHYSICS.md):
+// Single contacts against the analytic linear spring-dashpot (docs/physics.md, "One contact, analytically"):
 // omega = sqrt(k_n/m_eff - gamma_n^2/4), t_c = pi/omega, e_n = exp(-gamma_n t_c/2).
 #include <gtest/gtest.h>
 

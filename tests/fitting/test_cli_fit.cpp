@@ -89,6 +89,25 @@ TEST_F(CliFit, JanssenFitsSigmaBOfNFromBatchesCsv) {
   EXPECT_EQ(hscell("janssen --data " + example("batches.csv") + " --x N --y sigma_b").exit_code, 0);
 }
 
+// Issue 17: the same table as a spreadsheet writes it (byte-order mark, every field quoted,
+// CRLF) fits to the same numbers; it used to say "no column 'N' (did you mean '"N"'?)".
+TEST_F(CliFit, QuotedHeadersAndAByteOrderMarkFitLikeThePlainTable) {
+  hscell::CsvTable plain = hscell::CsvTable::read(example("batches.csv"));
+  std::string quoted = "\xEF\xBB\xBF";
+  for (std::size_t j = 0; j < plain.columns().size(); ++j) quoted += (j ? ",\"" : "\"") + plain.columns()[j] + "\"";
+  quoted += "\r\n";
+  for (std::size_t i = 0; i < plain.rows(); ++i) {
+    for (std::size_t j = 0; j < plain.columns().size(); ++j) quoted += (j ? ",\"" : "\"") + hscell::format_double(plain.at(i, j)) + "\"";
+    quoted += "\r\n";
+  }
+  std::ofstream(dir_ / "quoted.csv", std::ios::binary) << quoted;
+  CliRun a = hscell("janssen-sqrt --data " + example("batches.csv") + " --x N --y sigma_b --out " + (dir_ / "a.json").string());
+  CliRun b = hscell("janssen-sqrt --data " + (dir_ / "quoted.csv").string() + " --x N --y sigma_b --out " + (dir_ / "b.json").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(json("a.json")["params"], json("b.json")["params"]);
+}
+
 TEST_F(CliFit, UnknownColumnIsExit2NamingIt) {
   CliRun r = hscell("janssen --data " + example("batches.csv") + " --x N --y sigma_bb");
   EXPECT_EQ(r.exit_code, 2);

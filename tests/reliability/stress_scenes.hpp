@@ -1,7 +1,7 @@
 #pragma once
 // Small scenes for the numerical stress tests: each built as a World, run with the watchdog
 // looking at every step, and summed up as "caught (with the watchdog's message)" or the state
-// it ended in. Units: d = m = g = 1, as in ../shared/PHYSICS.md.
+// it ended in. Units: d = m = g = 1, as in docs/physics.md.
 #include <cmath>
 #include <optional>
 #include <string>

@@ -113,6 +113,7 @@ TEST_F(BadInput, FitTablesAreRefusedWithFileLineAndColumn) {
            {"only comments", "# nothing\n\n", {"data.csv", "empty CSV file"}},
            {"empty column name", "N,,sigma_b\n" + good_rows, {"data.csv:1", "empty column name"}},
            {"missing column", "N,sigma_v\n" + good_rows, {"data.csv", "no column 'sigma_b'", "did you mean 'sigma_v'"}},
+           {"broken quoting", "N,sigma_b\n200,1.2\n400,\"2\"1\n", {"data.csv:3", "not valid CSV (RFC 4180)"}},
            {"non-finite value", "N,sigma_b\n200,1.2\n400,nan\n600,2.8\n800,3.3\n", {"data.csv", "sigma_b", "NaN"}},
        }) {
     fs::path data = write("data.csv", c.text);
@@ -143,6 +144,12 @@ TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
            {"one id twice", head + "Atoms # sphere\n\n4 1 1 1.9 0 0 0.5\n4 1 1 1.9 3.0 0 0.5\n",
             {"grains.data:13", "atom id 4 appears twice (first at line 12)"}},
            {"fractional id", head + "Atoms # sphere\n\n1.5 1 1 1.9 0 0 0.5\n", {"grains.data:12", "atom id '1.5' is not a positive whole number"}},
+           // Type 1 moves and type 2 is fixed, in data files and dumps alike (docs/outputs.md):
+           // a third type was frozen, or set free, without a word.
+           {"a third atom type", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 3 1 1.9 3.0 0 0.5\n",
+            {"grains.data:13", "atom type '3'", "type 1 (a moving grain) and type 2 (a fixed grain) only"}},
+           {"a third atom type in a dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id type x y z\n1 7 0 0 0.5\n",
+            {"grains.data:6", "atom type '7'"}},
            {"one id twice in a dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id x y z\n3 0 0 0.5\n3 2 0 0.5\n",
             {"grains.data:7", "atom id 3 appears twice (first at line 6)"}},
        }) {

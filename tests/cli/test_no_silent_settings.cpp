@@ -1,0 +1,228 @@
+// Issue 17, "what a user feels": settings that used to be ignored without a word are honoured
+// or refused naming the protocol; messages say the accepted form; every output is traceable to
+// the code and the scene that made it.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "dem/io/lammps_files.hpp"
+#include "dem/io/scene_keys.hpp"
+#include "run_command.hpp"
+
+using namespace hscell::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path write_scene(const fs::path& dir, const std::string& text) {
+  fs::create_directories(dir);
+  fs::path p = dir / "scene.in.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+// One grain let go 0.2 d above where it would rest on the bottom: whether it ends there says
+// whether the scene has the cell's bottom. (Short: a grain falling far gains more energy than
+// the watchdog allows a free run, which measures the potential energy from the lowest grain.)
+const char* kDroppedGrain =
+    "protocol = \"free\"\n[run]\nduration = 1.2\n[[particle]]\nx = [5.0, 3.0, 0.7]\n";
+
+}  // namespace
+
+TEST(NoSilentSettings, AFreeRunNamingTheCellGetsTheCellsWalls) {
+  fs::path dir = fresh_dir("free_cell");
+  fs::path scene = write_scene(dir / "in", std::string(kDroppedGrain) + "[cell]\nw = 6.0\n");
+  auto r = run_hscell("run '" + scene.string() + "' --out '" + (dir / "out").string() + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto j = nlohmann::json::parse(read_text(dir / "out" / "summary.json"));
+  for (const char* wall : {"bottom", "front", "rear", "spacer"}) EXPECT_TRUE(j["walls"].contains(wall)) << wall;
+  // It lies on the bottom (centre one radius up, pressed in by its weight / kn), not fallen away.
+  std::vector<hscell::dem::ParticleSpec> end = hscell::dem::read_lammps_data(dir / "out" / "final.data");
+  ASSERT_EQ(end.size(), 1u);
+  EXPECT_NEAR(end[0].x.z, 0.5, 2e-3);
+  // The resolved scene keeps the cell: it runs again with the walls.
+  EXPECT_NE(read_text(dir / "out" / "scene.toml").find("[cell]"), std::string::npos);
+
+  // Without a [cell] key the free run has only its planes, as before: the grain falls freely.
+  fs::path bare = write_scene(dir / "in2", kDroppedGrain);
+  auto r2 = run_hscell("run '" + bare.string() + "' --out '" + (dir / "out2").string() + "' --quiet");
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_LT(hscell::dem::read_lammps_data(dir / "out2" / "final.data")[0].x.z, 0.0);
+  EXPECT_EQ(read_text(dir / "out2" / "scene.toml").find("[cell]"), std::string::npos);
+  // --set of a cell key names the cell as well.
+  auto r3 = run_hscell("run '" + bare.string() + "' --set cell.w=6 --out '" + (dir / "out3").string() + "' --quiet");
+  ASSERT_EQ(r3.exit_code, 0) << r3.output;
+  EXPECT_NEAR(hscell::dem::read_lammps_data(dir / "out3" / "final.data")[0].x.z, 0.5, 2e-3);
+  fs::remove_all(dir);
+}
+
+TEST(NoSilentSettings, OutputKeysAProtocolCannotWriteAreRefusedNamingIt) {
+  fs::path dir = fresh_dir("output_keys");
+  fs::path free_scene = fs::path(HSCELL_SOURCE_DIR) / "scenes" / "two_grains.toml";
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"--set output.trajectory_every=100", "output.trajectory_every: a pour (protocol = \"pour\") writes no trajectory"},
+           {"--set output.walls_every=100", "output.walls_every: a pour (protocol = \"pour\") writes no walls.csv"},
+           {"'" + free_scene.string() + "' --set output.snapshot_every=1",
+            "output.snapshot_every: counts batches, which a free run (protocol = \"free\") has none of"},
+       }) {
+    auto r = run_hscell("run --out '" + dir.string() + "' " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir)) << c.args;
+  }
+}
+
+TEST(NoSilentSettings, AFreeRunLeavesItsFinalStateAsAPourDoes) {
+  fs::path dir = fresh_dir("free_final");
+  fs::path scene = fs::path(HSCELL_SOURCE_DIR) / "scenes" / "two_grains.toml";
+  auto r = run_hscell("run '" + scene.string() + "' --out '" + dir.string() + "' --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<hscell::dem::ParticleSpec> end = hscell::dem::read_lammps_data(dir / "final.data");
+  ASSERT_EQ(end.size(), 2u);
+  // Head-on and equal: they have bounced apart symmetrically.
+  EXPECT_NEAR(end[0].x.x + end[1].x.x, 1.01, 1e-12);
+  EXPECT_LT(end[0].v.x, 0.0);
+  fs::remove_all(dir);
+}
+
+// A pour's snapshot dump read back used to set its rough bottom free (grain 0 started to move)
+// where final.data kept it fixed: both now say "type 2 = fixed" and both are read so.
+TEST(NoSilentSettings, FixedGrainsStayFixedThroughEveryFileHscellWrites) {
+  fs::path dir = fresh_dir("fixed_convention");
+  auto r = run_hscell("run --out '" + dir.string() +
+                      "' --set pour.grains=30 --set pour.batch=30 --set cell.length=20 --set cell.height=15 "
+                      "--set output.snapshot_every=1 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto fixed = [](const std::vector<hscell::dem::ParticleSpec>& ps) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (ps[i].fixed) out.push_back(i);
+    return out;
+  };
+  auto from_data = fixed(hscell::dem::read_lammps_particles(dir / "final.data"));
+  auto from_dump = fixed(hscell::dem::read_lammps_particles(dir / "snapshots" / "batch_00001.dump"));
+  EXPECT_GT(from_data.size(), 100u);  // the rough bottom of a 20 x 6 plate
+  EXPECT_EQ(from_dump, from_data);
+  EXPECT_NE(read_text(dir / "final.data").find("type 2: fixed grain"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(NoSilentSettings, MessagesSayTheAcceptedForm) {
+  fs::path dir = fresh_dir("forms");
+  auto threads = run_hscell("run --threads 0 --out '" + dir.string() + "'");
+  EXPECT_EQ(threads.exit_code, 2) << threads.output;
+  EXPECT_NE(threads.output.find("--threads: '0' is not a number of threads: give a whole number, 1 or more"),
+            std::string::npos)
+      << threads.output;
+  EXPECT_EQ(threads.output.find("17976931348623157"), std::string::npos) << threads.output;
+  auto gravity = run_hscell("run --set gravity=0,0,-1 --out '" + dir.string() + "'");
+  EXPECT_EQ(gravity.exit_code, 2) << gravity.output;
+  EXPECT_NE(gravity.output.find("'0,0,-1' is not a valid value for gravity, which takes [x, y, z] in TOML syntax, "
+                                "e.g. --set gravity=[0.0,0.0,-1.0]"),
+            std::string::npos)
+      << gravity.output;
+  // The form it suggests is read.
+  auto ok = run_hscell("run --set gravity=[0.0,0.0,-1.0] --set pour.grains=1 --set run.dt=0.5 --out '" + dir.string() + "'");
+  EXPECT_EQ(ok.output.find("gravity"), std::string::npos) << ok.output;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(NoSilentSettings, ACellThatCannotHoldThePourIsRefused) {
+  fs::path dir = fresh_dir("small_cell");
+  auto r = run_hscell("run --set cell.length=8 --set cell.height=6 --set pour.grains=600 --out '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cell.length: 8 cannot hold pour.grains = 600 in cell.w = 6"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(NoSilentSettings, APourThatLosesItsGrainsExitsOneWithTheNumbers) {
+  fs::path dir = fresh_dir("lossy_pour");
+  // Long enough to pass the scene check, too short for the heap: grains run off the end.
+  auto r = run_hscell("run --set pour.grains=100 --set pour.batch=50 --set cell.length=7 --set pour.box_length=3 "
+                      "--set cell.height=15 --quiet --out '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("hscell: error: the pour lost"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("left the end of the plate (cell.length = 7)"), std::string::npos) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("lost ([0-9]+) of its 100 grains"))) << r.output;
+  auto j = nlohmann::json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(std::to_string(j["grains_lost"].get<int>()), m[1].str());
+  // Allowed explicitly, the same pour is a success.
+  auto ok = run_hscell("run --set pour.grains=100 --set pour.batch=50 --set cell.length=7 --set pour.box_length=3 "
+                       "--set cell.height=15 --set pour.max_lost_share=1 --quiet --out '" + dir.string() + "'");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  fs::remove_all(dir);
+}
+
+TEST(NoSilentSettings, KeysListsEveryKeyOfTheTableWithTypeDefaultAndUnit) {
+  auto r = run_hscell("keys");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream in(r.output);
+  std::map<std::string, std::string> lines;
+  for (std::string line; std::getline(in, line);) lines[line.substr(0, line.find(' '))] = line;
+  for (const hscell::dem::SceneKey& k : hscell::dem::scene_keys()) {
+    ASSERT_TRUE(lines.count(std::string(k.name))) << k.name;
+    const std::string& line = lines[std::string(k.name)];
+    EXPECT_FALSE(k.unit.empty()) << k.name;
+    EXPECT_NE(line.find(std::string(k.help)), std::string::npos) << line;
+    EXPECT_NE(line.find("  " + std::string(k.unit) + "  "), std::string::npos) << line;
+  }
+  std::regex gravity(R"(^gravity +\[x, y, z\] +\[0\.0, 0\.0, -1\.0\] +g +)");
+  EXPECT_TRUE(std::regex_search(lines["gravity"], gravity)) << lines["gravity"];
+  std::regex kt(R"(^contact\.kt +number +571\.42857142857\d* +m g/d +)");
+  EXPECT_TRUE(std::regex_search(lines["contact.kt"], kt)) << lines["contact.kt"];
+}
+
+TEST(NoSilentSettings, SummaryCarriesVersionCommitAndSceneHash) {
+  fs::path dir = fresh_dir("provenance");
+  fs::path scene = fs::path(HSCELL_SOURCE_DIR) / "scenes" / "two_grains.toml";
+  auto a = run_hscell("run '" + scene.string() + "' --out '" + (dir / "a").string() + "' --quiet");
+  auto b = run_hscell("run '" + scene.string() + "' --set run.duration=0.1 --out '" + (dir / "b").string() + "' --quiet");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  auto ja = nlohmann::json::parse(read_text(dir / "a" / "summary.json"));
+  auto jb = nlohmann::json::parse(read_text(dir / "b" / "summary.json"));
+  auto version = run_hscell("--version");
+  EXPECT_NE(version.output.find(ja["hscell_version"].get<std::string>()), std::string::npos) << version.output;
+  // Built inside a git checkout: a whole commit id, perhaps marked dirty.
+  EXPECT_TRUE(std::regex_match(ja["git_commit"].get<std::string>(), std::regex("[0-9a-f]{40}(-dirty)?")))
+      << ja["git_commit"];
+  EXPECT_TRUE(std::regex_match(ja["scene_hash"].get<std::string>(), std::regex("fnv1a64:[0-9a-f]{16}"))) << ja["scene_hash"];
+  EXPECT_NE(ja["scene_hash"], jb["scene_hash"]);
+  // The hash is that of the scene.toml written beside it: the same scene again gives the same.
+  auto c = run_hscell("run '" + (dir / "a" / "scene.toml").string() + "' --out '" + (dir / "c").string() + "' --quiet");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "c" / "summary.json"))["scene_hash"], ja["scene_hash"]);
+  fs::remove_all(dir);
+}
+
+// `hscell plot all --data runs/x` said "0 drawn, 21 skipped, 0 failed" with exit 0: a run
+// folder now draws the figures one pour has the data for, and nothing drawn is exit 1.
+TEST(NoSilentSettings, PlotDrawsTheFiguresOneRunHasDataFor) {
+  fs::path dir = fresh_dir("plot_run");
+  auto r = run_hscell("run --out '" + (dir / "run").string() +
+                      "' --set pour.grains=60 --set pour.batch=30 --set cell.length=20 --set cell.height=15 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto p = run_hscell("plot all --no-pdf --data '" + (dir / "run").string() + "' --out '" + (dir / "figs").string() + "'");
+  EXPECT_EQ(p.exit_code, 0) << p.output;
+  for (const char* fig : {"fig01", "fig02", "fig03", "fig04", "fig05", "fig06", "cmp_profile"}) {
+    EXPECT_NE(p.output.find("drew " + (dir / "figs").string() + "/" + fig + ".png"), std::string::npos) << fig << "\n" << p.output;
+    EXPECT_GT(fs::exists(dir / "figs" / (std::string(fig) + ".png")) ? fs::file_size(dir / "figs" / (std::string(fig) + ".png")) : 0u,
+              5000u)
+        << fig;
+    EXPECT_EQ(read_text(dir / "figs" / "logs" / (std::string(fig) + ".log")).find("warning"), std::string::npos) << fig;
+  }
+  EXPECT_NE(p.output.find("skipped fig07: no data"), std::string::npos) << p.output;
+  // A folder with nothing to draw fails.
+  fs::create_directories(dir / "empty");
+  auto e = run_hscell("plot fig06 --no-pdf --data '" + (dir / "empty").string() + "'");
+  EXPECT_EQ(e.exit_code, 1) << e.output;
+  EXPECT_NE(e.output.find("nothing drawn"), std::string::npos) << e.output;
+  fs::remove_all(dir);
+}
