@@ -24,6 +24,13 @@
 namespace hscell::campaign {
 namespace {
 
+// A results table with the code it came from as its first line, a comment that hscell's CSV
+// reader and gnuplot skip (each case's summary.json has the scene's hash).
+void write_traced_table(const CsvTable& t, const fs::path& path) {
+  write_file_atomic(path, "# hscell " + std::string(hscell_version()) + ", commit " + std::string(git_commit()) + "\n" +
+                              t.to_string());
+}
+
 using clock_type = std::chrono::steady_clock;
 
 struct Part {
@@ -309,10 +316,10 @@ int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
     std::vector<CaseJob> list;
     for (std::size_t i : p.jobs) list.push_back(jobs[i]);
     Tables t = gather_tables(*p.spec, list);
-    t.results.write_atomic(p.dir / "results.csv");
-    t.curves.write_atomic(p.dir / "curves.csv");
+    write_traced_table(t.results, p.dir / "results.csv");
+    write_traced_table(t.curves, p.dir / "curves.csv");
     if (t.profiles.rows() > 0) {
-      t.profiles.write_atomic(p.dir / "profiles.csv");
+      write_traced_table(t.profiles, p.dir / "profiles.csv");
     } else {
       std::error_code ec;
       fs::remove(p.dir / "profiles.csv", ec);  // not an earlier gather's, for cases since rerun

@@ -241,8 +241,11 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
   fs::create_directories(out / "logs");
   // One run's folder: its base-group figures, from tables made of its own files.
   fs::path data = opts.data;
-  if (is_run_folder(data)) {
+  const bool one_run = is_run_folder(data);
+  bool run_incomplete = false;
+  if (one_run) {
     data = run_folder_view(opts.data, out / "logs" / "run_tables");
+    run_incomplete = CsvTable::read(data / "results.csv").rows() == 0;
     rep.notes.push_back("one run's folder: the base figures from its batches.csv, summary.json and profile.csv");
   }
 
@@ -280,6 +283,16 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
         }
       }
       if (!ok) missing += (missing.empty() ? "" : ", ") + (gdir / need).string();
+    }
+    if (!missing.empty() && one_run && f.group != "base") {
+      rep.skipped.push_back(name + ": no data (one run's folder has the base figures only; " + name + " needs the " +
+                            f.group + " campaign's tables)");
+      continue;
+    }
+    if (!missing.empty() && run_incomplete) {
+      rep.skipped.push_back(name + ": no data (the run in " + opts.data.string() +
+                            " is not complete: its summary.json does not say \"complete\": true)");
+      continue;
     }
     if (!missing.empty()) {
       rep.skipped.push_back(name + ": no data (" + missing + ")");

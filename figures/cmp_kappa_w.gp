@@ -10,7 +10,7 @@ wmax = STATS_max
 set title "κ against w and the study's claim (dependence below ≈ 8 d)"
 set xlabel "w / d"
 set ylabel "κ"
-set key bottom right
+set key below
 set xrange [0:wmax + 2]
 set arrow 1 from 8, graph 0 to 8, graph 1 nohead dt 2 lc rgb '#888888'
 set label 1 "w = 8 d" at 8, graph 0.95 offset 0.5,0

@@ -24,13 +24,16 @@ set output outfile
 set datafile separator comma
 set datafile missing 'nan'
 set grid lc rgb '#dddddd'
-set key top left box opaque samplen 2 spacing 1.1
+# Keys go below the plot, never over a data point (a key inside covered points and curves).
+set key below nobox samplen 2 spacing 1.1 height 1
+# Points at the ends of an autoscaled axis sit inside the frame, not on it.
+set offsets graph 0.03, graph 0.03, 0, 0
 set border lw 1
 set pointsize 1.3
 set errorbars small
 
 if (exists("single_seed") && single_seed) \
-  set label 99 "one seed per point: no error bars" at screen 0.99, screen 0.015 right font ",9" tc rgb '#666666'
+  set label 99 "one seed per point: no error bars" at screen 0.01, screen 0.985 left font ",9" tc rgb '#666666'
 
 # What a fit's key says of its quality (the numbers of its JSON, <stem>__chi2 etc.). With the
 # y errors given, chi2/dof more than 3 standard deviations (sqrt(2/dof)) above 1 is a poor fit,

@@ -1,5 +1,6 @@
 # Fig. 1: the simulation box (the base case's cell, from results.csv) with the final pile.
 load figdir.'/common.gp'
+unset label 99  # a schematic: no error bars to miss
 stats results using "cell.w" nooutput
 w = STATS_max
 stats results using "cell.length" nooutput
@@ -13,8 +14,11 @@ H = STATS_max
 stats results using "pour.box_length" nooutput
 bl = STATS_max
 set title sprintf("Simulation box: Hele-Shaw cell w = %g, length %g, height %g (units of d)", w, Lc, Hc)
-set xlabel "x (along the cell)"
-set ylabel "y (across, w)"
+# The cell is w = 6 thick and tens of d long: tick labels along y and an x label under the axis
+# ran into each other and into the x ticks, so the axes are named by labels placed clear of them.
+unset xlabel
+unset ylabel
+set ytics (0, sprintf("w = %g", w) w) offset 1.5,0
 set zlabel "z (up)" rotate parallel
 set xrange [0:Lc]
 set yrange [0:w]
@@ -43,7 +47,7 @@ set object 1 polygon from 0,0,Hc-1 to bl,0,Hc-1 to bl,w,Hc-1 to 0,w,Hc-1 to 0,0,
 set label 1 "release box" at bl, w, Hc-1 offset 1,0
 set label 2 "spacer (x = 0)" at 0, w, Hc/2 offset 1,0
 set label 3 "open side" at Lc, 0, Hc/3 right offset -1,0
-set label 4 "front wall y = 0, rear wall y = w" at Lc/2, 0, -Hc/8 center
+set label 4 "x along the cell; front wall y = 0, rear wall y = w" at screen 0.5, screen 0.08 center
 # The pile: a wedge of length L and height H at the spacer (measured, last batch).
 set object 2 polygon from 0,0,0 to 0,0,H to L,0,0 to 0,0,0 fs transparent solid 0.5 fc rgb '#0072b2'
 set object 3 polygon from 0,w,0 to 0,w,H to L,w,0 to 0,w,0 fs transparent solid 0.5 fc rgb '#0072b2'

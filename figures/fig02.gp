@@ -1,5 +1,6 @@
 # Fig. 2: the geometry of the pile (L, H, theta as measured) and the wall normal stresses.
 load figdir.'/common.gp'
+unset label 99  # the last state's numbers, written out: no error bars to miss
 stats results using "L" nooutput
 L = STATS_max
 stats results using "H" nooutput

@@ -4,5 +4,5 @@ stats results using "N" nooutput
 set title sprintf("Janssen coefficient κ against μ_w (N = %.0f, w = 6, μ_p = 0.5)", STATS_max)
 set xlabel "μ_w"
 set ylabel "κ"
-set key top left
+set key below
 plot results using "wall.mu":"kappa":"kappa_err" with yerrorlines pt 4 lc rgb hue(1) title "DEM"

@@ -7,6 +7,6 @@ set ylabel "κ"
 set y2label "θ (degrees)"
 set ytics nomirror
 set y2tics
-set key top right
+set key below
 plot results using "cell.w":"kappa":"kappa_err" axes x1y1 with yerrorlines pt 4 lc rgb hue(1) title "κ", \
      results using "cell.w":"theta_deg":"theta_deg_err" axes x1y2 with yerrorlines pt 5 lc rgb hue(2) title "θ"

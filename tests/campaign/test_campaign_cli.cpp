@@ -15,6 +15,8 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "campaign/figures.hpp"
 #include "common/csv_table.hpp"
 
@@ -113,6 +115,18 @@ TEST_F(TinyStudy, RunsEveryGroupAndWritesTables) {
     for (double n : r.column("N")) EXPECT_EQ(n, 90.0) << g.name;
     CsvTable c = CsvTable::read(d / "curves.csv");
     EXPECT_EQ(c.rows(), 3 * g.points) << g.name;  // three batches of 30
+    // Each table says which hscell made it (issue 17), in a comment the readers skip; the
+    // cases' summaries name the same commit.
+    for (const char* table : {"results.csv", "curves.csv"}) {
+      const std::string text = slurp(d / table);
+      EXPECT_EQ(text.rfind("# hscell ", 0), 0u) << g.name << " " << table;
+      const std::string first_line = text.substr(0, text.find('\n'));
+      for (auto& e : fs::directory_iterator(d / "cases")) {
+        if (!fs::exists(e.path() / "summary.json")) continue;
+        auto j = nlohmann::json::parse(slurp(e.path() / "summary.json"));
+        EXPECT_NE(first_line.find("commit " + j["git_commit"].get<std::string>()), std::string::npos) << first_line;
+      }
+    }
   }
   CsvTable base = CsvTable::read(kRoot / "local" / "base" / "results.csv");
   EXPECT_EQ(base.column("seeds")[0], 2.0);

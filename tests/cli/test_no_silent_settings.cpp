@@ -218,11 +218,40 @@ TEST(NoSilentSettings, PlotDrawsTheFiguresOneRunHasDataFor) {
         << fig;
     EXPECT_EQ(read_text(dir / "figs" / "logs" / (std::string(fig) + ".log")).find("warning"), std::string::npos) << fig;
   }
-  EXPECT_NE(p.output.find("skipped fig07: no data"), std::string::npos) << p.output;
+  EXPECT_NE(p.output.find("skipped fig07: no data (one run's folder has the base figures only; fig07 needs the mu_w "
+                          "campaign's tables)"),
+            std::string::npos)
+      << p.output;
   // A folder with nothing to draw fails.
   fs::create_directories(dir / "empty");
   auto e = run_hscell("plot fig06 --no-pdf --data '" + (dir / "empty").string() + "'");
   EXPECT_EQ(e.exit_code, 1) << e.output;
   EXPECT_NE(e.output.find("nothing drawn"), std::string::npos) << e.output;
+  fs::remove_all(dir);
+}
+
+// A gnuplot warning is a failed figure: cmp_kappa_w's space-separated datablock under the comma
+// separator was "Skipping data file with no valid points" and the study's point, named in the
+// key, never appeared, while plot said "1 drawn, 0 failed".
+TEST(NoSilentSettings, AGnuplotWarningFailsTheFigure) {
+  fs::path dir = fresh_dir("plot_warning");
+  fs::create_directories(dir / "w");
+  std::ofstream(dir / "w" / "campaign.json") << "{\"name\": \"w\"}\n";
+  std::ofstream(dir / "w" / "results.csv") << "point,cell.w,seeds,kappa,kappa_err\n0,4,2,0.6,0.01\n1,8,2,0.5,0.01\n2,12,2,0.49,0.01\n";
+  auto good = run_hscell("plot cmp_kappa_w --no-pdf --data '" + (dir / "w").string() + "' --out '" + (dir / "f").string() + "'");
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_EQ(read_text(dir / "f" / "logs" / "cmp_kappa_w.log").find("warning"), std::string::npos);
+  // The same script with the old space-separated block.
+  fs::copy(fs::path(HSCELL_SOURCE_DIR) / "figures", dir / "scripts");
+  std::string gp = read_text(dir / "scripts" / "cmp_kappa_w.gp");
+  const std::string block = "6,0.51,0.01";
+  ASSERT_NE(gp.find(block), std::string::npos);
+  gp.replace(gp.find(block), block.size(), "6 0.51 0.01");
+  std::ofstream(dir / "scripts" / "cmp_kappa_w.gp", std::ios::trunc) << gp;
+  auto bad = run_hscell("plot cmp_kappa_w --no-pdf --data '" + (dir / "w").string() + "' --out '" + (dir / "g").string() +
+                        "' --scripts '" + (dir / "scripts").string() + "'");
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("gnuplot warned"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("no valid points"), std::string::npos) << bad.output;
   fs::remove_all(dir);
 }

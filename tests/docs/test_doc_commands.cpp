@@ -107,3 +107,4 @@ TEST(DocBlocks, ComparesNumbersAtTheirShownPrecision) {
 TEST(DocCommands, FittingReadme) { check_file("fitting/README.md"); }
 TEST(DocCommands, ContinuumReadme) { check_file("continuum/README.md"); }
 TEST(DocCommands, TopReadme) { check_file("README.md"); }
+TEST(DocCommands, FiguresReadme) { check_file("figures/README.md"); }
