@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
+#include "common/build_info.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/input_error.hpp"
@@ -56,7 +57,14 @@ int run_fit(const FitArgs& a) {
     throw InputError(a.data + ": " + e.what());
   }
   if (!a.quiet) std::cout << fitting::format_report(outcome, model, data, a.data);
-  if (!a.out.empty()) write_file_atomic(a.out, fitting::to_json(outcome, model, data).dump(2) + "\n");
+  if (!a.out.empty()) {
+    nlohmann::json j = fitting::to_json(outcome, model, data);
+    // Which hscell fitted which table: a fit in a figure is traced as the run behind it is.
+    j["data"] = a.data;
+    j["hscell_version"] = std::string(hscell_version());
+    j["git_commit"] = std::string(git_commit());
+    write_file_atomic(a.out, j.dump(2) + "\n");
+  }
   if (!outcome.ok()) {
     std::cerr << "hscell fit: " << outcome.failure << "\n";
     return 1;

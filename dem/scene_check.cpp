@@ -132,6 +132,9 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (s.output.trajectory_every < 0) bad("output.trajectory_every", "must be zero or positive");
   if (s.output.walls_every < 0) bad("output.walls_every", "must be zero or positive");
   if (s.output.snapshot_every < 0) bad("output.snapshot_every", "must be zero or positive");
+  if (!s.output.trajectory_ids.empty() && s.output.trajectory_every == 0)
+    bad("output.trajectory_ids", "names the particles of trajectory.csv, which output.trajectory_every = 0 does not write; "
+                                 "set output.trajectory_every (steps, free run)");
   non_negative("output.profile_x0", s.output.profile_x0);
   if (!(s.output.profile_x1 > s.output.profile_x0) || !std::isfinite(s.output.profile_x1))
     bad("output.profile_x1", "must be larger than output.profile_x0 = " + num(s.output.profile_x0) + ", is " +

@@ -68,6 +68,8 @@ TEST(NoSilentSettings, OutputKeysAProtocolCannotWriteAreRefusedNamingIt) {
   for (const Case& c : std::vector<Case>{
            {"--set output.trajectory_every=100", "output.trajectory_every: a pour (protocol = \"pour\") writes no trajectory"},
            {"--set output.walls_every=100", "output.walls_every: a pour (protocol = \"pour\") writes no walls.csv"},
+           {"'" + free_scene.string() + "' --set output.trajectory_every=0 --set output.trajectory_ids=[1]",
+            "output.trajectory_ids: names the particles of trajectory.csv, which output.trajectory_every = 0 does not write"},
            {"'" + free_scene.string() + "' --set output.snapshot_every=1",
             "output.snapshot_every: counts batches, which a free run (protocol = \"free\") has none of"},
        }) {

@@ -57,6 +57,10 @@ TEST_F(CliFit, CourrechFitsThetaOfWAndWritesTheContract) {
   for (const char* key : {"model", "params", "stderr", "covariance", "chi2", "dof", "aic", "converged", "iterations"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["model"], "courrech");
+  // Traced to the table and the code (issue 17).
+  EXPECT_EQ(j["data"], example("theta_w.csv"));
+  EXPECT_FALSE(j["hscell_version"].get<std::string>().empty());
+  EXPECT_FALSE(j["git_commit"].get<std::string>().empty());
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_EQ(j["dof"], 7);
   EXPECT_FALSE(j["errors_scaled"].get<bool>());
