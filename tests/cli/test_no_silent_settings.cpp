@@ -192,8 +192,10 @@ TEST(NoSilentSettings, SummaryCarriesVersionCommitAndSceneHash) {
   auto jb = nlohmann::json::parse(read_text(dir / "b" / "summary.json"));
   auto version = run_hscell("--version");
   EXPECT_NE(version.output.find(ja["hscell_version"].get<std::string>()), std::string::npos) << version.output;
-  // Built inside a git checkout: a whole commit id, perhaps marked dirty.
-  EXPECT_TRUE(std::regex_match(ja["git_commit"].get<std::string>(), std::regex("[0-9a-f]{40}(-dirty)?")))
+  // Built inside a git checkout: a whole commit id, perhaps marked dirty; from sources without
+  // git, "unknown".
+  const bool in_git = fs::exists(fs::path(HSCELL_SOURCE_DIR) / ".git");
+  EXPECT_TRUE(std::regex_match(ja["git_commit"].get<std::string>(), std::regex(in_git ? "[0-9a-f]{40}(-dirty)?" : "unknown")))
       << ja["git_commit"];
   EXPECT_TRUE(std::regex_match(ja["scene_hash"].get<std::string>(), std::regex("fnv1a64:[0-9a-f]{16}"))) << ja["scene_hash"];
   EXPECT_NE(ja["scene_hash"], jb["scene_hash"]);

@@ -1,4 +1,5 @@
-// The doc test: every command README.md and the part READMEs show with its output is run, in
+// The doc test: every command README.md and the part READMEs (fitting, continuum, figures,
+// campaigns; bench/README.md shows none with its output) show with its output is run, in
 // the order of the file, in a scratch folder that sees the repository's files, and its output
 // compared with the text (tests/docs/doc_blocks.hpp says how), so the text cannot drift from
 // what the program prints. The comparison itself is tested first, on the stale table that
@@ -108,3 +109,4 @@ TEST(DocCommands, FittingReadme) { check_file("fitting/README.md"); }
 TEST(DocCommands, ContinuumReadme) { check_file("continuum/README.md"); }
 TEST(DocCommands, TopReadme) { check_file("README.md"); }
 TEST(DocCommands, FiguresReadme) { check_file("figures/README.md"); }
+TEST(DocCommands, CampaignsReadme) { check_file("campaigns/README.md"); }
