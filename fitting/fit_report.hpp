@@ -1,5 +1,5 @@
 #pragma once
-// What `hscell fit` shows and writes: a readable table, the JSON of the contract (DESIGN.md),
+// What `hscell fit` shows and writes: a readable table, the JSON of the contract (fitting/README.md),
 // and the fitted curve as a CSV table for plotting.
 #include <nlohmann/json.hpp>
 #include <string>

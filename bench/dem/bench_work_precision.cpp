@@ -1,5 +1,5 @@
 // Run time against error for the time step and the integrator (the mission's "work-precision"):
-// the two-grain and grain-wall head-on collisions of PHYSICS.md, restitution and contact time
+// the two-grain and grain-wall head-on collisions of docs/physics.md, restitution and contact time
 // against their analytic values, for dt from t_c/10 to t_c/100 (and beyond), Verlet and
 // Gear-3, with the cost in steps per contact and measured time per collision.
 // Prints a table (CSV on stdout); bench/README.md holds the latest one.

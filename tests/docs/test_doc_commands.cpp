@@ -110,3 +110,33 @@ TEST(DocCommands, ContinuumReadme) { check_file("continuum/README.md"); }
 TEST(DocCommands, TopReadme) { check_file("README.md"); }
 TEST(DocCommands, FiguresReadme) { check_file("figures/README.md"); }
 TEST(DocCommands, CampaignsReadme) { check_file("campaigns/README.md"); }
+
+// A clone stands alone (issue 17): no text in the repository points to ../shared (the study's
+// notes beside the working copy, which a clone does not have), and every relative link of the
+// documentation leads to a file that is there.
+TEST(Docs, NothingPointsOutsideTheRepository) {
+  const fs::path root = HSCELL_SOURCE_DIR;
+  std::vector<std::string> offenders;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string name = it->path().filename().string();
+    if (it->is_directory() && (name == "build" || name == "runs" || name.rfind("build-", 0) == 0 || name.rfind(".", 0) == 0)) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_regular_file() || it->file_size() > 1000000 || name == "test_doc_commands.cpp") continue;
+    const std::string ext = it->path().extension().string();
+    if (ext != ".md" && ext != ".cpp" && ext != ".hpp" && ext != ".toml" && ext != ".gp" && ext != ".txt" && ext != ".sh")
+      continue;
+    if (slurp(it->path()).find("../shared") != std::string::npos) offenders.push_back(fs::relative(it->path(), root).string());
+  }
+  EXPECT_TRUE(offenders.empty()) << "points to ../shared: " << ::testing::PrintToString(offenders);
+
+  const std::regex link(R"(\]\(([^)#:\s]+)(#[^)]*)?\))");
+  for (const fs::path& doc : {root / "README.md", root / "docs" / "README.md", root / "docs" / "physics.md",
+                              root / "docs" / "measurements.md", root / "docs" / "outputs.md", root / "docs" / "study.md"}) {
+    ASSERT_TRUE(fs::exists(doc)) << doc;
+    const std::string text = slurp(doc);
+    for (auto m = std::sregex_iterator(text.begin(), text.end(), link); m != std::sregex_iterator(); ++m)
+      EXPECT_TRUE(fs::exists(doc.parent_path() / (*m)[1].str())) << doc << " links to missing " << (*m)[1].str();
+  }
+}
