@@ -4,6 +4,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/option_checks.hpp"
+#include "common/build_info.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/input_error.hpp"
@@ -55,7 +57,14 @@ int run_fit(const FitArgs& a) {
     throw InputError(a.data + ": " + e.what());
   }
   if (!a.quiet) std::cout << fitting::format_report(outcome, model, data, a.data);
-  if (!a.out.empty()) write_file_atomic(a.out, fitting::to_json(outcome, model, data).dump(2) + "\n");
+  if (!a.out.empty()) {
+    nlohmann::json j = fitting::to_json(outcome, model, data);
+    // Which hscell fitted which table: a fit in a figure is traced as the run behind it is.
+    j["data"] = a.data;
+    j["hscell_version"] = std::string(hscell_version());
+    j["git_commit"] = std::string(git_commit());
+    write_file_atomic(a.out, j.dump(2) + "\n");
+  }
   if (!outcome.ok()) {
     std::cerr << "hscell fit: " << outcome.failure << "\n";
     return 1;
@@ -78,7 +87,7 @@ void add_fit_command(CLI::App& app, int& exit_code) {
   sub->add_option("--curve", args->curve, "write the fitted curve as CSV here (x, y, y_stderr)");
   sub->add_option("--curve-points", args->curve_points, "points of the curve (default 200)")->check(CLI::Range(2, 1000000));
   sub->add_option("--method", args->method, "trust region: lm (default), lmaccel, dogleg, ddogleg, subspace2D");
-  sub->add_option("--max-iter", args->max_iterations, "iteration limit (default 2000)")->check(CLI::PositiveNumber);
+  sub->add_option("--max-iter", args->max_iterations, "iteration limit (default 2000)")->check(at_least_one("iterations"));
   sub->add_flag("--quiet", args->quiet, "print nothing on success");
   sub->callback([args, &exit_code] { exit_code = run_fit(*args); });
 }

@@ -27,6 +27,7 @@ struct SceneKey {
   std::string_view name;  // dotted path, e.g. "cell.w"
   std::variant<RealRef, IntRef, TextRef, BoolRef, Vec3Ref, IntListRef, ChoiceRef> ref;
   std::string_view choices;  // "a|b": the values of a choice (in its enum's order) or of a text key
+  std::string_view unit;     // in the units of docs/physics.md (d, m, g, t0 = sqrt(d/g)); "-": none
   std::string_view help;
 };
 
@@ -37,6 +38,8 @@ std::string_view choice_name(std::string_view choices, int index);
 const std::vector<SceneKey>& scene_keys();
 const SceneKey* find_scene_key(std::string_view name);
 std::vector<std::string> scene_key_names();
+// The value a key takes, as a user writes it: "number", "integer", "[x, y, z]", ...
+std::string_view scene_key_type(const SceneKey& key);
 // Names of the explicit-object arrays and their fields, for messages.
 inline constexpr std::string_view kParticleFields[] = {"x", "v", "omega", "diameter", "mass", "fixed"};
 inline constexpr std::string_view kPlaneFields[] = {"name", "point", "normal"};

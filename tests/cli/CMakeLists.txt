@@ -4,3 +4,5 @@ hscell_test(test_resume SOURCES test_resume.cpp LIBS hscell_common nlohmann_json
 add_dependencies(test_resume hscell)
 hscell_test(test_lammps_pour SOURCES test_lammps_pour.cpp LIBS hscell_common)
 add_dependencies(test_lammps_pour hscell)
+hscell_test(test_no_silent_settings SOURCES test_no_silent_settings.cpp LIBS hscell_dem nlohmann_json::nlohmann_json)
+add_dependencies(test_no_silent_settings hscell)

@@ -57,6 +57,10 @@ TEST_F(CliFit, CourrechFitsThetaOfWAndWritesTheContract) {
   for (const char* key : {"model", "params", "stderr", "covariance", "chi2", "dof", "aic", "converged", "iterations"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["model"], "courrech");
+  // Traced to the table and the code (issue 17).
+  EXPECT_EQ(j["data"], example("theta_w.csv"));
+  EXPECT_FALSE(j["hscell_version"].get<std::string>().empty());
+  EXPECT_FALSE(j["git_commit"].get<std::string>().empty());
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_EQ(j["dof"], 7);
   EXPECT_FALSE(j["errors_scaled"].get<bool>());
@@ -87,6 +91,25 @@ TEST_F(CliFit, JanssenFitsSigmaBOfNFromBatchesCsv) {
   EXPECT_NEAR(j["params"]["y_sat"].get<double>(), 3.2, 3 * j["stderr"]["y_sat"].get<double>());
   EXPECT_NEAR(j["params"]["l"].get<double>(), 28.0, 3 * j["stderr"]["l"].get<double>());
   EXPECT_EQ(hscell("janssen --data " + example("batches.csv") + " --x N --y sigma_b").exit_code, 0);
+}
+
+// Issue 17: the same table as a spreadsheet writes it (byte-order mark, every field quoted,
+// CRLF) fits to the same numbers; it used to say "no column 'N' (did you mean '"N"'?)".
+TEST_F(CliFit, QuotedHeadersAndAByteOrderMarkFitLikeThePlainTable) {
+  hscell::CsvTable plain = hscell::CsvTable::read(example("batches.csv"));
+  std::string quoted = "\xEF\xBB\xBF";
+  for (std::size_t j = 0; j < plain.columns().size(); ++j) quoted += (j ? ",\"" : "\"") + plain.columns()[j] + "\"";
+  quoted += "\r\n";
+  for (std::size_t i = 0; i < plain.rows(); ++i) {
+    for (std::size_t j = 0; j < plain.columns().size(); ++j) quoted += (j ? ",\"" : "\"") + hscell::format_double(plain.at(i, j)) + "\"";
+    quoted += "\r\n";
+  }
+  std::ofstream(dir_ / "quoted.csv", std::ios::binary) << quoted;
+  CliRun a = hscell("janssen-sqrt --data " + example("batches.csv") + " --x N --y sigma_b --out " + (dir_ / "a.json").string());
+  CliRun b = hscell("janssen-sqrt --data " + (dir_ / "quoted.csv").string() + " --x N --y sigma_b --out " + (dir_ / "b.json").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(json("a.json")["params"], json("b.json")["params"]);
 }
 
 TEST_F(CliFit, UnknownColumnIsExit2NamingIt) {
