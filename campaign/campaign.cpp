@@ -13,6 +13,7 @@
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
+#include "common/toml_limits.hpp"
 #include "dem/io/scene_keys.hpp"
 #include "dem/io/scene_toml.hpp"
 #include "dem/scene_check.hpp"
@@ -210,6 +211,7 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
                             std::size_t max_cases) {
   const std::string source = file.string();
   toml::table root;
+  check_toml_limits(text, source);
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
@@ -241,6 +243,7 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
       } catch (const InputError& err) {
         throw_input_error(place(source, e), err.what());
       }
+      check_toml_limits(part_text, (dir / *p).string());
       try {
         if (toml::parse(part_text, (dir / *p).string()).contains("include"))
           throw_input_error(place(source, e), "'" + *p + "' includes campaigns itself (one level only)");

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -18,6 +19,7 @@
 #include "campaign/mpi_runner.hpp"
 #include "campaign/results.hpp"
 #include "common/atomic_file.hpp"
+#include "common/folder_lock.hpp"
 #include "common/input_error.hpp"
 
 namespace hscell::campaign {
@@ -169,7 +171,7 @@ void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector
     << "if [ -f \"$CASE_DIR/checkpoint.bin\" ] && cmp -s \"$CASE_DIR/input.toml\" \"$CASE_DIR/scene.toml\"; then\n"
     << "  exec " << shell_quote(exe.string()) << " run --resume \"$CASE_DIR\" --or-restart --quiet --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n"
     << "fi\n"
-    << "exec " << shell_quote(exe.string()) << " run \"$CASE_DIR/input.toml\" --out \"$CASE_DIR\" --quiet --threads "
+    << "exec " << shell_quote(exe.string()) << " run \"$CASE_DIR/input.toml\" --out \"$CASE_DIR\" --overwrite --quiet --threads "
     << "\"${SLURM_CPUS_PER_TASK:-1}\"\n";
   write_file_atomic(dir / "cases.sbatch", a.str());
   std::ostringstream g;
@@ -223,9 +225,15 @@ int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
 
   std::vector<std::size_t> todo;
   std::map<CaseState, int> count;
+  // One campaign at a time in a folder (its cases have their own locks, common/folder_lock.hpp).
+  std::optional<FolderLock> lock;
   if (root) {
-    fs::create_directories(out);
-    for (const Part& p : parts) write_campaign_json(p, jobs, o);
+    // A dry run only looks: it writes nothing, not even campaign.json.
+    if (!o.dry_run) {
+      fs::create_directories(out);
+      lock.emplace(out, "--out");
+      for (const Part& p : parts) write_campaign_json(p, jobs, o);
+    }
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       CaseState st = case_state(jobs[i].dir, jobs[i].scene_text);
       count[st]++;

@@ -18,6 +18,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/input_error.hpp"
+#include "common/parent_watch.hpp"
 #include "dem/io/checkpoint.hpp"
 #include "dem/io/scene_toml.hpp"
 
@@ -99,8 +100,9 @@ CaseCommand hscell_run_command(const fs::path& hscell_exe) {
     if (resumes_from_checkpoint(job))
       return std::vector<std::string>{hscell_exe.string(), "run",     "--resume", job.dir.string(), "--or-restart",
                                       "--quiet",          "--threads", t};
+    // --overwrite: the campaign has judged the folder (case_state) and clears what it reruns.
     return std::vector<std::string>{hscell_exe.string(), "run", (job.dir / "input.toml").string(), "--out",
-                                    job.dir.string(), "--quiet", "--threads", t};
+                                    job.dir.string(), "--overwrite", "--quiet", "--threads", t};
   };
 }
 
@@ -114,8 +116,13 @@ pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
   posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  // A child run ends with the campaign (common/parent_watch.hpp).
+  std::vector<std::string> env = environment_for_child();
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
-  int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
+  int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
   return pid;

@@ -7,6 +7,7 @@
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/input_error.hpp"
+#include "common/output_path.hpp"
 #include "fitting/fit.hpp"
 #include "fitting/fit_report.hpp"
 #include "fitting/models.hpp"
@@ -35,6 +36,8 @@ std::vector<double> column_of(const CsvTable& t, const std::string& name, const 
 
 int run_fit(const FitArgs& a) {
   fitting::Model model = fitting::model_by_name(a.model);  // InputError names an unknown model
+  if (!a.out.empty()) check_output_file(a.out, "--out");
+  if (!a.curve.empty()) check_output_file(a.curve, "--curve");
   fitting::FitOptions options;
   options.solver.trust_region = fitting::parse_trust_region(a.method);
   options.solver.max_iterations = a.max_iterations;

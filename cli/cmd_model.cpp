@@ -12,6 +12,7 @@
 #include "common/csv_table.hpp"
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
+#include "common/output_path.hpp"
 #include "continuum/dem_run.hpp"
 #include "continuum/depth_profile.hpp"
 #include "continuum/heap_model.hpp"
@@ -47,6 +48,7 @@ struct ModelArgs {
   std::string kappa_table;
   std::string method = "bdf";
   double rtol = 1e-10, atol = 0;
+  bool atol_given = false;
   std::string out;
   bool quiet = false;
 };
@@ -86,6 +88,27 @@ void check_flags_apply(const CLI::App& sub, const std::string& model) {
   }
 }
 
+constexpr double kMaxAtolFraction = 1e-3;
+// Friction coefficients and stress ratios are of order one; past this a value is a typo, and
+// --mu_w 1e308 ended in a solver failure (exit 1) instead of a message.
+constexpr double kMaxCoefficient = 100.0;
+constexpr int kMaxPoints = 1000000;
+
+// The flags every model reads, checked before any work as scene keys are.
+void check_common_args(const CLI::App& sub, const ModelArgs& a) {
+  if (!a.out.empty()) check_output_file(a.out, "--out");
+  if (a.points < 1 || a.points > kMaxPoints)
+    throw_input_error("--points", "must be between 1 and " + std::to_string(kMaxPoints) + ", got " + std::to_string(a.points));
+  for (const auto& [flag, v] : {std::pair{"--mu_w", a.mu_w}, std::pair{"--kappa", a.kappa}})
+    if (sub.count(flag) && !(v >= 0.0 && v <= kMaxCoefficient))
+      throw_input_error(flag, "must be between 0 and " + format_double(kMaxCoefficient) + ", got " + format_double(v));
+  for (const auto& [flag, v] : {std::pair{"--rho", a.rho}, std::pair{"--g", a.g}, std::pair{"--depth", a.depth},
+                                std::pair{"--w", a.w}, std::pair{"--a", a.a}, std::pair{"--b", a.b},
+                                std::pair{"--length", a.length}, std::pair{"--n-max", a.n_max}})
+    if (sub.count(flag)) hc::require_positive(flag, v);
+  if (sub.count("--z0")) hc::require_non_negative("--z0", a.z0);
+}
+
 hc::SolverOptions solver_options(const ModelArgs& a, double stress_scale) {
   hc::SolverOptions opt;
   if (a.method == "bdf") opt.method = hc::Method::bdf;
@@ -94,9 +117,15 @@ hc::SolverOptions solver_options(const ModelArgs& a, double stress_scale) {
                                           did_you_mean(a.method, {"bdf", "adams"}));
   if (!(a.rtol >= 1e-15 && a.rtol < 1.0)) throw_input_error("--rtol", "must be in [1e-15, 1), got " + format_double(a.rtol));
   opt.rtol = a.rtol;
+  // An atol as large as the stresses lets the solver step over the whole profile: at 1e300 it
+  // came out 13% wrong with exit 0.
+  if (a.atol_given && !(a.atol > 0.0 && a.atol <= kMaxAtolFraction * stress_scale))
+    throw_input_error("--atol", "must be positive and at most " + format_double(kMaxAtolFraction) +
+                                    " of the model's stress scale (" + format_double(stress_scale) + "), got " +
+                                    format_double(a.atol));
   // Default atol: a thousandth of rtol on the model's stress scale, so relative accuracy holds
   // down to small stresses near the free surface without chasing zero.
-  opt.atol = a.atol > 0 ? a.atol : 1e-3 * a.rtol * stress_scale;
+  opt.atol = a.atol_given ? a.atol : 1e-3 * a.rtol * stress_scale;
   return opt;
 }
 
@@ -264,6 +293,7 @@ int run_model(const CLI::App& sub, const ModelArgs& a) {
     throw_input_error("model", "unknown model '" + a.model + "'" + did_you_mean(a.model, models) +
                                    "; models are column, slab, hydrostatic, heap");
   check_flags_apply(sub, a.model);
+  check_common_args(sub, a);
   if (a.model == "heap") return run_heap(sub, a);
   return run_depth_model(sub, a);
 }
@@ -301,7 +331,10 @@ void add_model_command(CLI::App& app, int& exit_code) {
   sub->add_option("--atol", args->atol, "absolute tolerance in stress units (default 1e-3 rtol rho g l)");
   sub->add_option("--out", args->out, "CSV file (default: standard output)");
   sub->add_flag("--quiet", args->quiet, "no summary line on standard error");
-  sub->callback([sub, args, &exit_code] { exit_code = run_model(*sub, *args); });
+  sub->callback([sub, args, &exit_code] {
+    args->atol_given = sub->count("--atol") > 0;
+    exit_code = run_model(*sub, *args);
+  });
 }
 
 }  // namespace hscell::cli

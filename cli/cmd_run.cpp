@@ -6,19 +6,26 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "cli/commands.hpp"
 #include "common/atomic_file.hpp"
+#include "common/folder_lock.hpp"
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
+#include "common/parent_watch.hpp"
 #include "common/progress.hpp"
+#include "dem/io/batch_digest.hpp"
 #include "dem/io/checkpoint.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
 #include "dem/io/profile_output.hpp"
+#include "dem/io/run_folder.hpp"
 #include "dem/io/scene_particles.hpp"
 #include "dem/io/snapshots.hpp"
 #include "dem/io/scene_toml.hpp"
 #include "dem/pour/pour_protocol.hpp"
+#include "dem/run_cost.hpp"
 #include "dem/scene_check.hpp"
 #include "dem/scene_world.hpp"
 
@@ -28,7 +35,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace hscell::dem;
 
-// Set by SIGINT/SIGTERM; the run stops after the current step and writes what it has. A signal
+// Set by SIGINT, SIGTERM and SIGHUP (a closed terminal or ssh session); the run stops after the current step and writes what it has. A signal
 // handler can only reach a static object.
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
@@ -42,10 +49,26 @@ struct RunOptions {
   std::vector<std::string> sets;
   int threads = 0;
   bool quiet = false;
+  bool force = false;
+  bool overwrite = false;
 };
+
+// Whether a scene text sets no key at all (empty, blank or comments only).
+bool sets_no_key(const std::string& text) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos && line[first] != '#') return false;
+  }
+  return true;
+}
 
 Scene resolve_scene(const RunOptions& o) {
   Scene s = o.scene_file.empty() ? Scene{} : load_scene_file(o.scene_file);
+  // An empty file is a legal scene, but more often a mistake than a wish for the default pour.
+  if (!o.scene_file.empty() && sets_no_key(read_input_file(o.scene_file, "scene file")))
+    std::cerr << "hscell: note: " << o.scene_file << " sets no key: running the built-in default scene (a pour of "
+              << s.pour.grains << " grains)\n";
   resolve_defaults(s);
   for (const auto& a : o.sets) apply_override(s, a);
   for (const auto& w : validate_scene(s)) std::cerr << "hscell: warning: " << w << "\n";
@@ -97,8 +120,13 @@ bool usable_checkpoint(const fs::path& dir, const Scene& s, const std::vector<Pa
 }
 
 int run_scene(const RunOptions& o) {
+  if (!end_with_parent_if_asked()) {
+    std::cerr << "hscell: the campaign that started this run has ended; not starting\n";
+    return 1;
+  }
   const bool resuming = !o.resume_dir.empty();
   if (o.or_restart && !resuming) throw_input_error("--or-restart", "goes with --resume DIR");
+  if (resuming && o.overwrite) throw_input_error("--overwrite", "starts a run afresh: it does not go with --resume");
   if (resuming && (!o.scene_file.empty() || !o.sets.empty() || !o.out.empty()))
     throw_input_error("--resume", "continues a run folder as it is: give no scene, --set or --out with it");
   if (resuming && !fs::exists(fs::path(o.resume_dir) / "scene.toml"))
@@ -108,15 +136,20 @@ int run_scene(const RunOptions& o) {
   Scene s = resolve_scene(so);
   if (!s.particles_from.empty()) s.particles_from = fs::absolute(s.particles_from).string();
   const std::vector<ParticleSpec> particles = scene_particles(s);
+  check_run_cost(s, particles.size() - s.particles.size(), o.force);
   fs::path dir = resuming      ? fs::path(o.resume_dir)
                  : o.out.empty() ? fs::path("runs") / (o.scene_file.empty() ? "default" : fs::path(o.scene_file).stem())
                                  : fs::path(o.out);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw_input_error("--out " + dir.string(), "cannot create the folder: " + ec.message());
+  // Held until the process ends: no second run writes into this folder meanwhile.
+  const FolderLock lock(dir, resuming ? "--resume" : "--out");
+  remove_orphan_temporaries(dir);
   if (!resuming) {
-    write_file_atomic(dir / "scene.toml", scene_to_toml(s));
-    fs::remove(dir / kCheckpointFile, ec);
+    const std::string scene_text = scene_to_toml(s);
+    prepare_fresh_run_folder(dir, scene_text, o.overwrite);
+    write_file_atomic(dir / "scene.toml", scene_text);
   }
   if (o.threads > 0) omp_set_num_threads(o.threads);
   if (resuming && o.or_restart && fs::exists(dir / kCheckpointFile)) {
@@ -131,6 +164,7 @@ int run_scene(const RunOptions& o) {
   g_stop = false;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);
   Progress progress(Progress::detect(o.quiet));
   World world = make_world(s, particles);
 
@@ -151,6 +185,14 @@ int run_scene(const RunOptions& o) {
   if (resuming && fs::exists(ck)) {
     CheckpointProgress cp = read_checkpoint(ck, s, world, pour);
     outputs.resume(cp.batch_rows, cp.last);
+    if (cp.rows_digest && *cp.rows_digest != batch_rows_digest(outputs.table(), cp.batch_rows))
+      throw_input_error((dir / "batches.csv").string(), "its first " + std::to_string(cp.batch_rows) +
+                                                            " rows are not those the checkpoint was written after (edited?)");
+    // A finished pour resumed once rewrote its summary.json (with "walls": null): leave it be.
+    if (run_is_complete(dir)) {
+      std::cerr << "hscell: " << dir.string() << " holds a complete pour: nothing to resume, nothing changed\n";
+      return 0;
+    }
     std::cerr << "hscell: resuming " << dir.string() << " at t = " << world.time() << " after " << cp.batch_rows
               << " batches\n";
   } else if (resuming) {
@@ -161,7 +203,7 @@ int run_scene(const RunOptions& o) {
   double last_checkpoint = 0.0;
   auto on_checkpoint = [&](const World& w, const PourProtocol& pp, bool batch_end, bool stopping) {
     if (!batch_end && !stopping && elapsed() - last_checkpoint < o.checkpoint_seconds) return;
-    write_checkpoint(ck, s, w, pp, {outputs.rows(), outputs.last_record()});
+    write_checkpoint(ck, s, w, pp, {outputs.rows(), outputs.last_record(), batch_rows_digest(outputs.table(), outputs.rows())});
     last_checkpoint = elapsed();
   };
   bool complete = pour.run(
@@ -208,6 +250,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_option("--out", opts->out, "output folder (default runs/<scene name>)");
   sub->add_option("--set", opts->sets, "override a scene key: --set key=value (repeatable)");
   sub->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  sub->add_flag("--force", opts->force,
+                "run a scene past the soft cost limits (particles, batch size, time steps); never past the machine's memory");
+  sub->add_flag("--overwrite", opts->overwrite,
+                "start afresh in an --out folder that holds another run's files (they are removed first)");
   sub->add_flag("--quiet", opts->quiet, "no progress display (the result table is still printed)");
   sub->callback([opts, &exit_code] { exit_code = run_scene(*opts); });
 }

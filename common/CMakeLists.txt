@@ -6,6 +6,10 @@ add_library(hscell_common
   csv_table.cpp
   input_file.cpp
   progress.cpp
+  toml_limits.cpp
+  output_path.cpp
+  folder_lock.cpp
+  parent_watch.cpp
 )
 target_include_directories(hscell_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hscell_common PUBLIC nlohmann_json::nlohmann_json)

@@ -6,6 +6,8 @@
 #include <toml++/toml.h>
 
 #include "common/input_error.hpp"
+#include "common/input_file.hpp"
+#include "common/toml_limits.hpp"
 
 namespace hscell::continuum {
 namespace {
@@ -49,7 +51,9 @@ DemRun read_dem_run(const std::filesystem::path& dir) {
   const fs::path scene_path = dir / "scene.toml";
   if (fs::exists(scene_path)) {
     try {
-      toml::table scene = toml::parse_file(scene_path.string());
+      const std::string text = read_input_file(scene_path, "scene file");
+      check_toml_limits(text, scene_path.string());
+      toml::table scene = toml::parse(text, scene_path.string());
       w = toml_number(scene, "cell.w");
       mu_w = toml_number(scene, "wall.mu");
     } catch (const toml::parse_error& e) {

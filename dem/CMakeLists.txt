@@ -15,6 +15,7 @@ target_link_libraries(hscell_dem PUBLIC hscell_common Eigen3::Eigen tomlplusplus
 # The scene and its edges: TOML, outputs, protocols.
 target_sources(hscell_dem PRIVATE
   scene_check.cpp
+  run_cost.cpp
   scene_world.cpp
   io/scene_keys.cpp
   io/scene_toml.cpp
@@ -24,6 +25,8 @@ target_sources(hscell_dem PRIVATE
   io/scene_particles.cpp
   io/snapshots.cpp
   io/checkpoint.cpp
+  io/run_folder.cpp
+  io/batch_digest.cpp
 )
 
 # The study's pour protocol.

@@ -10,9 +10,9 @@ namespace hscell::dem {
 
 // Largest overlap, as a fraction of the smaller diameter, that explicit particles may have with
 // each other or with a wall. Resting contacts overlap by F / k_n: 5e-4 d for one grain's weight,
-// up to 0.035 d at the walls of a settled 10 000-grain pile (k_n = 2000); more than a tenth of a
-// diameter is no pile but a mistake.
-inline constexpr double kMaxInitialOverlap = 0.1;
+// up to 0.035 d at the walls of a settled 10 000-grain pile (k_n = 2000); more than 5% of a
+// diameter (README) is no pile but a mistake: a grain at 9.9% was launched with kinetic energy 0.17.
+inline constexpr double kMaxInitialOverlap = 0.05;
 
 // Fills the defaults that depend on other keys (kt = 2/7 kn where unset).
 void resolve_defaults(Scene& s);

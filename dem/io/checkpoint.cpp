@@ -16,7 +16,8 @@ namespace {
 constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
 // 2: the protocol's tag after the scene hash, the World before the protocol's part.
 // 3: the World's sleep state after the integrator's; BatchRecord::asleep.
-constexpr std::uint32_t kVersion = 3;
+// 4: a pour's digest of the batches.csv rows it covers, after the protocol's part.
+constexpr std::uint32_t kVersion = 4;
 // Still read: a run started before sleeping grains existed goes on with a newer hscell.
 constexpr std::uint32_t kOldestReadable = 2;
 enum class Kind : std::uint32_t { pour = 1, free = 2 };
@@ -100,6 +101,7 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
     out.pod(progress.last.has_value());
     out.pod(progress.last.value_or(BatchRecord{}));
     pour.save(out);
+    out.pod(progress.rows_digest.value_or(0));
   });
 }
 
@@ -111,6 +113,7 @@ CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scen
     const BatchRecord last = version >= 3 ? in.pod<BatchRecord>() : read_batch_record_v2(in);
     if (has_last) p.last = last;
     pour.load(in);
+    if (version >= 4) p.rows_digest = in.pod<std::uint64_t>();
   });
   return p;
 }

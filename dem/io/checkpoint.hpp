@@ -20,6 +20,8 @@ inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 struct CheckpointProgress {
   std::size_t batch_rows = 0;
   std::optional<BatchRecord> last;
+  // batch_rows_digest (dem/io/batch_digest.hpp) of those rows; none in checkpoints before version 4.
+  std::optional<std::uint64_t> rows_digest;
 };
 
 void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const PourProtocol& pour,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <numbers>
 #include <sstream>
 
@@ -69,6 +70,31 @@ void insert_atom(std::map<long, std::pair<ParticleSpec, std::size_t>>& atoms, lo
   if (!fresh) throw_input_error(where, "atom id " + std::to_string(id) + " appears twice (first at line " + std::to_string(it->second.second) + ")");
 }
 
+// A count a header declares ("960 atoms", ITEM: NUMBER OF ATOMS): a whole number no larger than
+// hscell can index (99999999999 and -5 were once accepted and never compared with the body).
+constexpr double kMaxAtoms = 2e9;
+std::size_t atom_count(const std::string& s, const std::string& where) {
+  const double v = number(s, where);
+  if (!(v >= 0.0) || v != std::floor(v)) throw_input_error(where, "atom count '" + s + "' is not a whole number >= 0");
+  if (v > kMaxAtoms) throw_input_error(where, "atom count " + s + " is more than the " + f17(kMaxAtoms) + " hscell can index");
+  return static_cast<std::size_t>(v);
+}
+
+// What the header declared against what the body holds: a file cut short (a copy interrupted, a
+// disk full) must not run with the atoms that happen to be left.
+void check_count(std::size_t declared, std::size_t found, const std::string& where, const std::string& what) {
+  if (declared != found)
+    throw_input_error(where, "the header declares " + std::to_string(declared) + " atoms, " + what + " has " +
+                                 std::to_string(found) + " (is the file truncated?)");
+}
+
+// Every file LAMMPS or hscell writes ends with a newline; one that does not was cut mid-line,
+// where a cut number ("0.5" -> "0.") can still parse.
+void check_complete_last_line(const std::string& text, const std::string& file, std::size_t lines) {
+  if (!text.empty() && text.back() != '\n')
+    throw_input_error(file + ":" + std::to_string(lines), "the last line has no end of line (is the file truncated?)");
+}
+
 std::vector<ParticleSpec> in_id_order(const std::map<long, std::pair<ParticleSpec, std::size_t>>& atoms) {
   std::vector<ParticleSpec> out;
   out.reserve(atoms.size());
@@ -82,6 +108,10 @@ std::vector<ParticleSpec> parse_lammps_data(const std::string& text, const std::
   std::map<long, std::pair<ParticleSpec, std::size_t>> atoms;
   std::string section;
   std::size_t lineno = 0;
+  std::optional<std::size_t> declared;  // the header's "N atoms"
+  std::string declared_where = file;
+  std::size_t velocities = 0;
+  bool has_velocities = false;
   while (std::getline(in, line)) {
     ++lineno;
     std::string where = file + ":" + std::to_string(lineno);
@@ -89,7 +119,14 @@ std::vector<ParticleSpec> parse_lammps_data(const std::string& text, const std::
     std::string body = line.substr(0, hash);
     auto w = words(body);
     if (w.empty()) continue;
+    // In the header (after the title line, before any section): "N atoms".
+    if (lineno > 1 && section != "Atoms" && section != "Velocities" && section != "Masses" && w.size() == 2 && w[1] == "atoms") {
+      declared = atom_count(w[0], where);
+      declared_where = where;
+      continue;
+    }
     if (w[0] == "Atoms" || w[0] == "Velocities" || w[0] == "Masses") {
+      if (w[0] == "Velocities") has_velocities = true;
       section = w[0];
       if (w[0] == "Atoms" && hash != std::string::npos && line.find("sphere", hash) == std::string::npos)
         throw_input_error(where, "only atom_style sphere data files are read (Atoms # sphere)");
@@ -100,17 +137,23 @@ std::vector<ParticleSpec> parse_lammps_data(const std::string& text, const std::
       continue;
     }
     if (section == "Atoms") {
-      if (w.size() < 7) throw_input_error(where, "an Atoms line needs id type diameter density x y z");
+      if (w.size() != 7 && w.size() != 10)
+        throw_input_error(where, "an Atoms line needs id type diameter density x y z (and optionally ix iy iz), this one has " +
+                                     std::to_string(w.size()) + " values");
       ParticleSpec p;
       long id = atom_id(w[0], where);
-      p.fixed = number(w[1], where) == 2.0;
+      const double type = number(w[1], where);
+      if (type != 1.0 && type != 2.0) throw_input_error(where, "atom type '" + w[1] + "' must be 1 (moving) or 2 (fixed)");
+      p.fixed = type == 2.0;
       p.diameter = number(w[2], where);
       double density = number(w[3], where);
       p.mass = density * std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;
       p.x = {number(w[4], where), number(w[5], where), number(w[6], where)};
       insert_atom(atoms, id, p, lineno, where);
     } else if (section == "Velocities") {
-      if (w.size() < 7) throw_input_error(where, "a Velocities line needs id vx vy vz wx wy wz");
+      if (w.size() != 7)
+        throw_input_error(where, "a Velocities line needs id vx vy vz wx wy wz, this one has " + std::to_string(w.size()) + " values");
+      ++velocities;
       long id = atom_id(w[0], where);
       auto it = atoms.find(id);
       if (it == atoms.end()) throw_input_error(where, "velocity for unknown atom " + w[0]);
@@ -119,6 +162,10 @@ std::vector<ParticleSpec> parse_lammps_data(const std::string& text, const std::
     }
   }
   if (atoms.empty()) throw_input_error(file, "no atoms found (expected an Atoms # sphere section)");
+  if (!declared) throw_input_error(file, "no 'N atoms' line in the header");
+  check_complete_last_line(text, file, lineno);
+  check_count(*declared, atoms.size(), declared_where, "the Atoms section");
+  if (has_velocities) check_count(*declared, velocities, declared_where, "the Velocities section");
   return in_id_order(atoms);
 }
 
@@ -128,12 +175,35 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
   std::vector<std::string> cols;
   std::map<long, std::pair<ParticleSpec, std::size_t>> last, current;
   std::size_t lineno = 0;
-  bool in_atoms = false;
+  bool in_atoms = false, count_next = false;
+  std::size_t declared = 0;  // ITEM: NUMBER OF ATOMS of the snapshot being read
+  bool has_declared = false;
+  std::string declared_where = file;
+  // A snapshot is complete when it holds as many rows as its header declared.
+  auto close_snapshot = [&] {
+    if (current.empty() && !has_declared) return;
+    if (!has_declared) throw_input_error(file, "a snapshot without ITEM: NUMBER OF ATOMS");
+    check_count(declared, current.size(), declared_where, "its ITEM: ATOMS section");
+  };
   while (std::getline(in, line)) {
     ++lineno;
+    if (count_next) {
+      const auto w = words(line);
+      declared_where = file + ":" + std::to_string(lineno);
+      if (w.size() != 1) throw_input_error(declared_where, "ITEM: NUMBER OF ATOMS must be followed by one count");
+      declared = atom_count(w[0], declared_where);
+      has_declared = true;
+      count_next = false;
+      continue;
+    }
     if (line.rfind("ITEM:", 0) == 0) {
       in_atoms = line.rfind("ITEM: ATOMS", 0) == 0;
-      if (line.rfind("ITEM: TIMESTEP", 0) == 0 && !current.empty()) last.swap(current), current.clear();
+      if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
+        close_snapshot();
+        if (!current.empty()) last.swap(current), current.clear();
+        has_declared = false;
+      }
+      count_next = line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0;
       if (in_atoms) {
         cols = words(line.substr(11));
         current.clear();
@@ -171,6 +241,8 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
     if (id < 0 || !has_x) throw_input_error(where, "a dump needs the columns id x y z");
     insert_atom(current, id, p, lineno, where);
   }
+  check_complete_last_line(text, file, lineno);
+  close_snapshot();
   if (!current.empty()) last.swap(current);
   if (last.empty()) throw_input_error(file, "no ITEM: ATOMS snapshot found");
   return in_id_order(last);

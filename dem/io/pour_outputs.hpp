@@ -29,6 +29,7 @@ class PourOutputs {
   void write_summary(const nlohmann::json& engine, bool complete) const;
   bool empty() const { return !last_; }
   const BatchRecord& last() const { return *last_; }
+  const CsvTable& table() const { return table_; }
 
  private:
   std::filesystem::path dir_;

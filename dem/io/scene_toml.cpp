@@ -9,6 +9,7 @@
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
 #include "common/input_file.hpp"
+#include "common/toml_limits.hpp"
 #include "dem/io/scene_keys.hpp"
 #include "dem/scene_check.hpp"
 
@@ -216,6 +217,7 @@ std::string toml_string(const std::string& s) {
 Scene load_scene_text(const std::string& text, const std::string& source) {
   Scene s;
   toml::table t;
+  check_toml_limits(text, source);
   try {
     t = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
@@ -227,7 +229,12 @@ Scene load_scene_text(const std::string& text, const std::string& source) {
 }
 
 Scene load_scene_file(const std::filesystem::path& path) {
-  return load_scene_text(read_input_file(path, "scene file"), path.string());
+  Scene s = load_scene_text(read_input_file(path, "scene file"), path.string());
+  // A file named in a scene is found beside the scene, as LAMMPS's include and CMake do, not in
+  // whatever folder the run was started from.
+  if (!s.particles_from.empty() && std::filesystem::path(s.particles_from).is_relative())
+    s.particles_from = std::filesystem::absolute(path.parent_path() / s.particles_from).lexically_normal().string();
+  return s;
 }
 
 void apply_override(Scene& scene, const std::string& assignment) {
@@ -239,6 +246,7 @@ void apply_override(Scene& scene, const std::string& assignment) {
   std::string where = "--set " + assignment;
   if (!sk) unknown_key(key, where);
   toml::table t;
+  check_toml_limits("v = " + value, where);
   try {
     t = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {

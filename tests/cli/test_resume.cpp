@@ -23,39 +23,6 @@ const std::string kPour =
     " --set pour.grains=120 --set pour.batch=30 --set cell.length=20 --set cell.height=15"
     " --set pour.min_settle_time=0.5 --checkpoint-every 0.05 --quiet";
 
-// Starts hscell in the background and returns its pid.
-pid_t start_hscell(const std::string& args) {
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    std::string cmd = std::string("exec '") + HSCELL_BINARY + "' " + args + " > /dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
-}
-
-int signal_and_wait(pid_t pid, int sig) {
-  ::kill(pid, sig);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return status;
-}
-
-// Starts hscell in the background, sends it `sig` after `seconds` and returns its wait status.
-int run_and_signal(const std::string& args, double seconds, int sig) {
-  const pid_t pid = start_hscell(args);
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  return signal_and_wait(pid, sig);
-}
-
-// The same, the signal sent as soon as `file` exists (a run's first checkpoint, say): the
-// moment does not depend on how fast the binary starts (under the sanitizers, slowly).
-int run_and_signal_once(const std::string& args, const fs::path& file, int sig) {
-  const pid_t pid = start_hscell(args);
-  for (int i = 0; i < 60000 && !fs::exists(file); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  return signal_and_wait(pid, sig);
-}
-
 void run_and_kill(const std::string& args, double seconds) { run_and_signal(args, seconds, SIGKILL); }
 
 // Runs `start` into folder d, killed at a random moment; then resumes it, killing every other

@@ -13,4 +13,5 @@ hscell_test(test_dem_physics SOURCES
   test_threads.cpp
   test_sleep.cpp
   test_watchdog.cpp
+  test_lammps_truncation.cpp
   LIBS hscell_dem)

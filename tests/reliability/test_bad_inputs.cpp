@@ -126,6 +126,8 @@ TEST_F(BadInput, FitTablesAreRefusedWithFileLineAndColumn) {
 TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
   const std::string head =
       "LAMMPS data file\n\n2 atoms\n2 atom types\n\n-50 50 xlo xhi\n-50 50 ylo yhi\n-50 50 zlo zhi\n\n";
+  const std::string one_atom_head =
+      "LAMMPS data file\n\n1 atoms\n2 atom types\n\n-50 50 xlo xhi\n-50 50 ylo yhi\n-50 50 zlo zhi\n\n";
   for (const Case& c : std::vector<Case>{
            {"truncated Atoms line", head + "Atoms # sphere\n\n1 1 1 1.9098593171027443 0 0 0.5\n2 1 1 1.90985",
             {"grains.data:13", "an Atoms line needs id type diameter density x y z"}},
@@ -136,7 +138,7 @@ TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
             {"grains.data:13", "'zero' is not a number"}},
            {"velocity of no atom", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n\nVelocities\n\n7 0 0 0 0 0 0\n",
             {"grains.data:16", "velocity for unknown atom 7"}},
-           {"grain below the floor", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 -2.0\n",
+           {"grain below the floor", one_atom_head + "Atoms # sphere\n\n1 1 1 1.9 0 0 -2.0\n",
             {"particles.from", "grains.data", "outside the cell"}},
            {"overlapping grains", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 1 1 1.9 0.2 0 0.5\n",
             {"particles.from", "grains.data", "overlaps"}},
@@ -190,4 +192,66 @@ TEST_F(BadInput, TheGoodVersionsAreAccepted) {
   auto f = run_hscell("fit janssen --data " + q(csv) + " --x N --y sigma_b --out " + q(dir_ / "fit.json") + " --quiet");
   EXPECT_EQ(f.exit_code, 0) << f.output;
   EXPECT_TRUE(fs::exists(dir_ / "fit.json"));
+}
+
+// Issue 19: a header count never compared with the body let a truncated file run with 52 of 960
+// atoms and a cut coordinate, exit 0; 99999999999 and -5 atoms were accepted.
+TEST_F(BadInput, LammpsFilesCutShortOrMiscountedAreRefused) {
+  auto head = [](const std::string& count) {
+    return "LAMMPS data file\n\n" + count + " atoms\n2 atom types\n\n-50 50 xlo xhi\n-50 50 ylo yhi\n-50 50 zlo zhi\n\n";
+  };
+  const std::string atoms = "Atoms # sphere\n\n1 1 1 1.9098593171027443 0 0 0.5\n2 1 1 1.9098593171027443 1.5 0 0.5\n";
+  const std::string dump_head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n";
+  for (const Case& c : std::vector<Case>{
+           {"more atoms declared", head("960") + atoms, {"grains.data:3", "declares 960 atoms, the Atoms section has 2", "truncated"}},
+           {"huge count", head("99999999999") + atoms, {"grains.data:3", "atom count 99999999999 is more than"}},
+           {"negative count", head("-5") + atoms, {"grains.data:3", "atom count '-5' is not a whole number"}},
+           {"no count", "LAMMPS data file\n\n" + atoms, {"grains.data", "no 'N atoms' line"}},
+           {"cut mid-number", head("2") + atoms.substr(0, atoms.size() - 2), {"grains.data:13", "no end of line", "truncated"}},
+           {"velocities cut short", head("2") + atoms + "\nVelocities\n\n1 0 0 0 0 0 0\n",
+            {"grains.data:3", "the Velocities section has 1"}},
+           {"unknown atom type", head("2") + "Atoms # sphere\n\n1 3 1 1.9 0 0 0.5\n2 1 1 1.9 1.5 0 0.5\n",
+            {"grains.data:12", "atom type '3'"}},
+           {"extra column", head("2") + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5 7\n2 1 1 1.9 1.5 0 0.5\n",
+            {"grains.data:12", "this one has 8 values"}},
+           {"dump cut short", dump_head + "3\nITEM: ATOMS id x y z\n1 0 0 0.5\n2 1.5 0 0.5\n",
+            {"grains.data:4", "declares 3 atoms, its ITEM: ATOMS section has 2"}},
+           {"dump cut mid-line", dump_head + "2\nITEM: ATOMS id x y z\n1 0 0 0.5\n2 1.5 0 0.", {"grains.data:7", "no end of line"}},
+           {"dump huge count", dump_head + "99999999999\nITEM: ATOMS id x y z\n1 0 0 0.5\n", {"grains.data:4", "more than"}},
+       }) {
+    fs::path data = write("grains.data", c.text);
+    fs::path scene = write("scene.toml",
+                           "protocol = \"free\"\nparticles.from = \"" + data.string() +
+                               "\"\n[run]\nduration = 0.01\n[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\n"
+                               "normal = [0.0, 0.0, 1.0]\n");
+    fs::path out = dir_ / "out";
+    expect_refused("particles.from: " + c.name, "run " + q(scene) + " --out " + q(out) + " --quiet", c.expect, {out});
+  }
+}
+
+// `fit --out DIR` once exited 1 with a raw filesystem error; with --curve DIR the JSON was
+// already written. Every output path is checked before the fit.
+TEST_F(BadInput, FitOutputPathsAreCheckedBeforeAnyWork) {
+  fs::path csv = write("data.csv", "N,sigma_b\n200,1.2\n400,2.1\n600,2.8\n800,3.3\n1000,3.6\n1200,3.8\n");
+  const std::string fit = "fit janssen --data " + q(csv) + " --x N --y sigma_b --quiet";
+  fs::path json = dir_ / "fit.json";
+  expect_refused("--out a folder", fit + " --out " + q(dir_), {"--out " + dir_.string(), "is a folder"}, {});
+  expect_refused("--out in a missing folder", fit + " --out " + q(dir_ / "missing" / "fit.json"),
+                 {"--out", "missing", "does not exist"}, {dir_ / "missing"});
+  expect_refused("--curve a folder", fit + " --out " + q(json) + " --curve " + q(dir_), {"--curve", "is a folder"}, {json});
+}
+
+// `hscell model` took --atol -1, nan, 0 and 1e300 (13% wrong, exit 0), and --mu_w 1e308 ended in
+// exit 1; every parameter is checked like a scene key.
+TEST_F(BadInput, ModelParametersAndTolerancesAreChecked) {
+  fs::path out = dir_ / "profile.csv";
+  for (const char* atol : {"-1", "nan", "0", "1e300"})
+    expect_refused(std::string("--atol ") + atol, std::string("model slab --atol ") + atol + " --out " + q(out), {"--atol", "must be positive"}, {out});
+  expect_refused("--mu_w 1e308", "model slab --mu_w 1e308 --out " + q(out), {"--mu_w", "between 0 and 100"}, {out});
+  expect_refused("--kappa -1", "model heap --theta 25 --kappa -1 --out " + q(out), {"--kappa", "between 0 and 100"}, {out});
+  expect_refused("--rho 0", "model slab --rho 0 --out " + q(out), {"--rho"}, {out});
+  expect_refused("--depth nan", "model slab --depth nan --out " + q(out), {"--depth"}, {out});
+  expect_refused("--out a folder", "model slab --out " + q(dir_), {"--out", "is a folder"}, {});
+  auto ok = run_hscell("model slab --atol 1e-9 --out " + q(out) + " --quiet");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
