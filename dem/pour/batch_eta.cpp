@@ -21,6 +21,15 @@ double BatchEta::cost(double N) const {
 
 double BatchEta::remaining(double N_now, double batch, double N_total) const {
   if (log_level_.empty()) return -1.0;
+  // Called at every look at the pile: summed batch by batch, 10^12 grains in batches of 200 hung
+  // the run here (deaf to Ctrl-C). Past kExactBatches the sum is its integral (midpoint rule,
+  // relative error ~ a(a+1)/(24 n^2)), plus the last, smaller batch.
+  const double full = batch > 0 ? std::floor((N_total - N_now) / batch) : 0.0;
+  if (full > static_cast<double>(kExactBatches)) {
+    const double a1 = exponent_ + 1.0, lo = N_now + 0.5 * batch, hi = N_now + (full + 0.5) * batch;
+    const double sum = std::exp(mean_log_level_) * (std::pow(hi, a1) - std::pow(lo, a1)) / (a1 * batch);
+    return N_now + full * batch < N_total ? sum + cost(N_total) : sum;
+  }
   double sum = 0;
   for (double N = N_now; N < N_total && batch > 0;) {
     N = std::min(N + batch, N_total);

@@ -17,6 +17,8 @@ class BatchEta {
   static constexpr double kExponent = 1.5;
   // Only the recent batches: early ones are set by the minimum settling time, not the pile.
   static constexpr std::size_t kWindow = 12;
+  // remaining() sums this many batches one by one, more in closed form.
+  static constexpr std::size_t kExactBatches = 10000;
 
   explicit BatchEta(double exponent = kExponent) : exponent_(exponent) {}
   // A batch that ended with N grains in the cell and took `seconds` of wall time.

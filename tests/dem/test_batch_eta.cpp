@@ -2,6 +2,7 @@
 // this process poured (a resumed run knows nothing of the batches before it).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -84,4 +85,18 @@ TEST(ProgressEta, TheRateCountsOnlyWhatThisProcessDid) {
   EXPECT_DOUBLE_EQ(hscell::linear_eta(10, 0.5, 0.6), 40.0);
   EXPECT_DOUBLE_EQ(hscell::linear_eta(10, 0.0, 0.5), 10.0);
   EXPECT_LT(hscell::linear_eta(10, 0.5, 0.5), 0);
+}
+
+// 10^12 grains in batches of 200 once hung the run in this sum (issue 19): beyond
+// kExactBatches it is computed in closed form, at once and within 1e-6 of the exact sum.
+TEST(BatchEta, ManyBatchesAreSummedInClosedForm) {
+  BatchEta eta(1.5);
+  eta.add(1000, 2.0);
+  const double c = 2.0 / std::pow(1000.0, 1.5);
+  const double truth = brute_force_sum(c, 1.5, 1000, 1, 61000.5);
+  EXPECT_NEAR(eta.remaining(1000, 1, 61000.5), truth + c * std::pow(61000.5, 1.5), 1e-6 * truth);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double huge = eta.remaining(1000, 200, 1e12);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.1);
+  EXPECT_TRUE(std::isfinite(huge) && huge > 0);
 }
