@@ -20,7 +20,8 @@ struct RunCostLimits {
   double memory_bytes = 0;           // hard: the machine's memory; 0: read from the system
 };
 
-// Bytes one particle costs with its neighbour list and contact history (measured: see the .cpp).
+// Bytes one particle costs with its neighbour list and contact history, rounded up: the maximum
+// resident size of a pour grew by 1.7 kB per grain from 200 to 1600 grains.
 inline constexpr double kBytesPerParticle = 2048;
 
 struct RunCost {

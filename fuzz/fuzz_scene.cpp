@@ -4,10 +4,12 @@
 // Invariants beyond "InputError or success":
 //   - every scene that loads is written back by scene_to_toml as text that loads again, to the
 //     same scene (the run folder's scene.toml "runs again to the same result", README);
-//   - validate_scene either throws InputError or returns warnings.
+//   - validate_scene either throws InputError or returns warnings, and so does the cost check
+//     that follows it in `hscell run` (dem/run_cost: check_run_cost), with and without --force.
 // particles.from is not opened here (that is fuzz_lammps).
 #include "common/input_error.hpp"
 #include "dem/io/scene_toml.hpp"
+#include "dem/run_cost.hpp"
 #include "dem/scene_check.hpp"
 #include "fuzz_common.hpp"
 
@@ -37,6 +39,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     (void)dem::validate_scene(scene);
   } catch (const InputError&) {
+    return 0;
+  }
+  for (bool force : {false, true}) {
+    try {
+      dem::check_run_cost(scene, 0, force);
+    } catch (const InputError&) {
+    }
   }
   return 0;
 }
