@@ -93,6 +93,16 @@ constexpr double kMaxAtolFraction = 1e-3;
 // --mu_w 1e308 ended in a solver failure (exit 1) instead of a message.
 constexpr double kMaxCoefficient = 100.0;
 constexpr int kMaxPoints = 1000000;
+// Lengths, densities, gravity and grain numbers: products of a few of them make the stresses, so
+// each stays well inside the range of a double (--rho 1e308 overflowed to a solver failure).
+constexpr double kMaxMagnitude = 1e100, kMinMagnitude = 1e-100;
+
+void in_magnitude_range(const std::string& flag, double v) {
+  hc::require_positive(flag, v);
+  if (!(v >= kMinMagnitude && v <= kMaxMagnitude))
+    throw_input_error(flag, "must be between " + format_double(kMinMagnitude) + " and " + format_double(kMaxMagnitude) + ", got " +
+                                format_double(v));
+}
 
 // The flags every model reads, checked before any work as scene keys are.
 void check_common_args(const CLI::App& sub, const ModelArgs& a) {
@@ -105,8 +115,12 @@ void check_common_args(const CLI::App& sub, const ModelArgs& a) {
   for (const auto& [flag, v] : {std::pair{"--rho", a.rho}, std::pair{"--g", a.g}, std::pair{"--depth", a.depth},
                                 std::pair{"--w", a.w}, std::pair{"--a", a.a}, std::pair{"--b", a.b},
                                 std::pair{"--length", a.length}, std::pair{"--n-max", a.n_max}})
-    if (sub.count(flag)) hc::require_positive(flag, v);
-  if (sub.count("--z0")) hc::require_non_negative("--z0", a.z0);
+    if (sub.count(flag)) in_magnitude_range(flag, v);
+  if (sub.count("--z0")) {
+    hc::require_non_negative("--z0", a.z0);
+    if (a.z0 > kMaxMagnitude) throw_input_error("--z0", "must be at most " + format_double(kMaxMagnitude) + ", got " + format_double(a.z0));
+  }
+  for (double n : a.N) in_magnitude_range("--N", n);
 }
 
 hc::SolverOptions solver_options(const ModelArgs& a, double stress_scale) {
@@ -119,6 +133,10 @@ hc::SolverOptions solver_options(const ModelArgs& a, double stress_scale) {
   opt.rtol = a.rtol;
   // An atol as large as the stresses lets the solver step over the whole profile: at 1e300 it
   // came out 13% wrong with exit 0.
+  // What the flags' ranges cannot catch alone: their product overflowing or vanishing.
+  if (!(std::isfinite(stress_scale) && stress_scale > 0.0))
+    throw_input_error("model", "the stress scale rho g min(l, depth) is " + format_double(stress_scale) +
+                                   ": --rho, --g, --w, --depth or the pile's size are out of range together");
   if (a.atol_given && !(a.atol > 0.0 && a.atol <= kMaxAtolFraction * stress_scale))
     throw_input_error("--atol", "must be positive and at most " + format_double(kMaxAtolFraction) +
                                     " of the model's stress scale (" + format_double(stress_scale) + "), got " +

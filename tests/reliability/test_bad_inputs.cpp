@@ -250,6 +250,10 @@ TEST_F(BadInput, ModelParametersAndTolerancesAreChecked) {
   expect_refused("--mu_w 1e308", "model slab --mu_w 1e308 --out " + q(out), {"--mu_w", "between 0 and 100"}, {out});
   expect_refused("--kappa -1", "model heap --theta 25 --kappa -1 --out " + q(out), {"--kappa", "between 0 and 100"}, {out});
   expect_refused("--rho 0", "model slab --rho 0 --out " + q(out), {"--rho"}, {out});
+  // Each of these overflowed the stress scale and ended in a solver failure, exit 1.
+  expect_refused("--rho 1e308", "model slab --rho 1e308 --out " + q(out), {"--rho", "between 1e-100 and 1e+100"}, {out});
+  expect_refused("--g 1e308", "model slab --g 1e308 --out " + q(out), {"--g", "between 1e-100 and 1e+100"}, {out});
+  expect_refused("--N 1e308", "model heap --theta 25 --N 1e308 --out " + q(out), {"--N", "between 1e-100 and 1e+100"}, {out});
   expect_refused("--depth nan", "model slab --depth nan --out " + q(out), {"--depth"}, {out});
   expect_refused("--out a folder", "model slab --out " + q(dir_), {"--out", "is a folder"}, {});
   auto ok = run_hscell("model slab --atol 1e-9 --out " + q(out) + " --quiet");
