@@ -14,4 +14,5 @@ hscell_test(test_dem_physics SOURCES
   test_sleep.cpp
   test_watchdog.cpp
   test_lammps_truncation.cpp
+  test_run_cost.cpp
   LIBS hscell_dem)
