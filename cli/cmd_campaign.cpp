@@ -35,6 +35,7 @@ void add_campaign_command(CLI::App& app, int& exit_code) {
     g_campaign_stop = false;
     std::signal(SIGINT, on_campaign_signal);
     std::signal(SIGTERM, on_campaign_signal);
+    std::signal(SIGHUP, on_campaign_signal);  // a closed terminal or ssh session
     exit_code = campaign::run_campaign(*o, g_campaign_stop);
   });
 }

@@ -195,3 +195,26 @@ TEST_F(RunFolders, ResumeRefusesBatchRowsEditedAfterTheCheckpoint) {
   EXPECT_NE(r.output.find("batches.csv: its first"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(edited?)"), std::string::npos) << r.output;
 }
+
+// A closed terminal stops a campaign as Ctrl-C does: its cases checkpoint, it exits 130.
+TEST_F(RunFolders, HangupStopsACampaignAndItsCases) {
+  write("slow.toml", kSlowScene);
+  const fs::path camp = write("camp.toml", "name = \"c\"\nbase = \"slow.toml\"\n");
+  const fs::path out = dir_ / "camp_out";
+  const pid_t campaign = start_hscell("campaign " + q(camp) + " --out " + q(out) + " --jobs 1 --quiet");
+  fs::path case_dir;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        std::error_code ec;
+        for (const auto& e : fs::recursive_directory_iterator(out, ec))
+          if (e.path().filename() == ".hscell.lock" && e.path().parent_path() != out) return case_dir = e.path().parent_path(), true;
+        return false;
+      },
+      10));
+  ASSERT_TRUE(wait_for([&] { return !lock_is_free(case_dir); }, 10));
+  const int status = signal_and_wait(campaign, SIGHUP);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_TRUE(lock_is_free(case_dir));
+  EXPECT_TRUE(fs::exists(case_dir / "checkpoint.bin"));
+}
