@@ -35,8 +35,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace hscell::dem;
 
-// Set by SIGINT, SIGTERM and SIGHUP (a closed terminal or ssh session); the run stops after the current step and writes what it has. A signal
-// handler can only reach a static object.
+// Set by SIGINT, SIGTERM and SIGHUP (a closed terminal or ssh session); the run stops after the
+// current step and writes what it has. A signal handler can only reach a static object.
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 

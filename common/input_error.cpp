@@ -15,7 +15,8 @@ std::string readable(const std::string& text, std::size_t max) {
 }  // namespace
 
 void throw_input_error(const std::string& where, const std::string& what) {
-  throw InputError(where.empty() ? readable(what, kMaxEchoedMessage) : readable(where, kMaxEchoedPlace) + ": " + readable(what, kMaxEchoedMessage));
+  const std::string reason = readable(what, kMaxEchoedMessage);
+  throw InputError(where.empty() ? reason : readable(where, kMaxEchoedPlace) + ": " + reason);
 }
 
 }  // namespace hscell

@@ -54,9 +54,8 @@ void check_run_cost(const Scene& s, std::size_t particles_from_file, bool force,
                                                num(bottom) + " grains, cell.length x cell.w)"
                                          : "";
   // The key to blame is the one that brings most of the particles.
-  const std::string particles_key = !pour                                           ? (particles_from_file > 0 ? "particles.from" : "particle")
-                                    : bottom > static_cast<double>(s.pour.grains) ? "cell.length, cell.w"
-                                                                                   : "pour.grains";
+  std::string particles_key = particles_from_file > 0 ? "particles.from" : "particle";
+  if (pour) particles_key = bottom > static_cast<double>(s.pour.grains) ? "cell.length, cell.w" : "pour.grains";
   const std::string steps_key = pour ? "run.dt" : "run.duration, run.dt";
   const std::string steps_what = pour ? " (pour.grains / pour.batch batches of up to pour.max_batch_time / run.dt steps)"
                                       : " (run.duration / run.dt)";
