@@ -73,6 +73,15 @@ TEST_F(RunLimits, DeeplyNestedKeysAreRefusedBeforeParsing) {
   expect_refused("run --set 'cell.w=" + std::string(200, '[') + "' --out " + q(out) + " --quiet", {"--set", "tables nested"}, out);
 }
 
+// `model --from-run` reads the run folder's scene.toml through the same bound.
+TEST_F(RunLimits, ADeeplyNestedSceneOfARunFolderIsRefusedByModel) {
+  const fs::path run = dir_ / "run";
+  fs::copy(fs::path(HSCELL_SOURCE_DIR) / "tests/continuum/data/pour_w6", run, fs::copy_options::recursive);
+  std::ofstream(run / "scene.toml", std::ios::trunc) << deep_key(50000) << " = 1\n";
+  const fs::path out = dir_ / "heap.csv";
+  expect_refused("model heap --from-run " + q(run) + " --out " + q(out), {"scene.toml:1", "tables nested"}, out);
+}
+
 // Each of these hung or ended in std::bad_alloc after tens of seconds, leaving scene.toml.
 TEST_F(RunLimits, AbsurdSizesAreRefusedUpFront) {
   const fs::path out = dir_ / "out";
