@@ -16,6 +16,10 @@ add_library(hscell_common
   input_file.cpp
   progress.cpp
   ${HSCELL_BUILD_INFO_CPP}
+  toml_limits.cpp
+  output_path.cpp
+  folder_lock.cpp
+  parent_watch.cpp
 )
 add_dependencies(hscell_common hscell_build_info)
 target_include_directories(hscell_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@ target_link_libraries(hscell_dem PUBLIC hscell_common Eigen3::Eigen tomlplusplus
 # The scene and its edges: TOML, outputs, protocols.
 target_sources(hscell_dem PRIVATE
   scene_check.cpp
+  run_cost.cpp
   scene_world.cpp
   io/scene_keys.cpp
   io/scene_toml.cpp
@@ -27,6 +28,8 @@ target_sources(hscell_dem PRIVATE
   io/snapshots.cpp
   io/checkpoint.cpp
   io/provenance.cpp
+  io/run_folder.cpp
+  io/batch_digest.cpp
 )
 
 # The study's pour protocol.

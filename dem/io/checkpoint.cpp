@@ -18,6 +18,7 @@ constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
 // 2: the protocol's tag after the scene hash, the World before the protocol's part.
 // 3: the World's sleep state after the integrator's; BatchRecord::asleep.
 // 4: BatchRecord::line and stresses_fit (the fitted surface line).
+//    and a pour's digest of the batches.csv rows it covers, after the protocol's part.
 constexpr std::uint32_t kVersion = 4;
 // Still read: a run started before sleeping grains existed goes on with a newer hscell.
 constexpr std::uint32_t kOldestReadable = 2;
@@ -104,6 +105,7 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
     out.pod(progress.last.has_value());
     out.pod(progress.last.value_or(BatchRecord{}));
     pour.save(out);
+    out.pod(progress.rows_digest.value_or(0));
   });
 }
 
@@ -115,6 +117,7 @@ CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scen
     const BatchRecord last = read_batch_record(in, version);
     if (has_last) p.last = last;
     pour.load(in);
+    if (version >= 4) p.rows_digest = in.pod<std::uint64_t>();
   });
   return p;
 }

@@ -157,7 +157,7 @@ TEST(NoSilentSettings, APourThatLosesItsGrainsExitsOneWithTheNumbers) {
   EXPECT_EQ(std::to_string(j["grains_lost"].get<int>()), m[1].str());
   // Allowed explicitly, the same pour is a success.
   auto ok = run_hscell("run --set pour.grains=100 --set pour.batch=50 --set cell.length=7 --set pour.box_length=3 "
-                       "--set cell.height=15 --set pour.max_lost_share=1 --quiet --out '" + dir.string() + "'");
+                       "--set cell.height=15 --set pour.max_lost_share=1 --quiet --overwrite --out '" + dir.string() + "'");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   fs::remove_all(dir);
 }
