@@ -345,11 +345,14 @@ ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const st
   return {active->data(), m * part / parts, m * (part + 1) / parts};
 }
 
-void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
-                        const std::vector<std::uint32_t>* active) {
+namespace {
+
+// With Rolling, each pair's rolling torque too: +roll on its owner, -roll on its partner.
+template <bool Rolling>
+void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
+                  const std::vector<std::uint32_t>* active) {
   const std::size_t n = active ? active->size() : p.size();
   const auto& rpair = nl.rpair();
-  const bool rolling = buf.roll.size() == nl.pairs() && nl.pairs() > 0;
 #pragma omp parallel if (n > kParallelMin)
   {
     const auto team = static_cast<std::size_t>(omp_get_num_threads());
@@ -365,14 +368,22 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
       }
       p.f[i] = f;
       p.torque[i] = t * (-p.radius[i]);
-      if (rolling) {
+      if constexpr (Rolling) {
         Vec3 roll{};
         for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) roll += buf.roll[k];
-        for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) roll -= buf.roll[nl.rpair()[m]];
+        for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) roll -= buf.roll[rpair[m]];
         p.torque[i] += roll;
       }
     }
   }
+}
+
+}  // namespace
+
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
+                        const std::vector<std::uint32_t>* active) {
+  if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, active);
+  gather_pairs<false>(p, nl, buf, active);
 }
 
 void add_gravity(Particles& p, Vec3 g, const std::vector<std::uint32_t>* active) {
