@@ -180,4 +180,15 @@ TEST(RollingResistance, SceneKeysChooseTheRollingEvaluator) {
   Scene bad;
   apply_override(bad, "contact.mu_roll=-0.1");
   EXPECT_THROW(validate_scene(bad), std::exception);
+  // A rolling spring stiff enough to rock faster than the normal spring sets the time-step
+  // bound: omega_0 = sqrt(k_r / I_r) = sqrt(1e4 kt / 16 / 0.175) = 1429, 2 / omega_0 < dt.
+  Scene stiff;
+  apply_override(stiff, "contact.mu_roll=0.1");
+  apply_override(stiff, "contact.k_roll=1e4");
+  resolve_defaults(stiff);
+  EXPECT_LT(stability_limit_dt(stiff), 2.0 / 1428.0);
+  EXPECT_THROW(validate_scene(stiff), std::exception);
+  Scene soft = stiff;
+  soft.contact.roll.mu = 0.0;  // the same k_roll unused: the normal spring's bound
+  EXPECT_GT(stability_limit_dt(soft), 0.02);
 }
