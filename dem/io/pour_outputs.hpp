@@ -11,7 +11,7 @@
 
 namespace hscell::dem {
 
-// The contract's columns first (DESIGN.md), then extras.
+// The contract's columns first (docs/outputs.md), then extras.
 const std::vector<std::string>& batch_columns();
 std::vector<double> batch_row(const BatchRecord& r);
 nlohmann::json batch_json(const BatchRecord& r);

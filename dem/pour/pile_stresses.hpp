@@ -1,5 +1,5 @@
 #pragma once
-// Global wall stresses of the study (PHYSICS.md): sigma_b = F_b/(L w), sigma_s = F_s/(H w),
+// Global wall stresses of the study (docs/measurements.md): sigma_b = F_b/(L w), sigma_s = F_s/(H w),
 // sigma_v = 2 F_v/(L H) (the side-wall area of a triangular pile is L H / 2), kappa = sigma_v/sigma_b.
 
 namespace hscell::dem {
