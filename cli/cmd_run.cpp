@@ -167,6 +167,12 @@ int run_scene(const RunOptions& o) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw_input_error("--out " + dir.string(), "cannot create the folder: " + ec.message());
+  // Before the lock is taken: whoever sees it held may stop this run, and the stop must find
+  // the handler (a campaign stopped at once by SIGHUP left a case without its checkpoint).
+  g_stop = false;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);
   // Held until the process ends: no second run writes into this folder meanwhile.
   const FolderLock lock(dir, resuming ? "--resume" : "--out");
   remove_orphan_temporaries(dir);
@@ -185,10 +191,6 @@ int run_scene(const RunOptions& o) {
     }
   }
 
-  g_stop = false;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGHUP, on_signal);
   Progress progress(Progress::detect(o.quiet));
   World world = make_world(s, particles);
 

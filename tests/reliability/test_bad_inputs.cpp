@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "private_folder.hpp"
 #include "run_command.hpp"
 
 using namespace hscell::testing;
@@ -24,19 +25,8 @@ struct Case {
 };
 
 // A private folder per test, removed at the end.
-class BadInput : public ::testing::Test {
+class BadInput : public PrivateFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fresh_dir(std::string("reliability_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   // Runs `hscell ARGS`, expects exit 2, every expected piece in the message, and none of
   // `must_not_exist` on disk.
   void expect_refused(const std::string& what, const std::string& args, const std::vector<std::string>& expect,
@@ -49,7 +39,6 @@ class BadInput : public ::testing::Test {
   }
   static std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-  fs::path dir_;
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "private_folder.hpp"
 #include "run_command.hpp"
 
 using namespace hscell::testing;
@@ -14,24 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class InputDetails : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fresh_dir(std::string("details_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-  static std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-  fs::path dir_;
-};
+class InputDetails : public PrivateFolderTest {};
 
 std::string two_grains(double distance) {
   return "protocol = \"free\"\n[run]\nduration = 0.01\n[[particle]]\nx = [0.0, 0.0, 5.0]\n[[particle]]\nx = [" +

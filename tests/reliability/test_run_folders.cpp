@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "private_folder.hpp"
 #include "run_command.hpp"
 
 using namespace hscell::testing;
@@ -34,23 +35,7 @@ const std::string kSlowScene =
     "protocol = \"free\"\n[run]\nduration = 100000.0\n[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\n"
     "normal = [0.0, 0.0, 1.0]\n[[particle]]\nx = [0.0, 0.0, 0.5]\n";
 
-class RunFolders : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fresh_dir(std::string("folders_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-  static std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-  fs::path dir_;
-};
+class RunFolders : public PrivateFolderTest {};
 
 // Whether this process could take the folder's lock now (no live run holds it).
 bool lock_is_free(const fs::path& folder) {

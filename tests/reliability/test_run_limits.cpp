@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "private_folder.hpp"
 #include "run_command.hpp"
 
 using namespace hscell::testing;
@@ -17,21 +18,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class RunLimits : public ::testing::Test {
+class RunLimits : public PrivateFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fresh_dir(std::string("limits_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) {
-    fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-  static std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
   // hscell ARGS under `timeout 10`: a hang ends as exit 124, a crash as 128 + signal.
   static CommandResult bounded(const std::string& args) {
     std::string cmd = "timeout -s KILL 10 '" + std::string(HSCELL_BINARY) + "' " + args + " 2>&1";
@@ -51,7 +39,6 @@ class RunLimits : public ::testing::Test {
     EXPECT_FALSE(fs::exists(out)) << out << " was created";
   }
 
-  fs::path dir_;
 };
 
 std::string deep_key(std::size_t parts) {
