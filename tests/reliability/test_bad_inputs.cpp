@@ -27,6 +27,16 @@ struct Case {
 // A private folder per test, removed at the end.
 class BadInput : public PrivateFolderTest {
  protected:
+  // A free run starting from the file `c.text` as particles.from: refused with c.expect.
+  void expect_particles_refused(const Case& c) {
+    const fs::path data = write("grains.data", c.text);
+    const fs::path scene = write("scene.toml",
+                                 "protocol = \"free\"\nparticles.from = \"" + data.string() +
+                                     "\"\n[run]\nduration = 0.01\n[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\n"
+                                     "normal = [0.0, 0.0, 1.0]\n");
+    const fs::path out = dir_ / "out";
+    expect_refused("particles.from: " + c.name, "run " + q(scene) + " --out " + q(out) + " --quiet", c.expect, {out});
+  }
   // Runs `hscell ARGS`, expects exit 2, every expected piece in the message, and none of
   // `must_not_exist` on disk.
   void expect_refused(const std::string& what, const std::string& args, const std::vector<std::string>& expect,
@@ -144,13 +154,7 @@ TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
            {"one id twice in a dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id x y z\n3 0 0 0.5\n3 2 0 0.5\n",
             {"grains.data:7", "atom id 3 appears twice (first at line 6)"}},
        }) {
-    fs::path data = write("grains.data", c.text);
-    fs::path scene = write("scene.toml",
-                           "protocol = \"free\"\nparticles.from = \"" + data.string() +
-                               "\"\n[run]\nduration = 0.01\n[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\n"
-                               "normal = [0.0, 0.0, 1.0]\n");
-    fs::path out = dir_ / "out";
-    expect_refused("particles.from: " + c.name, "run " + q(scene) + " --out " + q(out) + " --quiet", c.expect, {out});
+    expect_particles_refused(c);
   }
 }
 
@@ -215,13 +219,7 @@ TEST_F(BadInput, LammpsFilesCutShortOrMiscountedAreRefused) {
            {"dump cut mid-line", dump_head + "2\nITEM: ATOMS id x y z\n1 0 0 0.5\n2 1.5 0 0.", {"grains.data:7", "no end of line"}},
            {"dump huge count", dump_head + "99999999999\nITEM: ATOMS id x y z\n1 0 0 0.5\n", {"grains.data:4", "more than"}},
        }) {
-    fs::path data = write("grains.data", c.text);
-    fs::path scene = write("scene.toml",
-                           "protocol = \"free\"\nparticles.from = \"" + data.string() +
-                               "\"\n[run]\nduration = 0.01\n[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\n"
-                               "normal = [0.0, 0.0, 1.0]\n");
-    fs::path out = dir_ / "out";
-    expect_refused("particles.from: " + c.name, "run " + q(scene) + " --out " + q(out) + " --quiet", c.expect, {out});
+    expect_particles_refused(c);
   }
 }
 

@@ -35,8 +35,6 @@ const std::string kSlowScene =
     "protocol = \"free\"\n[run]\nduration = 100000.0\n[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\n"
     "normal = [0.0, 0.0, 1.0]\n[[particle]]\nx = [0.0, 0.0, 0.5]\n";
 
-class RunFolders : public PrivateFolderTest {};
-
 // Whether this process could take the folder's lock now (no live run holds it).
 bool lock_is_free(const fs::path& folder) {
   const int fd = ::open((folder / ".hscell.lock").c_str(), O_RDWR);
@@ -54,6 +52,28 @@ bool wait_for(const std::function<bool()>& condition, double seconds) {
   }
   return condition();
 }
+
+class RunFolders : public PrivateFolderTest {
+ protected:
+  // Starts a campaign of one endless case in camp_out/; returns its pid and, once the case's
+  // folder holds `marker` (its scene.toml, or its own lock; empty after 10 s without), that folder.
+  std::pair<pid_t, fs::path> slow_campaign(const std::string& marker) {
+    write("slow.toml", kSlowScene);
+    const fs::path camp = write("camp.toml", "name = \"c\"\nbase = \"slow.toml\"\n");
+    const fs::path out = dir_ / "camp_out";
+    const pid_t campaign = start_hscell("campaign " + q(camp) + " --out " + q(out) + " --jobs 1 --quiet");
+    fs::path case_dir;
+    wait_for(
+        [&] {
+          std::error_code ec;
+          for (const auto& e : fs::recursive_directory_iterator(out, ec))
+            if (e.path().filename() == marker && e.path().parent_path() != out) return case_dir = e.path().parent_path(), true;
+          return false;
+        },
+        10);
+    return {campaign, case_dir};
+  }
+};
 
 }  // namespace
 
@@ -134,19 +154,9 @@ TEST_F(RunFolders, OrphanTemporariesAreRemovedAtTheNextStart) {
 
 // A campaign killed with kill -9 left its cases running; a rerun wrote into the same folders.
 TEST_F(RunFolders, CampaignCasesDieWithTheirCampaignAndASecondCampaignIsRefused) {
-  write("slow.toml", kSlowScene);
-  const fs::path camp = write("camp.toml", "name = \"c\"\nbase = \"slow.toml\"\n");
-  const fs::path out = dir_ / "camp_out";
-  const pid_t campaign = start_hscell("campaign " + q(camp) + " --out " + q(out) + " --jobs 1 --quiet");
-  fs::path case_dir;
-  ASSERT_TRUE(wait_for(
-      [&] {
-        std::error_code ec;
-        for (const auto& e : fs::recursive_directory_iterator(out, ec))
-          if (e.path().filename() == "scene.toml") return case_dir = e.path().parent_path(), true;
-        return false;
-      },
-      10));
+  const auto [campaign, case_dir] = slow_campaign("scene.toml");
+  ASSERT_FALSE(case_dir.empty());
+  const fs::path out = dir_ / "camp_out", camp = dir_ / "camp.toml";
   ASSERT_TRUE(wait_for([&] { return fs::exists(case_dir / ".hscell.lock") && !lock_is_free(case_dir); }, 10));
   const auto second = run_hscell("campaign " + q(camp) + " --out " + q(out) + " --jobs 1 --quiet");
   EXPECT_EQ(second.exit_code, 2) << second.output;
@@ -183,19 +193,9 @@ TEST_F(RunFolders, ResumeRefusesBatchRowsEditedAfterTheCheckpoint) {
 
 // A closed terminal stops a campaign as Ctrl-C does: its cases checkpoint, it exits 130.
 TEST_F(RunFolders, HangupStopsACampaignAndItsCases) {
-  write("slow.toml", kSlowScene);
-  const fs::path camp = write("camp.toml", "name = \"c\"\nbase = \"slow.toml\"\n");
-  const fs::path out = dir_ / "camp_out";
-  const pid_t campaign = start_hscell("campaign " + q(camp) + " --out " + q(out) + " --jobs 1 --quiet");
-  fs::path case_dir;
-  ASSERT_TRUE(wait_for(
-      [&] {
-        std::error_code ec;
-        for (const auto& e : fs::recursive_directory_iterator(out, ec))
-          if (e.path().filename() == ".hscell.lock" && e.path().parent_path() != out) return case_dir = e.path().parent_path(), true;
-        return false;
-      },
-      10));
+  const auto [campaign, case_dir] = slow_campaign(".hscell.lock");
+  ASSERT_FALSE(case_dir.empty());
+  const fs::path out = dir_ / "camp_out", camp = dir_ / "camp.toml";
   ASSERT_TRUE(wait_for([&] { return !lock_is_free(case_dir); }, 10));
   const int status = signal_and_wait(campaign, SIGHUP);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
