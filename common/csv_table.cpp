@@ -166,11 +166,28 @@ void CsvTable::add_row(const std::vector<double>& values) {
   data_.insert(data_.end(), values.begin(), values.end());
 }
 
+namespace {
+
+// A name as an RFC 4180 field that the reader gives back unchanged: quoted (quotes doubled) where
+// it holds a separator, a quote or a line break, where the reader would trim it (spaces or tabs
+// at either end), or where it would be taken for a comment or a byte-order mark.
+std::string csv_field(const std::string& name) {
+  const bool plain = !name.empty() && name.find_first_of(",\"\r\n") == std::string::npos && name.front() != '#' &&
+                     name.front() != ' ' && name.front() != '\t' && name.back() != ' ' && name.back() != '\t' &&
+                     name.rfind("\xEF\xBB\xBF", 0) != 0;
+  if (plain) return name;
+  std::string q = "\"";
+  for (char c : name) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
 std::string CsvTable::header_line(const std::vector<std::string>& columns) {
   std::string s;
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i) s += ',';
-    s += columns[i];
+    s += csv_field(columns[i]);
   }
   return s + "\n";
 }

@@ -129,3 +129,19 @@ TEST(CsvTable, MalformedQuotingIsAnErrorWithItsLine) {
     }
   }
 }
+
+// What the reader accepts the writer gives back: names with separators, quotes, line breaks,
+// spaces at the ends, a leading '#' (a comment at the start of a line) or a leading byte-order
+// mark (found by fuzz_csv: a BOM after a comment line is part of the first name, and written
+// first in a file it was stripped).
+TEST(CsvTable, EveryNameTheReaderTakesIsWrittenBackTheSame) {
+  CsvTable t({"\xEF\xBB\xBFl.w", "a,b", "say \"x\"", "two\nlines", " padded ", "#hash", std::string("nul\0in", 6), "plain"});
+  t.add_row({1, 2, 3, 4, 5, 6, 7, 8});
+  const CsvTable back = CsvTable::parse(t.to_string(), "t.csv");
+  EXPECT_EQ(back.columns(), t.columns());
+  ASSERT_EQ(back.rows(), 1u);
+  EXPECT_EQ(back.at(0, 7), 8.0);
+  const std::string text = "# a comment\n\xEF\xBB\xBFl.w,t\n2,35.1\n";
+  const CsvTable odd = CsvTable::parse(text, "odd.csv");
+  EXPECT_EQ(CsvTable::parse(odd.to_string(), "again.csv").columns(), odd.columns());
+}
