@@ -46,7 +46,10 @@ double number(const std::string& s, const std::string& where) {
     std::size_t used = 0;
     double v = std::stod(s, &used);
     if (used != s.size()) throw std::invalid_argument(s);
+    if (!std::isfinite(v)) throw_input_error(where, "'" + s + "' is not a finite number");
     return v;
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception&) {
     throw_input_error(where, "'" + s + "' is not a number");
   }

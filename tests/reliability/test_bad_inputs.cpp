@@ -136,6 +136,11 @@ TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
             {"grains.data:10", "only atom_style sphere"}},
            {"not a number", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 1 1 1.9 1.5 zero 0.5\n",
             {"grains.data:13", "'zero' is not a number"}},
+           // Found by fuzz_lammps in CI: a nan coordinate was read, and nan != nan broke its round trip.
+           {"a nan coordinate", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 1 1 1.9 nan 0 0.5\n",
+            {"grains.data:13", "'nan' is not a finite number"}},
+           {"an infinite velocity", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n2 1 1 1.9 3 0 0.5\n\nVelocities\n\n2 0 inf 0 0 0 0\n",
+            {"grains.data:17", "'inf' is not a finite number"}},
            {"velocity of no atom", head + "Atoms # sphere\n\n1 1 1 1.9 0 0 0.5\n\nVelocities\n\n7 0 0 0 0 0 0\n",
             {"grains.data:16", "velocity for unknown atom 7"}},
            {"grain below the floor", one_atom_head + "Atoms # sphere\n\n1 1 1 1.9 0 0 -2.0\n",
