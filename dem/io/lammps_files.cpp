@@ -76,6 +76,12 @@ long atom_id(const std::string& s, const std::string& where) {
 // Each id once: two atoms with one id would silently become one (the later wins).
 void insert_atom(std::map<long, std::pair<ParticleSpec, std::size_t>>& atoms, long id, const ParticleSpec& p,
                  std::size_t lineno, const std::string& where) {
+  // A data file stores density, a dump stores radius and mass: a grain must have both sizes
+  // positive and a finite density, or hscell could not write it back (a radius of 0 gave an inf).
+  const double volume = std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;
+  if (!(p.diameter > 0.0) || !(p.mass > 0.0) || !std::isfinite(p.mass / volume) || !(p.mass / volume > 0.0))
+    throw_input_error(where, "atom " + std::to_string(id) + " has diameter " + f17(p.diameter) + " and mass " + f17(p.mass) +
+                                 ": both must be positive, with a finite density");
   auto [it, fresh] = atoms.emplace(id, std::make_pair(p, lineno));
   if (!fresh) throw_input_error(where, "atom id " + std::to_string(id) + " appears twice (first at line " + std::to_string(it->second.second) + ")");
 }
