@@ -1,6 +1,8 @@
-// Kernel benchmark: settled piles of the base scene stepped for a fixed number of steps.
-// Reports ns per particle-step, time per stage, contacts and neighbours per grain, and peak
-// resident memory per grain. Piles come from bench/dem/make_pile.sh (skipped when absent).
+// Kernel benchmark: settled piles stepped for a fixed number of steps, the plain pile LAMMPS
+// settles (BM_PlainPileStep, bench/dem/make_plain_pile.sh; the headline) and our pour on the rough
+// bottom (BM_SettledPileStep, bench/dem/make_pile.sh). Reports ns per particle-step, time per
+// stage, contacts and neighbours per grain, and peak resident memory per grain. A pile that is
+// absent is reported as an error naming the script that makes it.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 #include <sys/resource.h>
@@ -22,19 +24,19 @@ long rss_kb() {
 // Peak resident memory before any pile is loaded: the program and its libraries.
 const long kBaselineKb = rss_kb();
 
-const dem::World* cached_pile(int n) {
-  static std::map<int, std::optional<dem::World>> piles;
-  auto it = piles.find(n);
-  if (it == piles.end()) it = piles.emplace(n, bench::load_pile(n)).first;
+const dem::World* cached_pile(int n, bench::PileKind kind) {
+  static std::map<std::pair<int, bench::PileKind>, std::optional<dem::World>> piles;
+  auto it = piles.find({n, kind});
+  if (it == piles.end()) it = piles.emplace(std::pair{n, kind}, bench::load_pile(n, 0.3, kind)).first;
   return it->second ? &*it->second : nullptr;
 }
 
-void BM_SettledPileStep(benchmark::State& state) {
+void step_pile(benchmark::State& state, bench::PileKind kind) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  const dem::World* pile = cached_pile(n);
+  const dem::World* pile = cached_pile(n, kind);
   if (!pile) {
-    state.SkipWithError(("no pile: run bench/dem/make_pile.sh " + std::to_string(n)).c_str());
+    state.SkipWithError(("no pile: run " + std::string(bench::pile_maker(kind)) + " " + std::to_string(n)).c_str());
     return;
   }
   omp_set_num_threads(threads);
@@ -70,8 +72,16 @@ void BM_SettledPileStep(benchmark::State& state) {
   state.counters["bytes_per_grain"] = 1024.0 * (rss_kb() - kBaselineKb) / 2.0 / p.size();
 }
 
+void BM_SettledPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::rough); }
+void BM_PlainPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::plain); }
+
 }  // namespace
 
+BENCHMARK(BM_PlainPileStep)
+    ->ArgsProduct({{3000, 10000}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK(BM_SettledPileStep)
     ->ArgsProduct({{3000, 10000, 40000}, {1, 2}})
     ->ArgNames({"N", "threads"})

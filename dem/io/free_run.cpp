@@ -89,14 +89,25 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const double seconds_before = at.loop_seconds;
+  double last_cost = 0.0;  // seconds the last checkpoint took
   auto checkpoint = [&] {
+    const double t0 = elapsed();
     if (traj) at.trajectory_bytes = traj->sync();
     if (walls) at.walls_bytes = walls->sync();
-    at.loop_seconds = seconds_before + elapsed();
+    at.loop_seconds = seconds_before + t0;
     write_checkpoint(ck_path, s, world, at);
+    last_cost = elapsed() - t0;
   };
   const std::uint64_t tenth = std::max<std::uint64_t>(1, steps / 10);
   double last_checkpoint = 0.0;
+  // A checkpoint costs about 6 ns per grain (an image of the world, its checksum, fsync): at
+  // every tenth of a run of a few seconds that was a fifth of the loop (bench/README.md). At a
+  // tenth one is written only if the loop has run 50 times its cost since the last (at most 2%
+  // of the run); every `every_seconds` in any case.
+  const auto checkpoint_due = [&](std::uint64_t n) {
+    const double since = elapsed() - last_checkpoint;
+    return since >= checkpoints.every_seconds || (n % tenth == 0 && since >= kCheckpointCostShare * last_cost);
+  };
   bool interrupted = false;
   for (std::uint64_t n = world.steps() + 1; n <= steps; ++n) {
     if (stop.load(std::memory_order_relaxed)) {
@@ -110,7 +121,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
     progress.update(static_cast<double>(n) / steps, "t = " + std::to_string(world.time()));
     // Not after the last step: a finished run needs none, and a resumed run must take a step
     // before it has wall loads to report.
-    if (n < steps && (n % tenth == 0 || elapsed() - last_checkpoint >= checkpoints.every_seconds)) {
+    if (n < steps && checkpoint_due(n)) {
       checkpoint();
       last_checkpoint = elapsed();
     }

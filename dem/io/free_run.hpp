@@ -12,9 +12,13 @@
 
 namespace hscell::dem {
 
+// At a tenth of a free run a checkpoint is written only after the loop has run this many times
+// what the last one cost.
+inline constexpr double kCheckpointCostShare = 50.0;
+
 struct FreeRunCheckpoints {
-  // Wall-time seconds between checkpoints; one is also written at every tenth of the run and
-  // when the run is stopped.
+  // Wall-time seconds between checkpoints; one is also written when the run is stopped, and at
+  // a tenth of the run when the time since the last is kCheckpointCostShare times its cost.
   double every_seconds = 120.0;
   // Continue from DIR/checkpoint.bin (a world made from the same scene, not yet set up).
   bool resume = false;
