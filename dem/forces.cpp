@@ -36,8 +36,7 @@ void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm
   auto& touch = nl.touching();
   const std::uint32_t* act = ctx.active ? ctx.active->data() : nullptr;
   const std::size_t m = act ? ctx.active->size() : n;
-#pragma omp parallel for schedule(static) if (m > kParallelMin)
-  for (std::size_t a = 0; a < m; ++a) {
+  parallel_for(m, [&](std::size_t a) {
     const std::size_t i = act ? act[a] : a;
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
@@ -68,15 +67,16 @@ void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm
     }
     p.f[i] = fi;
     p.torque[i] = ti;
-  }
+  });
 }
 
 // A step with friction, in two passes per thread: find the pairs in contact (and clear the
 // others), then run the branch-free law over that compact list, a loop the compiler vectorises.
+// Part `me` of `team`; the arrays are this function's locals, which no store can alias (a
+// lambda's captures can be, by the byte stores to `touch`: 10% slower, measured).
 template <class E>
-void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactParams& prm,
-                                 const StepContext& ctx, PairForceBuffer& buf) {
-  const std::size_t n = p.size();
+void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
+                          PairForceBuffer& buf, std::size_t me, std::size_t team) {
   const std::uint32_t* partner = nl.partner().data();
   const std::uint32_t* owner = nl.owner().data();
   static_assert(E::kHistoryWidth == 1, "the block loop stages one history vector per contact");
@@ -93,16 +93,12 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   Vec3* f = p.f.data();
   Vec3* t = p.torque.data();
   const double dt = ctx.dt;
-  const std::size_t m = ctx.active ? ctx.active->size() : n;
-#pragma omp parallel if (m > kParallelMin)
   {
-    std::vector<std::uint32_t>& contacts = buf.scratch_for_thread();
+    std::vector<std::uint32_t>& contacts = buf.contacts[me];
     contacts.clear();
-    ContactBlock& blk = buf.block_for_thread();
+    ContactBlock& blk = *buf.blocks[me];
     // Each thread a run of owners with an equal share of the pairs (results do not depend on
     // the split: every pair is computed alone and summed onto its owner in pair order).
-    const auto team = static_cast<std::size_t>(omp_get_num_threads());
-    const auto me = static_cast<std::size_t>(omp_get_thread_num());
     const ParticleRange range = particle_range(nl.offsets(), ctx.active, me, team);
     for (std::size_t a = range.lo; a < range.hi; ++a) {
       const std::size_t i = range[a];
@@ -174,6 +170,14 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   }
 }
 
+template <class E>
+void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactParams& prm,
+                                 const StepContext& ctx, PairForceBuffer& buf) {
+  const std::size_t m = ctx.active ? ctx.active->size() : p.size();
+  buf.reserve_threads(worth_a_team(m) ? static_cast<std::size_t>(omp_get_max_threads()) : 1);
+  parallel_team(m, [&](std::size_t me, std::size_t team) { frictional_step_part<E>(p, nl, prm, ctx, buf, me, team); });
+}
+
 template <class E, bool Friction>
 void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
                  PairForceBuffer& buf) {
@@ -211,8 +215,8 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
       cand.kept[w].resize(n);  // sized here after a build that did not carry them: nothing is frozen then
       kept = cand.kept[w].data();
     }
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t c = 0; c < chunks; ++c) {
+    // A team for many candidates; the chunks are the split, so the sums do not depend on it.
+    parallel_for(chunks, n, [&](std::size_t c) {
       WallLoad& L = cand.partial[c];
       const std::size_t end = std::min(n, (c + 1) * kWallChunk);
       for (std::size_t m = c * kWallChunk; m < end; ++m) {
@@ -244,7 +248,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
         ++L.contacts;
         if (kept) kept[m] = {fn, r.force - fn, 1};
       }
-    }
+    });
     for (const WallLoad& L : cand.partial) {
       loads[w].normal += L.normal;
       loads[w].tangential += L.tangential;
@@ -255,16 +259,9 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
 
 }  // namespace
 
-std::vector<std::uint32_t>& PairForceBuffer::scratch_for_thread() {
-#pragma omp single
-  if (contacts.size() < static_cast<std::size_t>(omp_get_num_threads())) contacts.resize(omp_get_num_threads());
-  return contacts[omp_get_thread_num()];
-}
-
-ContactBlock& PairForceBuffer::block_for_thread() {
-#pragma omp single
-  while (blocks.size() < static_cast<std::size_t>(omp_get_num_threads())) blocks.push_back(std::make_unique<ContactBlock>());
-  return *blocks[omp_get_thread_num()];
+void PairForceBuffer::reserve_threads(std::size_t threads) {
+  if (contacts.size() < threads) contacts.resize(threads);
+  while (blocks.size() < threads) blocks.push_back(std::make_unique<ContactBlock>());
 }
 
 void WallHistory::resize(std::size_t walls, std::size_t particles) {
@@ -353,10 +350,7 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
                   const std::vector<std::uint32_t>* active) {
   const std::size_t n = active ? active->size() : p.size();
   const auto& rpair = nl.rpair();
-#pragma omp parallel if (n > kParallelMin)
-  {
-    const auto team = static_cast<std::size_t>(omp_get_num_threads());
-    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+  parallel_team(n, [&](std::size_t me, std::size_t team) {
     const ParticleRange range = particle_range(nl.roffsets(), active, me, team);
     for (std::size_t a = range.lo; a < range.hi; ++a) {
       const std::size_t i = range[a];
@@ -375,7 +369,7 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
         p.torque[i] += roll;
       }
     }
-  }
+  });
 }
 
 }  // namespace
@@ -388,11 +382,10 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
 
 void add_gravity(Particles& p, Vec3 g, const std::vector<std::uint32_t>* active) {
   const std::size_t n = active ? active->size() : p.size();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t a = 0; a < n; ++a) {
+  parallel_for(n, [&](std::size_t a) {
     const std::size_t i = active ? (*active)[a] : a;
     if (!p.fixed[i]) p.f[i] += g * p.mass[i];
-  }
+  });
 }
 
 }  // namespace hscell::dem

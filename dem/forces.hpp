@@ -27,12 +27,11 @@ struct PairForceBuffer {
   std::vector<Vec3> force;   // on the pair's first particle
   std::vector<Vec3> torque;  // n x F_t (see dem/contact/contact.hpp)
   std::vector<Vec3> roll;    // rolling torque on the first particle (empty without rolling)
-  // Per-thread lists of the pairs in contact, kept between steps to avoid allocation.
+  // Per-thread lists of the pairs in contact and staging blocks, kept between steps to avoid
+  // allocation; reserve_threads(t) makes sure there are t of each, before a team starts.
   std::vector<std::vector<std::uint32_t>> contacts;
   std::vector<std::unique_ptr<ContactBlock>> blocks;
-  // Both called by every thread of a team (the team's size is known only inside it).
-  std::vector<std::uint32_t>& scratch_for_thread();
-  ContactBlock& block_for_thread();
+  void reserve_threads(std::size_t threads);
   PairForceBuffer() = default;
   PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque), roll(o.roll) {}
   PairForceBuffer& operator=(const PairForceBuffer& o) {

@@ -30,12 +30,11 @@ template <class F>
 void for_each_moving(const Particles& p, Asleep asleep, F f) {
   const std::uint32_t* act = asleep.active ? asleep.active->data() : nullptr;
   const std::size_t m = act ? asleep.active->size() : p.size();
-#pragma omp parallel for schedule(static) if (m > kParallelMin)
-  for (std::size_t a = 0; a < m; ++a) {
+  parallel_for(m, [&](std::size_t a) {
     const std::size_t i = act ? act[a] : a;
-    if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
+    if (p.fixed[i] || (asleep.flag && asleep.flag[i])) return;
     f(i);
-  }
+  });
 }
 
 }  // namespace
@@ -97,9 +96,8 @@ void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
     return;
   }
   resize(n);
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.fixed[i]) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (p.fixed[i]) return;
     Vec3 r1 = p.v[i] * dt;
     p.x[i] += r1 + r2_[i] + r3_[i];
     r1 += r2_[i] * 2.0 + r3_[i] * 3.0;
@@ -108,7 +106,7 @@ void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
     Vec3 w0 = p.omega[i] + w1_[i] + w2_[i];
     w1_[i] += w2_[i] * 2.0;
     p.omega[i] = w0;
-  }
+  });
 }
 
 void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
@@ -122,9 +120,8 @@ void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
     });
     return;
   }
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.fixed[i]) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (p.fixed[i]) return;
     const Vec3 corr = p.f[i] * (0.5 * dt * dt / p.mass[i]) - r2_[i];
     p.x[i] += corr * g0;
     p.v[i] += corr * (g1 / dt);
@@ -134,7 +131,7 @@ void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
     p.omega[i] += wcorr * h0;
     w1_[i] += wcorr * h1;
     w2_[i] += wcorr * h2;
-  }
+  });
 }
 
 }  // namespace hscell::dem

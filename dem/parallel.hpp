@@ -1,4 +1,8 @@
 #pragma once
+// How the stages of a step run on threads (OpenMP): each parallel stage is a loop or a team
+// body; results never depend on the number of threads.
+#include <omp.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -7,6 +11,35 @@ namespace hscell::dem {
 
 // Below this many particles a loop runs on one thread: waking a team costs more than it saves.
 constexpr std::size_t kParallelMin = 2048;
+
+// A team only for a long loop with more than one thread to run it; otherwise the loop runs
+// inline, outside OpenMP: libgomp makes a futex system call for every parallel region, even
+// with one thread or a false if clause (1.6 us a region on this machine, bench/README.md),
+// about 5% of a 3000-grain step with its ten regions.
+inline bool worth_a_team(std::size_t n) { return n > kParallelMin && omp_get_max_threads() > 1; }
+
+// f(a) for a in [0, count), a static split over a team if worth_a_team(work).
+template <class F>
+void parallel_for(std::size_t count, std::size_t work, F&& f) {
+  if (!worth_a_team(work)) {
+    for (std::size_t a = 0; a < count; ++a) f(a);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < count; ++a) f(a);
+}
+template <class F>
+void parallel_for(std::size_t n, F&& f) {
+  parallel_for(n, n, f);
+}
+
+// body(me, team) on every thread of a team (or once, as thread 0 of 1, inline).
+template <class F>
+void parallel_team(std::size_t n, F&& body) {
+  if (!worth_a_team(n)) return body(std::size_t{0}, std::size_t{1});
+#pragma omp parallel
+  body(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()));
+}
 
 // Where part `part` of `parts` begins when items 0..n-1 are cut into runs of equal cost, item i
 // costing 1 + offsets[i+1] - offsets[i] (offsets: n + 1 prefix sums of, e.g., its pairs). A
