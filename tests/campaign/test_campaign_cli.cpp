@@ -131,6 +131,27 @@ TEST_F(TinyStudy, RunsEveryGroupAndWritesTables) {
   CsvTable base = CsvTable::read(kRoot / "local" / "base" / "results.csv");
   EXPECT_EQ(base.column("seeds")[0], 2.0);
   EXPECT_GT(base.column("kappa_err")[0], 0.0);  // two seeds give an error estimate
+  // Every column of a case's batches.csv (the fitted line's kappa_fit, H_fit, ... too: a stale
+  // build once dropped them) is in results.csv as the mean of the seeds' summaries.
+  {
+    const CsvTable b1 = CsvTable::read(kRoot / "local" / "base" / "cases" / "seed-1" / "batches.csv");
+    const auto j1 = nlohmann::json::parse(slurp(kRoot / "local" / "base" / "cases" / "seed-1" / "summary.json"));
+    const auto j2 = nlohmann::json::parse(slurp(kRoot / "local" / "base" / "cases" / "seed-2" / "summary.json"));
+    for (const std::string& col : b1.columns()) {
+      if (col == "batch") continue;
+      ASSERT_TRUE(base.has_column(col)) << col;
+      ASSERT_TRUE(base.has_column(col + "_err")) << col;
+    }
+    // (a pile too small for a line has none: null in the summary, nan in the table)
+    for (const char* q : {"kappa", "kappa_fit", "H_fit", "L_fit", "sigma_v_fit"}) {
+      std::vector<double> v;
+      for (const auto* j : {&j1, &j2})
+        if ((*j)[q].is_number()) v.push_back((*j)[q].get<double>());
+      const double got = base.column(q)[0];
+      if (v.empty()) EXPECT_TRUE(std::isnan(got)) << q;
+      else EXPECT_NEAR(got, v.size() == 2 ? 0.5 * (v[0] + v[1]) : v[0], 1e-9) << q;
+    }
+  }
   EXPECT_TRUE(fs::exists(kRoot / "local" / "base" / "models" / "heap.csv"));
   EXPECT_TRUE(fs::exists(kRoot / "local" / "base" / "models" / "slab.csv"));
   // profiles.csv: each seed's profile.csv averaged row by row from the surface down.
