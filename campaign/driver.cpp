@@ -204,14 +204,6 @@ void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector
 
 }  // namespace
 
-bool mpi_built() {
-#ifdef HSCELL_HAVE_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
   std::unique_ptr<MpiSession> mpi;
   if (o.mpi) mpi = std::make_unique<MpiSession>();

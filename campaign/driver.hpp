@@ -30,7 +30,4 @@ struct CampaignOptions {
 // interrupted (`stop` turned true). InputError for a bad campaign file or options.
 int run_campaign(const CampaignOptions& opts, std::atomic<bool>& stop);
 
-// True when this hscell was built with MPI.
-bool mpi_built();
-
 }  // namespace hscell::campaign

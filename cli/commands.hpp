@@ -13,7 +13,4 @@ void add_plot_command(CLI::App& app, int& exit_code);
 void add_export_lammps_command(CLI::App& app, int& exit_code);
 void add_keys_command(CLI::App& app, int& exit_code);
 
-// For subcommands that exist in the design but are not built yet.
-int not_built_yet(const char* name);
-
 }  // namespace hscell::cli

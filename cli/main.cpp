@@ -8,15 +8,6 @@
 #define HSCELL_VERSION "unknown"
 #endif
 
-namespace hscell::cli {
-
-int not_built_yet(const char* name) {
-  std::fprintf(stderr, "hscell %s: not built yet in this version of hscell\n", name);
-  return 1;
-}
-
-}  // namespace hscell::cli
-
 int main(int argc, char** argv) {
   CLI::App app{"hscell: pour granular piles into a Hele-Shaw cell (DEM), fit and model them"};
   app.set_version_flag("--version", "hscell " HSCELL_VERSION);

@@ -12,10 +12,6 @@ namespace {
 }
 }  // namespace
 
-void require_finite(const std::string& name, double value) {
-  if (!std::isfinite(value)) fail(name, value, "a finite number");
-}
-
 void require_positive(const std::string& name, double value) {
   if (!std::isfinite(value) || !(value > 0.0)) fail(name, value, "> 0");
 }

@@ -7,7 +7,6 @@ namespace hscell::continuum {
 
 void require_positive(const std::string& name, double value);      // finite and > 0
 void require_non_negative(const std::string& name, double value);  // finite and >= 0
-void require_finite(const std::string& name, double value);
 void require_in_open_range(const std::string& name, double value, double lo, double hi);
 
 }  // namespace hscell::continuum
