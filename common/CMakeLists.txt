@@ -20,6 +20,7 @@ add_library(hscell_common
   output_path.cpp
   folder_lock.cpp
   parent_watch.cpp
+  vtk_polydata.cpp
 )
 add_dependencies(hscell_common hscell_build_info)
 target_include_directories(hscell_common PUBLIC ${PROJECT_SOURCE_DIR})

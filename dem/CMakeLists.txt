@@ -26,6 +26,7 @@ target_sources(hscell_dem PRIVATE
   io/lammps_pour_measure.cpp
   io/scene_particles.cpp
   io/snapshots.cpp
+  io/particle_frames.cpp
   io/checkpoint.cpp
   io/provenance.cpp
   io/run_folder.cpp

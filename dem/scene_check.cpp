@@ -157,6 +157,10 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (!s.output.trajectory_ids.empty() && s.output.trajectory_every == 0)
     bad("output.trajectory_ids", "names the particles of trajectory.csv, which output.trajectory_every = 0 does not write; "
                                  "set output.trajectory_every (steps, free run)");
+  for (std::int64_t id : s.output.trajectory_ids)
+    if (id < 1)
+      bad("output.trajectory_ids", "ids are 1-based, as trajectory.csv and the dumps write them (before 2026-12 they "
+                                   "were 0-based); " + std::to_string(id) + " names no particle");
   non_negative("output.profile_x0", s.output.profile_x0);
   if (!(s.output.profile_x1 > s.output.profile_x0) || !std::isfinite(s.output.profile_x1))
     bad("output.profile_x1", "must be larger than output.profile_x0 = " + num(s.output.profile_x0) + ", is " +

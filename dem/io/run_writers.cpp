@@ -23,10 +23,10 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, const std:
 
 void TrajectoryWriter::write(const World& w) {
   const Particles& p = w.particles();
-  // Rows in id order, whatever the arrays' order.
+  // Rows in id order, whatever the arrays' order; ids 1-based, as in the dumps and LAMMPS.
   std::vector<std::pair<std::uint64_t, std::size_t>> order;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (ids_.empty() || ids_.count(p.id[i])) order.push_back({p.id[i], i});
+    if (ids_.empty() || ids_.count(p.id[i] + 1)) order.push_back({p.id[i] + 1, i});
   std::sort(order.begin(), order.end());
   auto& out = file_.stream();
   const std::string head = std::to_string(w.steps()) + "," + format_double(w.time()) + ",";

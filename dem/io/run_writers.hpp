@@ -15,7 +15,7 @@ namespace hscell::dem {
 
 class TrajectoryWriter {
  public:
-  // `ids` empty: every particle.
+  // `ids` (1-based, as the file writes them) empty: every particle.
   TrajectoryWriter(const std::filesystem::path& path, const std::vector<std::int64_t>& ids,
                    std::optional<std::uint64_t> resume_bytes = std::nullopt);
   void write(const World& w);

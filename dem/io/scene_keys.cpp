@@ -76,7 +76,7 @@ const std::vector<SceneKey>& scene_keys() {
       HS_REAL("pour.max_lost_share", pour.max_lost_share, "-", "a pour losing more than this share of its grains exits 1"),
       HS_INT("output.trajectory_every", output.trajectory_every, "steps", "steps between trajectory.csv rows, free run (0: none)"),
       HS_INT("output.walls_every", output.walls_every, "steps", "steps between walls.csv rows, free run (0: none)"),
-      HS_INTLIST("output.trajectory_ids", output.trajectory_ids, "-", "ids of the particles to trace (empty: all)"),
+      HS_INTLIST("output.trajectory_ids", output.trajectory_ids, "-", "ids of the particles to trace, 1-based as in trajectory.csv and the dumps (empty: all)"),
       HS_INT("output.snapshot_every", output.snapshot_every, "batches", "batches between particle snapshots, pour (0: none)"),
       HS_BOOL("output.profile", output.profile, "-", "write profile.csv, the coarse-grained sigma_zz against depth (pour)"),
       HS_REAL("output.profile_x0", output.profile_x0, "d", "the profile's slab starts at this x"),

@@ -6,15 +6,13 @@
 #include <vector>
 
 #include "dem/scene.hpp"
+#include "dem/io/particle_frames.hpp"
 #include "dem/world.hpp"
 
 namespace hscell::dem {
 
 // The particles of the world in id order, as a scene would give them.
 std::vector<ParticleSpec> world_particles(const World& w);
-
-// Contacts per particle (grain-grain and grain-wall) in the current state.
-std::vector<int> contact_counts(const World& w);
 
 void write_dump_snapshot(const std::filesystem::path& path, const World& w);
 void write_vtk_snapshot(const std::filesystem::path& path, const World& w);

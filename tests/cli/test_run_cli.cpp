@@ -66,6 +66,8 @@ TEST(RunCli, BadInputExitsTwoNamesTheKeyAndWritesNothing) {
            {"--set wall.muu=0.3", "did you mean 'wall.mu'"},
            {"--set run.dt=0.05", "run.dt: 0.05 is above the stability limit"},
            {"--set contact.kn=-1", "contact.kn: must be positive"},
+           {"'" + scene.string() + "' --set output.trajectory_every=10 --set output.trajectory_ids=[0]",
+            "output.trajectory_ids: ids are 1-based"},
            {"--set cell.w=0.5", "cell.w"},
            {"--set pour.grains=abc", "pour.grains"},
            {"'/nonexistent.toml'", "/nonexistent.toml: cannot open scene file"},
