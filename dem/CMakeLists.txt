@@ -27,6 +27,8 @@ target_sources(hscell_dem PRIVATE
   io/scene_particles.cpp
   io/snapshots.cpp
   io/particle_frames.cpp
+  io/contact_list.cpp
+  io/wall_geometry.cpp
   io/checkpoint.cpp
   io/provenance.cpp
   io/run_folder.cpp

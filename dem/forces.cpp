@@ -211,6 +211,12 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
       cand.kept[w].resize(n);  // sized here after a build that did not carry them: nothing is frozen then
       kept = cand.kept[w].data();
     }
+    WallCandidates::Kept* rec = nullptr;
+    if (cand.recording) {
+      cand.record.resize(nw);
+      cand.record[w].assign(n, WallCandidates::Kept{});
+      rec = cand.record[w].data();
+    }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t c = 0; c < chunks; ++c) {
       WallLoad& L = cand.partial[c];
@@ -221,6 +227,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
           L.normal += kept[m].normal;
           L.tangential += kept[m].tangential;
           L.contacts += kept[m].touching;
+          if (rec) rec[m] = kept[m];
           continue;
         }
         const double ri = p.radius[i];
@@ -243,6 +250,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
         L.tangential += r.force - fn;
         ++L.contacts;
         if (kept) kept[m] = {fn, r.force - fn, 1};
+        if (rec) rec[m] = {fn, r.force - fn, 1};
       }
     }
     for (const WallLoad& L : cand.partial) {

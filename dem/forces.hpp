@@ -63,6 +63,11 @@ struct WallCandidates {
     std::uint64_t touching = 0;  // 0 or 1 (no padding: checkpoints store it as bytes)
   };
   std::vector<std::vector<Kept>> kept;
+  // Output only (contact files, dem/io/contact_list.hpp): with `recording` set, each step's wall
+  // kernel leaves every candidate's wall force of that step here, as `kept` holds it. Off, the
+  // kernel writes nothing; never saved in checkpoints (each step makes it anew).
+  bool recording = false;
+  std::vector<std::vector<Kept>> record;
   mutable std::vector<WallLoad> partial;  // scratch for the per-chunk sums, kept to avoid allocation
   // `carry_kept`: particles have kept their indices since the last build, so each candidate's
   // kept force follows it into the new list.

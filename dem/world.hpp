@@ -42,6 +42,10 @@ class World {
   const StageTimers& timers() const { return timers_; }
   const PairForceBuffer& pair_forces() const { return pair_buf_; }
   const Sleep& sleep() const { return sleep_; }
+  // Each grain's wall forces of the last force evaluation, for contact outputs: kept only while
+  // recording is on (off by default: an output that is off costs nothing).
+  void record_wall_contacts(bool on) { wall_candidates_.recording = on; }
+  const WallCandidates& wall_candidates() const { return wall_candidates_; }
   std::uint64_t steps() const { return step_; }
   double time() const { return time_; }
   std::uint64_t particle_steps() const { return particle_steps_; }
