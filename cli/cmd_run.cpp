@@ -18,6 +18,7 @@
 #include "common/progress.hpp"
 #include "dem/io/batch_digest.hpp"
 #include "dem/io/checkpoint.hpp"
+#include "dem/io/frame_series.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
 #include "dem/io/provenance.hpp"
@@ -197,6 +198,7 @@ int run_scene(const RunOptions& o) {
   if (s.protocol == "free") {
     const bool from_checkpoint = resuming && fs::exists(dir / kCheckpointFile);
     if (resuming && !from_checkpoint) std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
+    if (writes_frames(s)) write_walls_file(dir, s, world);
     nlohmann::json j = run_free(world, s, dir, g_stop, progress, {o.checkpoint_seconds, from_checkpoint});
     // The state it ended in, as a pour leaves its pile: for a next scene (particles.from) or LAMMPS.
     write_data_snapshot(dir / "final.data", world);
@@ -210,8 +212,10 @@ int run_scene(const RunOptions& o) {
   PourOutputs outputs(dir);
   PourProtocol pour(s);
   const fs::path ck = dir / kCheckpointFile;
+  std::optional<std::uint64_t> resumed_at;  // the checkpoint's step
   if (resuming && fs::exists(ck)) {
     CheckpointProgress cp = read_checkpoint(ck, s, world, pour);
+    resumed_at = world.steps();
     outputs.resume(cp.batch_rows, cp.last);
     if (cp.rows_digest && *cp.rows_digest != batch_rows_digest(outputs.table(), cp.batch_rows))
       throw_input_error((dir / "batches.csv").string(), "its first " + std::to_string(cp.batch_rows) +
@@ -226,11 +230,19 @@ int run_scene(const RunOptions& o) {
   } else if (resuming) {
     std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
   }
+  std::optional<FrameSeries> frames;
+  if (writes_frames(s)) {
+    frames.emplace(dir, s, world, resumed_at);
+    pour.set_step_callback([&](const World& w) { frames->after_step(w); });
+  }
+  if (writes_frames(s) || s.output.snapshot_every > 0) write_walls_file(dir, s, world);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   double last_checkpoint = 0.0;
   auto on_checkpoint = [&](const World& w, const PourProtocol& pp, bool batch_end, bool stopping) {
     if (!batch_end && !stopping && elapsed() - last_checkpoint < o.checkpoint_seconds) return;
+    // The frames up to this step on disk before the checkpoint that counts them.
+    if (frames) frames->sync();
     write_checkpoint(ck, s, w, pp, {outputs.rows(), outputs.last_record(), batch_rows_digest(outputs.table(), outputs.rows())});
     last_checkpoint = elapsed();
   };
@@ -252,6 +264,7 @@ int run_scene(const RunOptions& o) {
       },
       progress, on_checkpoint);
   progress.finish();
+  if (frames) frames->finish();
   nlohmann::json engine = engine_summary(world, elapsed());
   engine.update(provenance_fields(s));
   outputs.write_summary(engine, complete);

@@ -19,15 +19,17 @@ namespace {
 
 // The file a resumed run continues: a stopped run committed it, a killed one left it partial;
 // the partial one is newer when both exist (a resumed run killed again).
-fs::path file_to_continue(const fs::path& path, const fs::path& partial) {
+fs::path continued_file(const fs::path& path, const fs::path& partial) {
   std::error_code ec;
   return !fs::exists(partial, ec) && fs::exists(path, ec) ? path : partial;
 }
 
 }  // namespace
 
+fs::path ResumableOfstream::file_to_continue(const fs::path& path) { return continued_file(path, partial_name(path)); }
+
 void ResumableOfstream::check_can_continue(const fs::path& path, std::uint64_t length) {
-  const fs::path file = file_to_continue(path, partial_name(path));
+  const fs::path file = continued_file(path, partial_name(path));
   std::error_code ec;
   const auto size = fs::file_size(file, ec);
   if (ec) throw_input_error(file.string(), "is missing, and the checkpoint continues it: the run folder was changed");
@@ -39,7 +41,7 @@ void ResumableOfstream::check_can_continue(const fs::path& path, std::uint64_t l
 ResumableOfstream::ResumableOfstream(fs::path path, std::uint64_t length)
     : path_(std::move(path)), partial_(partial_name(path_)) {
   check_can_continue(path_, length);
-  const fs::path file = file_to_continue(path_, partial_);
+  const fs::path file = continued_file(path_, partial_);
   if (file != partial_) fs::rename(file, partial_);
   fs::resize_file(partial_, length);
   out_.open(partial_, std::ios::binary | std::ios::in | std::ios::out);

@@ -26,6 +26,9 @@ class ResumableOfstream {
   void commit();
 
   static std::filesystem::path partial_name(const std::filesystem::path& path);
+  // The file a resumed run continues: "<path>.partial" (a killed run's), or <path> when only it
+  // exists (a stopped run committed it).
+  static std::filesystem::path file_to_continue(const std::filesystem::path& path);
   // Throws what the continuing constructor would, touching nothing: to check every output of a
   // run before any is changed.
   static void check_can_continue(const std::filesystem::path& path, std::uint64_t length);

@@ -29,6 +29,7 @@ target_sources(hscell_dem PRIVATE
   io/particle_frames.cpp
   io/contact_list.cpp
   io/wall_geometry.cpp
+  io/frame_series.cpp
   io/checkpoint.cpp
   io/provenance.cpp
   io/run_folder.cpp

@@ -90,6 +90,10 @@ struct Scene {
     std::int64_t walls_every = 0;
     std::vector<std::int64_t> trajectory_ids;  // empty: all particles
     std::int64_t snapshot_every = 0;           // batches between snapshots (pour)
+    // Steps between frames of the time series (frames/, docs/outputs.md), either protocol,
+    // pours while each batch settles too; 0: none. Frames at steps n, 2n, ...
+    std::int64_t dump_every = 0;      // particles: LAMMPS dump and .vtp frames
+    std::int64_t contacts_every = 0;  // the contact network: dump local and .vtp of lines
     // The coarse-grained sigma_zz(depth) of each measured state (pour), over the slab
     // x in [profile_x0, profile_x1] with a Gaussian kernel of this width: profile.csv.
     bool profile = true;

@@ -154,6 +154,8 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (s.output.trajectory_every < 0) bad("output.trajectory_every", "must be zero or positive");
   if (s.output.walls_every < 0) bad("output.walls_every", "must be zero or positive");
   if (s.output.snapshot_every < 0) bad("output.snapshot_every", "must be zero or positive");
+  if (s.output.dump_every < 0) bad("output.dump_every", "must be zero (no frames) or a positive number of steps");
+  if (s.output.contacts_every < 0) bad("output.contacts_every", "must be zero (no frames) or a positive number of steps");
   if (!s.output.trajectory_ids.empty() && s.output.trajectory_every == 0)
     bad("output.trajectory_ids", "names the particles of trajectory.csv, which output.trajectory_every = 0 does not write; "
                                  "set output.trajectory_every (steps, free run)");

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.hpp"
 #include "dem/io/checkpoint.hpp"
+#include "dem/io/frame_series.hpp"
 #include "dem/io/provenance.hpp"
 #include "dem/io/run_writers.hpp"
 #include "dem/watchdog.hpp"
@@ -73,6 +74,8 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
     at.limits = limits_of_start(world, s);
   }
   if (resumed) check_free_run_outputs(s, dir, at);
+  std::optional<FrameSeries> frames;
+  if (writes_frames(s)) frames.emplace(dir, s, world, resumed ? std::optional<std::uint64_t>(world.steps()) : std::nullopt);
   std::optional<TrajectoryWriter> traj;
   std::optional<WallsWriter> walls;
   auto from = [&](std::uint64_t bytes) { return resumed ? std::optional<std::uint64_t>(bytes) : std::nullopt; };
@@ -92,6 +95,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   auto checkpoint = [&] {
     if (traj) at.trajectory_bytes = traj->sync();
     if (walls) at.walls_bytes = walls->sync();
+    if (frames) frames->sync();
     at.loop_seconds = seconds_before + elapsed();
     write_checkpoint(ck_path, s, world, at);
   };
@@ -107,6 +111,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
     if (n % 100 == 0) check_world(world, limits);
     if (traj && n % s.output.trajectory_every == 0) traj->write(world);
     if (walls && n % s.output.walls_every == 0) walls->write(world);
+    if (frames) frames->after_step(world);
     progress.update(static_cast<double>(n) / steps, "t = " + std::to_string(world.time()));
     // Not after the last step: a finished run needs none, and a resumed run must take a step
     // before it has wall loads to report.
@@ -119,6 +124,7 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   if (interrupted) checkpoint();
   if (traj) traj->finish();
   if (walls) walls->finish();
+  if (frames) frames->finish();
   nlohmann::json j = engine_summary(world, seconds_before + elapsed());
   j["protocol"] = "free";
   j["N"] = world.particles().size();

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 const std::vector<std::string>& run_output_names() {
   static const std::vector<std::string> names = {"scene.toml", "batches.csv", "summary.json", kProfileFile,
                                                  "final.data", kCheckpointFile, std::string(kCheckpointFile) + ".refused",
-                                                 "trajectory.csv", "walls.csv", "snapshots"};
+                                                 "trajectory.csv", "walls.csv", "snapshots", "frames", "walls.vtp"};
   return names;
 }
 

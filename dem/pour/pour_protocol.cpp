@@ -135,6 +135,7 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
   std::int64_t n = 0;
   for (; n < steps && !stop.load(std::memory_order_relaxed); ++n) {
     world.step();
+    if (on_step_) on_step_(world);
     const auto& L = world.wall_loads();
     sum.F_b += L[kBottom].normal.z;
     sum.F_v_front += L[kFront].normal.y;
@@ -241,7 +242,10 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
     const bool last = released_ >= s_.pour.grains;
     bool at_rest = false;
     for (;;) {
-      for (std::int64_t k = 0; k < check_steps; ++k) world.step();
+      for (std::int64_t k = 0; k < check_steps; ++k) {
+        world.step();
+        if (on_step_) on_step_(world);
+      }
       const double elapsed = world.time() - batch_t0_;
       if (rebase_energy) limits_.max_energy = energy_ceiling(world), rebase_energy = false;
       check_world(world, limits_);

@@ -52,6 +52,10 @@ class PourProtocol {
   // `stopping`: the run stops right after (Ctrl-C), so this is the last chance to write one.
   using CheckpointCallback = std::function<void(const World&, const PourProtocol&, bool batch_end, bool stopping)>;
   explicit PourProtocol(const Scene& s);
+  // Called after every step of the pour (settling and measuring alike), for outputs by steps
+  // (frame_series.hpp); it may only read the world.
+  using StepCallback = std::function<void(const World&)>;
+  void set_step_callback(StepCallback f) { on_step_ = std::move(f); }
 
   // Pours until pour.grains are in and the last batch is measured, or until `stop` is set.
   // Returns true when complete. A protocol loaded from a checkpoint continues where it was.
@@ -87,6 +91,7 @@ class PourProtocol {
   bool settling_ = false;  // a batch is released and not yet measured
   double batch_t0_ = 0;    // when it was released
   WatchdogLimits limits_;
+  StepCallback on_step_;
 };
 
 }  // namespace hscell::dem

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
@@ -315,4 +316,86 @@ TEST(Resume, ACheckpointOfVersion2ContinuesTheOlderRunExactly) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("another scene"), std::string::npos) << r.output;
   fs::remove_all(d);
+}
+
+namespace {
+
+// The files of a folder, by name, for comparing a time series whole.
+std::map<std::string, std::string> folder_files(const fs::path& d) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::directory_iterator(d)) out[e.path().filename().string()] = read_text(e.path());
+  return out;
+}
+
+void expect_same_folder(const fs::path& got, const fs::path& want, const std::string& what) {
+  const auto a = folder_files(got), b = folder_files(want);
+  std::string names_a, names_b;
+  for (const auto& [n, _] : a) names_a += n + " ";
+  for (const auto& [n, _] : b) names_b += n + " ";
+  ASSERT_EQ(names_a, names_b) << what;
+  for (const auto& [n, text] : b) EXPECT_TRUE(a.at(n) == text) << what << ": " << n << " differs";
+}
+
+const std::string kFrames = " --set output.dump_every=1000 --set output.contacts_every=500";
+
+}  // namespace
+
+// The time series (frames/) of a pour killed at random moments, also while a batch settles,
+// and resumed: every dump, .vtp and .pvd byte for byte those of the pour never interrupted; and
+// writing frames changes nothing in the physics (batches.csv as without them).
+TEST(Resume, TheFramesOfAKilledPourEqualUninterrupted) {
+  fs::path ref = fresh_dir("resume_frames_reference");
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = run_hscell("run --out '" + ref.string() + "'" + kPour + kFrames);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_text(ref / "batches.csv"), read_text(reference() / "batches.csv"));
+  ASSERT_GT(folder_files(ref / "frames").size(), 60u);
+  std::mt19937 rng(2468);
+  int resumed_from_checkpoint = 0;
+  for (int trial = 0; trial < 2; ++trial) {
+    fs::path d = fresh_dir("resume_frames_" + std::to_string(trial));
+    resumed_from_checkpoint += kill_and_resume_until_done(d, "run" + kPour + kFrames, rng, 0.9 * seconds);
+    EXPECT_EQ(read_text(d / "batches.csv"), read_text(ref / "batches.csv")) << "trial " << trial;
+    expect_same_folder(d / "frames", ref / "frames", "trial " + std::to_string(trial));
+    EXPECT_EQ(read_text(d / "walls.vtp"), read_text(ref / "walls.vtp"));
+    fs::remove_all(d);
+  }
+  EXPECT_GT(resumed_from_checkpoint, 0);
+  fs::remove_all(ref);
+}
+
+TEST(Resume, TheFramesOfAKilledFreeRunEqualUninterrupted) {
+  const std::string frames = " --set output.dump_every=4000 --set output.contacts_every=2000";
+  fs::path ref = fresh_dir("resume_free_frames_reference");
+  const std::string start = "run '" + free_scene().string() + "'" + frames + " --checkpoint-every 0.05 --quiet";
+  auto r = run_hscell(start + " --out '" + ref.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // duration 40 / dt 0.002 = 20000 steps: 5 particle frames, 10 contact frames, each a .vtp,
+  // three dumps and two collections.
+  EXPECT_EQ(folder_files(ref / "frames").size(), 5u + 10u + 3u + 2u);
+  EXPECT_EQ(read_text(ref / "trajectory.csv"), read_text(free_reference() / "trajectory.csv"));
+  std::mt19937 rng(1357);
+  int resumed_from_checkpoint = 0;
+  for (int trial = 0; trial < 2; ++trial) {
+    fs::path d = fresh_dir("resume_free_frames_" + std::to_string(trial));
+    resumed_from_checkpoint += kill_and_resume_until_done(d, start, rng, 0.9 * free_run_seconds);
+    expect_same_folder(d / "frames", ref / "frames", "trial " + std::to_string(trial));
+    fs::remove_all(d);
+  }
+  EXPECT_GT(resumed_from_checkpoint, 0);
+  // A dump cut back after the checkpoint is refused, naming it, and left as it is.
+  fs::path d = fresh_dir("resume_free_frames_changed");
+  // Stopped (SIGINT) once the first frame is out: the checkpoint counts it; the dump is committed.
+  run_and_signal_once(start + " --out '" + d.string() + "'", d / "frames" / "particles_0000004000.vtp", SIGINT);
+  ASSERT_TRUE(fs::exists(d / "checkpoint.bin"));
+  const fs::path dump = d / "frames" / "particles.dump";
+  ASSERT_GT(fs::file_size(dump), 10u);
+  fs::resize_file(dump, 10);
+  r = run_hscell("run --resume '" + d.string() + "' --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("particles.dump"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::file_size(dump), 10u);
+  fs::remove_all(d);
+  fs::remove_all(ref);
 }

@@ -66,6 +66,8 @@ TEST(RunCli, BadInputExitsTwoNamesTheKeyAndWritesNothing) {
            {"--set wall.muu=0.3", "did you mean 'wall.mu'"},
            {"--set run.dt=0.05", "run.dt: 0.05 is above the stability limit"},
            {"--set contact.kn=-1", "contact.kn: must be positive"},
+           {"--set output.dump_every=-5", "output.dump_every: must be zero (no frames) or a positive number of steps"},
+           {"--set output.contacts_every=-1", "output.contacts_every: must be zero"},
            {"'" + scene.string() + "' --set output.trajectory_every=10 --set output.trajectory_ids=[0]",
             "output.trajectory_ids: ids are 1-based"},
            {"--set cell.w=0.5", "cell.w"},
