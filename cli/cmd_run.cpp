@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/pour_continuation.hpp"
 #include "common/atomic_file.hpp"
 #include "common/folder_lock.hpp"
 #include "common/input_error.hpp"
@@ -152,13 +153,21 @@ int run_scene(const RunOptions& o) {
   const bool resuming = !o.resume_dir.empty();
   if (o.or_restart && !resuming) throw_input_error("--or-restart", "goes with --resume DIR");
   if (resuming && o.overwrite) throw_input_error("--overwrite", "starts a run afresh: it does not go with --resume");
-  if (resuming && (!o.scene_file.empty() || !o.sets.empty() || !o.out.empty()))
-    throw_input_error("--resume", "continues a run folder as it is: give no scene, --set or --out with it");
+  if (resuming && (!o.scene_file.empty() || !o.out.empty()))
+    throw_input_error("--resume", "continues a run folder as it is: give no scene or --out with it (--set only pour.grains)");
+  // --resume DIR --set pour.grains=M: the pour in DIR continued to M grains (pour_continuation.hpp).
+  const bool continuing = resuming && asks_to_continue(o.sets);
+  if (continuing && o.or_restart) throw_input_error("--or-restart", "does not go with --set pour.grains (a continuation)");
   if (resuming && !fs::exists(fs::path(o.resume_dir) / "scene.toml"))
     throw_input_error("--resume " + o.resume_dir, "not a run folder (no scene.toml)");
   RunOptions so = o;
   if (resuming) so.scene_file = (fs::path(o.resume_dir) / "scene.toml").string();
   Scene s = resolve_scene(so);
+  if (continuing) {
+    Scene was = load_scene_file(so.scene_file);  // validated when it ran: its warnings are said
+    resolve_defaults(was);
+    check_continuation(was, s);
+  }
   if (!s.particles_from.empty()) s.particles_from = fs::absolute(s.particles_from).string();
   const std::vector<ParticleSpec> particles = scene_particles(s);
   check_run_cost(s, particles.size() - s.particles.size(), o.force);
@@ -213,15 +222,25 @@ int run_scene(const RunOptions& o) {
   PourProtocol pour(s);
   const fs::path ck = dir / kCheckpointFile;
   std::optional<std::uint64_t> resumed_at;  // the checkpoint's step
+  if (continuing && !fs::exists(ck))
+    throw_input_error((dir / kCheckpointFile).string(), "is missing: a pour is continued from its last checkpoint");
   if (resuming && fs::exists(ck)) {
+    // A continuation's checkpoint is the folder's scene.toml's, which read_checkpoint accepts.
     CheckpointProgress cp = read_checkpoint(ck, s, world, pour);
     resumed_at = world.steps();
     outputs.resume(cp.batch_rows, cp.last);
     if (cp.rows_digest && *cp.rows_digest != batch_rows_digest(outputs.table(), cp.batch_rows))
       throw_input_error((dir / "batches.csv").string(), "its first " + std::to_string(cp.batch_rows) +
                                                             " rows are not those the checkpoint was written after (edited?)");
+    if (continuing) {
+      // The checkpoint first, for the scene with M grains, then the scene: a kill in between
+      // leaves a folder that the same command continues.
+      write_checkpoint(ck, s, world, pour, cp);
+      write_file_atomic(dir / "scene.toml", scene_to_toml(s));
+      std::cerr << "hscell: continuing the pour in " << dir.string() << " to pour.grains = " << s.pour.grains << "\n";
+    }
     // A finished pour resumed once rewrote its summary.json (with "walls": null): leave it be.
-    if (run_is_complete(dir)) {
+    if (run_is_complete(dir) && pour.done()) {
       std::cerr << "hscell: " << dir.string() << " holds a complete pour: nothing to resume, nothing changed\n";
       return 0;
     }
@@ -285,7 +304,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RunOptions>();
   auto* sub = app.add_subcommand("run", "Run a scene (default: the built-in pour) and write its outputs");
   sub->add_option("scene", opts->scene_file, "scene file (TOML); none: the built-in default pour");
-  sub->add_option("--resume", opts->resume_dir, "continue the interrupted run in this folder from its checkpoint");
+  sub->add_option("--resume", opts->resume_dir, "continue the interrupted run in this folder from its checkpoint; with --set pour.grains=M, "
+                  "continue its pour to M grains");
   sub->add_flag("--or-restart", opts->or_restart,
                 "with --resume: a checkpoint that cannot be used (another version or scene, damaged) is set aside "
                 "and the run starts again, instead of exit 2");

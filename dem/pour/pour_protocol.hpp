@@ -62,6 +62,9 @@ class PourProtocol {
   bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
            const CheckpointCallback& on_checkpoint = {});
 
+  // Every grain poured and the last batch measured: nothing left to do for this scene.
+  bool done() const { return released_ >= s_.pour.grains && !settling_; }
+
   // The protocol's position and random state, for checkpoints.
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in);

@@ -399,3 +399,47 @@ TEST(Resume, TheFramesOfAKilledFreeRunEqualUninterrupted) {
   fs::remove_all(d);
   fs::remove_all(ref);
 }
+
+// hscell run --resume DIR --set pour.grains=M (the LAMMPS user's restart-and-run-more): a pour
+// of 60 grains continued to 120 is the pour asked for 120 from the start, to the last bit of
+// batches.csv, final.data, scene.toml and the frames.
+TEST(Resume, APourContinuedToMoreGrainsEqualsOneAskedForThemFromTheStart) {
+  fs::path whole = fresh_dir("continue_whole"), d = fresh_dir("continue");
+  auto r = run_hscell("run --out '" + whole.string() + "'" + kPour + kFrames);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_hscell("run --out '" + d.string() + "'" + kPour + kFrames + " --set pour.grains=60");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(nlohmann::json::parse(read_text(d / "summary.json"))["N"], 60);
+  r = run_hscell("run --resume '" + d.string() + "' --set pour.grains=120 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("continuing the pour"), std::string::npos) << r.output;
+  for (const char* f : {"batches.csv", "final.data", "scene.toml", "profile.csv", "walls.vtp"})
+    EXPECT_EQ(read_text(d / f), read_text(whole / f)) << f;
+  expect_same_folder(d / "frames", whole / "frames", "continued");
+  const auto a = nlohmann::json::parse(read_text(whole / "summary.json"));
+  const auto b = nlohmann::json::parse(read_text(d / "summary.json"));
+  for (const char* k : {"N", "F_b", "kappa", "steps", "t", "complete", "batches"}) EXPECT_EQ(a[k], b[k]) << k;
+  // Done: a plain resume changes nothing; fewer grains, another key, or a pour whose last batch
+  // was not full are refused (exit 2, the key named, nothing changed).
+  r = run_hscell("run --resume '" + d.string() + "' --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("nothing to resume"), std::string::npos) << r.output;
+  for (const auto& [args, why] : std::vector<std::pair<std::string, std::string>>{
+           {"--set pour.grains=90", "pour.grains: = 90 would not continue the pour of 120"},
+           {"--set contact.mu=0.3", "with --resume only pour.grains may be set"},
+       }) {
+    r = run_hscell("run --resume '" + d.string() + "' " + args + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(read_text(d / "batches.csv"), read_text(whole / "batches.csv"));
+  fs::path odd = fresh_dir("continue_odd");
+  r = run_hscell("run --out '" + odd.string() + "'" + kPour + " --set pour.grains=45");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_hscell("run --resume '" + odd.string() + "' --set pour.grains=120 --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("ended with a batch of 15 grains"), std::string::npos) << r.output;
+  fs::remove_all(whole);
+  fs::remove_all(d);
+  fs::remove_all(odd);
+}
