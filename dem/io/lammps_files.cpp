@@ -296,7 +296,9 @@ std::string lammps_wall_fix(const Scene& s, const Wall& w, const std::string& id
          (extra.empty() ? "" : " " + extra);
 }
 
-std::string lammps_data(const std::vector<ParticleSpec>& particles, const LammpsBox* box) {
+std::string lammps_data(const std::vector<ParticleSpec>& particles, const LammpsBox* box,
+                        const std::vector<std::uint64_t>* ids) {
+  auto id = [&](std::size_t i) { return ids ? (*ids)[i] : static_cast<std::uint64_t>(i + 1); };
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   for (const ParticleSpec& p : particles) {
     lo = {std::min(lo.x, p.x.x), std::min(lo.y, p.x.y), std::min(lo.z, p.x.z)};
@@ -314,13 +316,13 @@ std::string lammps_data(const std::vector<ParticleSpec>& particles, const Lammps
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const ParticleSpec& p = particles[i];
     double density = p.mass / (std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter);
-    d << i + 1 << (p.fixed ? " 2 " : " 1 ") << f17(p.diameter) << " " << f17(density) << " " << f17(p.x.x) << " " << f17(p.x.y) << " "
+    d << id(i) << (p.fixed ? " 2 " : " 1 ") << f17(p.diameter) << " " << f17(density) << " " << f17(p.x.x) << " " << f17(p.x.y) << " "
       << f17(p.x.z) << "\n";
   }
   d << "\nVelocities\n\n";
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const ParticleSpec& p = particles[i];
-    d << i + 1 << " " << f17(p.v.x) << " " << f17(p.v.y) << " " << f17(p.v.z) << " " << f17(p.omega.x) << " "
+    d << id(i) << " " << f17(p.v.x) << " " << f17(p.v.y) << " " << f17(p.v.z) << " " << f17(p.omega.x) << " "
       << f17(p.omega.y) << " " << f17(p.omega.z) << "\n";
   }
 

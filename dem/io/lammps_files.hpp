@@ -48,7 +48,10 @@ std::string lammps_wall_fix(const Scene& s, const Wall& w, const std::string& id
 struct LammpsBox {
   Vec3 lo, hi;
 };
-std::string lammps_data(const std::vector<ParticleSpec>& particles, const LammpsBox* box = nullptr);
+// `ids`: the atom ids to write, one per particle (a run's final.data keeps the ids its dumps and
+// frames use); none: 1 to n.
+std::string lammps_data(const std::vector<ParticleSpec>& particles, const LammpsBox* box = nullptr,
+                        const std::vector<std::uint64_t>* ids = nullptr);
 
 // Fixed grains are atom type 2 (kFixedAtomType), in data files and dumps alike.
 // Reads "Atoms # sphere" (id type diameter density x y z) and the optional Velocities section.

@@ -53,7 +53,11 @@ void write_vtk_snapshot(const std::filesystem::path& path, const World& w) {
 }
 
 void write_data_snapshot(const std::filesystem::path& path, const World& w) {
-  write_file_atomic(path, lammps_data(world_particles(w)));
+  // The grains' own ids (1-based), as the dumps and frames show them: after grains were removed
+  // numbering 1 to n would give a grain another id in final.data than in frames/.
+  std::vector<std::uint64_t> ids;
+  for (std::size_t i : id_order(w.particles())) ids.push_back(w.particles().id[i] + 1);
+  write_file_atomic(path, lammps_data(world_particles(w), nullptr, &ids));
 }
 
 }  // namespace hscell::dem

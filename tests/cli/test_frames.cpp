@@ -145,7 +145,7 @@ TEST(Frames, AFreeRunsFramesOpenInVtkAndTheirForcesAddUp) {
       walls_csv[{std::stoull(f[0]), f[2]}] = {std::stod(f[3]), std::stod(f[4]), std::stod(f[5])};
     }
   }
-  std::size_t wall_contacts_seen = 0, pairs_seen = 0;
+  std::size_t wall_contacts_seen = 0, pairs_seen = 0, sliding = 0;
   for (std::size_t k = 0; k < 10; ++k) {
     const DumpFrame& P = particles[k];
     std::map<long, Vec> sum;
@@ -160,6 +160,17 @@ TEST(Frames, AFreeRunsFramesOpenInVtkAndTheirForcesAddUp) {
       sum[a].x += fx, sum[a].y += fy, sum[a].z += fz;
       sum[b].x -= fx, sum[b].y -= fy, sum[b].z -= fz;
       EXPECT_GT(row[C.col("overlap")], 0.0);
+      // fn, ft are the vectors' lengths; sliding says ft is at mu |fn| (contact.mu = 0.5), else below.
+      EXPECT_NEAR(std::abs(row[C.col("fn")]),
+                  std::hypot(row[C.col("fnx")], row[C.col("fny")], row[C.col("fnz")]), 1e-12);
+      const double ft = row[C.col("ft")], limit = 0.5 * std::abs(row[C.col("fn")]);
+      EXPECT_NEAR(ft, std::hypot(row[C.col("ftx")], row[C.col("fty")], row[C.col("ftz")]), 1e-12);
+      if (row[C.col("sliding")] == 1.0) {
+        EXPECT_NEAR(ft, limit, 1e-9 * (1 + limit));
+        ++sliding;
+      } else {
+        EXPECT_LT(ft, limit);
+      }
       ++pairs_seen;
     }
     const DumpFrame& W = at_walls[k];
@@ -193,6 +204,7 @@ TEST(Frames, AFreeRunsFramesOpenInVtkAndTheirForcesAddUp) {
   // The lattice falls onto the floor and spreads: there must be contacts of both kinds to check.
   EXPECT_GT(pairs_seen, 20u);
   EXPECT_GT(wall_contacts_seen, 20u);
+  std::cout << pairs_seen << " grain contacts (" << sliding << " sliding), " << wall_contacts_seen << " wall contacts\n";
   fs::remove_all(dir);
   fs::remove(scene);
 }
@@ -288,5 +300,45 @@ TEST(Frames, APourWritesFramesWhileSettlingAndItsBottomContactsCarryFb) {
     EXPECT_GT(n, 10u);
     EXPECT_NEAR(sum, Fb, 1e-9 * std::abs(Fb)) << "batch " << row + 1 << " at step " << step;
   }
+  fs::remove_all(dir);
+}
+
+// A pour that loses grains (a flat plate 5 d long) leaves gaps in the ids; final.data keeps the
+// grains' ids, so each of its atoms is the grain of the same id in the last frame.
+TEST(Frames, FinalDataKeepsTheIdsOfTheFramesWhenGrainsAreLost) {
+  const fs::path dir = fresh_dir("frames_lost");
+  auto r = run_hscell("run --out '" + dir.string() +
+                      "' --set pour.grains=60 --set pour.batch=30 --set cell.length=5 --set pour.box_length=4"
+                      " --set cell.height=15 --set pour.rough_bottom=false --set pour.max_lost_share=1"
+                      " --set output.dump_every=50 --quiet --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto frames = read_dump(dir / "frames" / "particles.dump");
+  ASSERT_FALSE(frames.empty());
+  const DumpFrame& last = frames.back();
+  std::map<long, std::vector<double>> by_id;
+  for (const auto& row : last.rows) by_id[std::lround(row[last.col("id")])] = row;
+  std::ifstream in(dir / "final.data");
+  std::string line;
+  while (std::getline(in, line) && line.rfind("Atoms", 0) != 0) {
+  }
+  std::getline(in, line);
+  std::size_t atoms = 0;
+  long largest = 0;
+  while (std::getline(in, line) && !line.empty()) {
+    std::istringstream a(line);
+    long id = 0;
+    int type = 0;
+    double d = 0, rho = 0, x = 0, y = 0, z = 0;
+    a >> id >> type >> d >> rho >> x >> y >> z;
+    ASSERT_TRUE(by_id.count(id)) << "final.data's atom " << id << " is in no frame";
+    EXPECT_EQ(x, by_id[id][last.col("x")]) << id;
+    EXPECT_EQ(z, by_id[id][last.col("z")]) << id;
+    largest = std::max(largest, id);
+    ++atoms;
+  }
+  const auto summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(atoms, summary["N"].get<std::size_t>());
+  EXPECT_GT(summary["grains_lost"].get<int>(), 10);
+  EXPECT_GT(largest, static_cast<long>(atoms));  // ids with gaps, not renumbered 1 to N
   fs::remove_all(dir);
 }

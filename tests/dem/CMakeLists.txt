@@ -17,4 +17,5 @@ hscell_test(test_dem_physics SOURCES
   test_integrator_stability.cpp
   test_lammps_truncation.cpp
   test_run_cost.cpp
+  test_wall_geometry.cpp
   LIBS hscell_dem)
