@@ -10,6 +10,7 @@
 #include "dem/io/run_folder.hpp"
 #include "dem/io/wall_geometry.hpp"
 #include "dem/scene_world.hpp"
+#include "dem/watchdog.hpp"
 
 namespace hscell::dem {
 namespace fs = std::filesystem;
@@ -151,6 +152,11 @@ FrameSeries::FrameSeries(const fs::path& dir, const Scene& s, World& world, std:
 }
 
 void FrameSeries::write(const World& w) {
+  // Nothing is written from a state the watchdog would stop (README "Watchdog"): a pour looks at
+  // its pile every 0.1 t0, a free run every 100 steps, and a frame can fall between two looks.
+  // NaNs and deep overlaps are checked here; the energy ceiling, stale until the first look
+  // after a batch is released, is left to the protocols' looks.
+  check_world(w, WatchdogLimits{});
   const std::uint64_t step = w.steps();
   const Box box = scene_box(scene_, w);
   if (dump_every_ && step % dump_every_ == 0) {
