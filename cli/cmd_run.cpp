@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/pour_continuation.hpp"
 #include "common/atomic_file.hpp"
 #include "common/folder_lock.hpp"
 #include "common/input_error.hpp"
@@ -18,6 +19,7 @@
 #include "common/progress.hpp"
 #include "dem/io/batch_digest.hpp"
 #include "dem/io/checkpoint.hpp"
+#include "dem/io/frame_series.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
 #include "dem/io/provenance.hpp"
@@ -151,13 +153,21 @@ int run_scene(const RunOptions& o) {
   const bool resuming = !o.resume_dir.empty();
   if (o.or_restart && !resuming) throw_input_error("--or-restart", "goes with --resume DIR");
   if (resuming && o.overwrite) throw_input_error("--overwrite", "starts a run afresh: it does not go with --resume");
-  if (resuming && (!o.scene_file.empty() || !o.sets.empty() || !o.out.empty()))
-    throw_input_error("--resume", "continues a run folder as it is: give no scene, --set or --out with it");
+  if (resuming && (!o.scene_file.empty() || !o.out.empty()))
+    throw_input_error("--resume", "continues a run folder as it is: give no scene or --out with it (--set only pour.grains)");
+  // --resume DIR --set pour.grains=M: the pour in DIR continued to M grains (pour_continuation.hpp).
+  const bool continuing = resuming && asks_to_continue(o.sets);
+  if (continuing && o.or_restart) throw_input_error("--or-restart", "does not go with --set pour.grains (a continuation)");
   if (resuming && !fs::exists(fs::path(o.resume_dir) / "scene.toml"))
     throw_input_error("--resume " + o.resume_dir, "not a run folder (no scene.toml)");
   RunOptions so = o;
   if (resuming) so.scene_file = (fs::path(o.resume_dir) / "scene.toml").string();
   Scene s = resolve_scene(so);
+  if (continuing) {
+    Scene was = load_scene_file(so.scene_file);  // validated when it ran: its warnings are said
+    resolve_defaults(was);
+    check_continuation(was, s);
+  }
   if (!s.particles_from.empty()) s.particles_from = fs::absolute(s.particles_from).string();
   const std::vector<ParticleSpec> particles = scene_particles(s);
   check_run_cost(s, particles.size() - s.particles.size(), o.force);
@@ -197,6 +207,7 @@ int run_scene(const RunOptions& o) {
   if (s.protocol == "free") {
     const bool from_checkpoint = resuming && fs::exists(dir / kCheckpointFile);
     if (resuming && !from_checkpoint) std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
+    if (writes_frames(s)) write_walls_file(dir, s, world);
     nlohmann::json j = run_free(world, s, dir, g_stop, progress, {o.checkpoint_seconds, from_checkpoint});
     // The state it ended in, as a pour leaves its pile: for a next scene (particles.from) or LAMMPS.
     write_data_snapshot(dir / "final.data", world);
@@ -210,14 +221,26 @@ int run_scene(const RunOptions& o) {
   PourOutputs outputs(dir);
   PourProtocol pour(s);
   const fs::path ck = dir / kCheckpointFile;
+  std::optional<std::uint64_t> resumed_at;  // the checkpoint's step
+  if (continuing && !fs::exists(ck))
+    throw_input_error((dir / kCheckpointFile).string(), "is missing: a pour is continued from its last checkpoint");
   if (resuming && fs::exists(ck)) {
+    // A continuation's checkpoint is the folder's scene.toml's, which read_checkpoint accepts.
     CheckpointProgress cp = read_checkpoint(ck, s, world, pour);
+    resumed_at = world.steps();
     outputs.resume(cp.batch_rows, cp.last);
     if (cp.rows_digest && *cp.rows_digest != batch_rows_digest(outputs.table(), cp.batch_rows))
       throw_input_error((dir / "batches.csv").string(), "its first " + std::to_string(cp.batch_rows) +
                                                             " rows are not those the checkpoint was written after (edited?)");
+    if (continuing) {
+      // The checkpoint first, for the scene with M grains, then the scene: a kill in between
+      // leaves a folder that the same command continues.
+      write_checkpoint(ck, s, world, pour, cp);
+      write_file_atomic(dir / "scene.toml", scene_to_toml(s));
+      std::cerr << "hscell: continuing the pour in " << dir.string() << " to pour.grains = " << s.pour.grains << "\n";
+    }
     // A finished pour resumed once rewrote its summary.json (with "walls": null): leave it be.
-    if (run_is_complete(dir)) {
+    if (run_is_complete(dir) && pour.done()) {
       std::cerr << "hscell: " << dir.string() << " holds a complete pour: nothing to resume, nothing changed\n";
       return 0;
     }
@@ -226,11 +249,19 @@ int run_scene(const RunOptions& o) {
   } else if (resuming) {
     std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
   }
+  std::optional<FrameSeries> frames;
+  if (writes_frames(s)) {
+    frames.emplace(dir, s, world, resumed_at);
+    pour.set_step_callback([&](const World& w) { frames->after_step(w); });
+  }
+  if (writes_frames(s) || s.output.snapshot_every > 0) write_walls_file(dir, s, world);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   double last_checkpoint = 0.0;
   auto on_checkpoint = [&](const World& w, const PourProtocol& pp, bool batch_end, bool stopping) {
     if (!batch_end && !stopping && elapsed() - last_checkpoint < o.checkpoint_seconds) return;
+    // The frames up to this step on disk before the checkpoint that counts them.
+    if (frames) frames->sync();
     write_checkpoint(ck, s, w, pp, {outputs.rows(), outputs.last_record(), batch_rows_digest(outputs.table(), outputs.rows())});
     last_checkpoint = elapsed();
   };
@@ -252,6 +283,7 @@ int run_scene(const RunOptions& o) {
       },
       progress, on_checkpoint);
   progress.finish();
+  if (frames) frames->finish();
   nlohmann::json engine = engine_summary(world, elapsed());
   engine.update(provenance_fields(s));
   outputs.write_summary(engine, complete);
@@ -272,7 +304,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<RunOptions>();
   auto* sub = app.add_subcommand("run", "Run a scene (default: the built-in pour) and write its outputs");
   sub->add_option("scene", opts->scene_file, "scene file (TOML); none: the built-in default pour");
-  sub->add_option("--resume", opts->resume_dir, "continue the interrupted run in this folder from its checkpoint");
+  sub->add_option("--resume", opts->resume_dir, "continue the interrupted run in this folder from its checkpoint; with --set pour.grains=M, "
+                  "continue its pour to M grains");
   sub->add_flag("--or-restart", opts->or_restart,
                 "with --resume: a checkpoint that cannot be used (another version or scene, damaged) is set aside "
                 "and the run starts again, instead of exit 2");

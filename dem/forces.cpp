@@ -215,6 +215,12 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
       cand.kept[w].resize(n);  // sized here after a build that did not carry them: nothing is frozen then
       kept = cand.kept[w].data();
     }
+    WallCandidates::Kept* rec = nullptr;
+    if (cand.recording) {
+      cand.record.resize(nw);
+      cand.record[w].assign(n, WallCandidates::Kept{});
+      rec = cand.record[w].data();
+    }
     // A team for many candidates; the chunks are the split, so the sums do not depend on it.
     parallel_for(chunks, n, [&](std::size_t c) {
       WallLoad& L = cand.partial[c];
@@ -225,6 +231,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
           L.normal += kept[m].normal;
           L.tangential += kept[m].tangential;
           L.contacts += kept[m].touching;
+          if (rec) rec[m] = kept[m];
           continue;
         }
         const double ri = p.radius[i];
@@ -247,6 +254,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
         L.tangential += r.force - fn;
         ++L.contacts;
         if (kept) kept[m] = {fn, r.force - fn, 1};
+        if (rec) rec[m] = {fn, r.force - fn, 1};
       }
     });
     for (const WallLoad& L : cand.partial) {

@@ -52,11 +52,18 @@ class PourProtocol {
   // `stopping`: the run stops right after (Ctrl-C), so this is the last chance to write one.
   using CheckpointCallback = std::function<void(const World&, const PourProtocol&, bool batch_end, bool stopping)>;
   explicit PourProtocol(const Scene& s);
+  // Called after every step of the pour (settling and measuring alike), for outputs by steps
+  // (frame_series.hpp); it may only read the world.
+  using StepCallback = std::function<void(const World&)>;
+  void set_step_callback(StepCallback f) { on_step_ = std::move(f); }
 
   // Pours until pour.grains are in and the last batch is measured, or until `stop` is set.
   // Returns true when complete. A protocol loaded from a checkpoint continues where it was.
   bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
            const CheckpointCallback& on_checkpoint = {});
+
+  // Every grain poured and the last batch measured: nothing left to do for this scene.
+  bool done() const { return released_ >= s_.pour.grains && !settling_; }
 
   // The protocol's position and random state, for checkpoints.
   void save(BinaryWriter& out) const;
@@ -87,6 +94,7 @@ class PourProtocol {
   bool settling_ = false;  // a batch is released and not yet measured
   double batch_t0_ = 0;    // when it was released
   WatchdogLimits limits_;
+  StepCallback on_step_;
 };
 
 }  // namespace hscell::dem
