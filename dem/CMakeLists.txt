@@ -15,6 +15,7 @@ target_link_libraries(hscell_dem PUBLIC hscell_common Eigen3::Eigen tomlplusplus
 # The scene and its edges: TOML, outputs, protocols.
 target_sources(hscell_dem PRIVATE
   scene_check.cpp
+  scene_release_box.cpp
   run_cost.cpp
   scene_world.cpp
   io/scene_keys.cpp

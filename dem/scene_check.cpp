@@ -6,7 +6,7 @@
 
 #include "common/input_error.hpp"
 #include "dem/neighbor_list.hpp"
-#include "dem/pour/release_box.hpp"
+#include "dem/scene_release_box.hpp"
 #include "dem/scene_world.hpp"
 
 namespace hscell::dem {
@@ -247,7 +247,7 @@ std::vector<std::string> validate_scene(const Scene& s) {
     if (s.pour.release == "box") {
       if (s.pour.box_height > 0 && s.pour.box_height < 2.0)
         bad("pour.box_height", num(s.pour.box_height) + " cannot hold a grain: 0 (as tall as a batch needs) or at least 2");
-      const ReleaseBox box{0.5, s.pour.box_length - 0.5, 0.5, s.cell.w - 0.5, 0.0};
+      const ReleaseBox box = release_box_footprint(s);
       const double tall = s.pour.box_height > 0 ? s.pour.box_height : fill_height(box, static_cast<int>(std::min<std::int64_t>(s.pour.batch, s.pour.grains)), 1.0) + 1.0;
       const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
       if (s.cell.height - tall < floor + 2.0)

@@ -43,7 +43,7 @@ void PourProtocol::lay_rough_bottom(World& world, const Scene& s, RandomStream& 
 
 ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
   const double r = 0.5;
-  ReleaseBox box{r, s.pour.box_length - r, r, s.cell.w - r, 0.0};
+  ReleaseBox box = release_box_footprint(s);
   const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
   if (s.pour.release == "follow" || s.pour.release == "rest") {
     box.z0 = std::max(pile_top, floor) + s.pour.release_gap + r;

@@ -5,12 +5,6 @@
 
 namespace hscell::dem {
 
-double fill_height(const ReleaseBox& box, int count, double diameter) {
-  const double area = (box.x1 - box.x0 + diameter) * (box.y1 - box.y0 + diameter);
-  const double grain_volume = std::numbers::pi / 6.0 * diameter * diameter * diameter;
-  return std::max(diameter, count * grain_volume / (0.25 * area));
-}
-
 std::vector<Vec3> place_batch(const ReleaseBox& box, int count, double diameter, RandomStream& rng,
                               const std::vector<Vec3>& occupied) {
   std::vector<Vec3> placed;

@@ -1,0 +1,1 @@
+hscell_test(hscell_architecture_tests SOURCES test_include_graph.cpp LIBS hscell_common)
