@@ -10,7 +10,9 @@
 namespace hscell::dem {
 
 // Below this many particles a loop runs on one thread: waking a team costs more than it saves.
-constexpr std::size_t kParallelMin = 2048;
+// Measured on the plain piles (bench/README.md, two threads against one): 0.84 at 2909 grains,
+// 1.15 at 5087, 1.1-1.3 at 10 003; at 2048 a 3000-grain pour ran slower on two threads.
+constexpr std::size_t kParallelMin = 4096;
 
 // A team only for a long loop with more than one thread to run it; otherwise the loop runs
 // inline, outside OpenMP: libgomp makes a futex system call for every parallel region, even

@@ -78,7 +78,7 @@ void BM_PlainPileStep(benchmark::State& state) { step_pile(state, bench::PileKin
 }  // namespace
 
 BENCHMARK(BM_PlainPileStep)
-    ->ArgsProduct({{3000, 10000}, {1, 2}})
+    ->ArgsProduct({{3000, 5000, 10000}, {1, 2}})
     ->ArgNames({"N", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
