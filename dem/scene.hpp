@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dem/contact/models.hpp"
@@ -35,6 +36,13 @@ struct ParticleSpec {
   double mass = 1.0;
   bool fixed = false;  // never moves (a rough bottom's grains)
 };
+
+// Where and how a pour's batches start. follow: a gap above the pile, at the speed of a fall from
+// cell.height; rest: there, at rest; box: at rest in a box hanging from cell.height (the
+// study's); top: at rest from cell.height - 4 up.
+enum class ReleaseMode { follow, rest, box, top };
+inline constexpr std::string_view kReleaseModeNames = "follow|rest|box|top";
+std::string_view release_name(ReleaseMode m);  // its name in kReleaseModeNames (dem/io/scene_keys.cpp)
 
 struct Scene {
   std::string protocol = "pour";  // pour | free
@@ -70,9 +78,7 @@ struct Scene {
     double settle_ke = 1e-4;
     double min_settle_time = 2.0;
     double max_batch_time = 200.0;
-    // follow: a gap above the pile, at the speed of a fall from cell.height; rest: there, at rest;
-    // box: at rest in a box hanging from cell.height; top: at rest from cell.height - 4 up.
-    std::string release = "follow";
+    ReleaseMode release = ReleaseMode::follow;
     double release_gap = 2.0;
     double box_length = 8.0;
     double box_height = 0.0;  // release = box: the box's height; 0: as tall as a batch needs

@@ -242,9 +242,9 @@ std::vector<std::string> validate_scene(const Scene& s) {
                              "reaches " + num(shortest) + " from the spacer; make cell.length at least that or pour fewer grains");
     if (!s.particles.empty()) bad("particle", "explicit particles need protocol = \"free\"");
     if (!(s.gravity.z < 0.0)) bad("gravity", "a pour needs gravity pointing down (negative z)");
-    if (s.pour.release == "top" && s.cell.height < 6.0) bad("cell.height", "too low to hold the release box");
+    if (s.pour.release == ReleaseMode::top && s.cell.height < 6.0) bad("cell.height", "too low to hold the release box");
     non_negative("pour.box_height", s.pour.box_height);
-    if (s.pour.release == "box") {
+    if (s.pour.release == ReleaseMode::box) {
       if (s.pour.box_height > 0 && s.pour.box_height < 2.0)
         bad("pour.box_height", num(s.pour.box_height) + " cannot hold a grain: 0 (as tall as a batch needs) or at least 2");
       const ReleaseBox box = release_box_footprint(s);

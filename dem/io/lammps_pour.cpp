@@ -18,8 +18,8 @@ std::string f17(double v) { return lammps_number(v); }
 
 void check_exportable(const Scene& s) {
   if (s.protocol != "pour") throw_input_error("protocol", "export-lammps --pour exports a pour, not protocol = \"" + s.protocol + "\"");
-  if (s.pour.release != "box" && s.pour.release != "top")
-    throw_input_error("pour.release", "\"" + s.pour.release +
+  if (s.pour.release != ReleaseMode::box && s.pour.release != ReleaseMode::top)
+    throw_input_error("pour.release", "\"" + std::string(release_name(s.pour.release)) +
                                           "\" places each batch by the pile's top, which the LAMMPS input does not follow; use box "
                                           "(the study's) or top");
   if (s.run.integrator != IntegratorKind::verlet) throw_input_error("run.integrator", "LAMMPS's granular integrator is nve/sphere: use verlet");
@@ -80,7 +80,7 @@ LammpsPourExport export_lammps_pour(const Scene& s) {
   const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
   std::ostringstream in;
   in << "# LAMMPS input written by hscell export-lammps --pour: the pour of this scene, batch by batch\n"
-     << "# (" << s.pour.grains << " grains in batches of " << s.pour.batch << ", release " << s.pour.release << ", "
+     << "# (" << s.pour.grains << " grains in batches of " << s.pour.batch << ", release " << release_name(s.pour.release) << ", "
      << (s.pour.rough_bottom ? "rough" : "flat") << " bottom). Run: lmp -in in.lmp\n"
      << "units lj\natom_style sphere\ndimension 3\nboundary f f f\ncomm_modify vel yes\nnewton off\natom_modify map array\n"
      << "read_data bottom.data\n"

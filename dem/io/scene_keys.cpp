@@ -61,7 +61,7 @@ const std::vector<SceneKey>& scene_keys() {
       HS_REAL("pour.settle_ke", pour.settle_ke, "m g d", "kinetic energy per pile grain below which the pile is at rest"),
       HS_REAL("pour.min_settle_time", pour.min_settle_time, "t0", "least time a batch is given to settle"),
       HS_REAL("pour.max_batch_time", pour.max_batch_time, "t0", "a batch that is not at rest by then is measured anyway (and flagged)"),
-      HS_TEXT("pour.release", pour.release, "follow|rest|box|top", "-",
+      HS_CHOICE("pour.release", pour.release, ReleaseMode, kReleaseModeNames, "-",
               "follow: a gap above the pile at the speed of a fall from cell.height; rest: there at rest; box: at rest "
               "in a box hanging from cell.height (the study's); top: at rest from cell.height - 4 up"),
       HS_REAL("pour.release_gap", pour.release_gap, "d", "height of the release box's bottom above the pile top"),
@@ -140,5 +140,7 @@ std::vector<std::string> scene_key_names() {
   for (const SceneKey& k : scene_keys()) out.emplace_back(k.name);
   return out;
 }
+
+std::string_view release_name(ReleaseMode m) { return choice_name(kReleaseModeNames, static_cast<int>(m)); }
 
 }  // namespace hscell::dem

@@ -45,9 +45,9 @@ ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
   const double r = 0.5;
   ReleaseBox box = release_box_footprint(s);
   const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
-  if (s.pour.release == "follow" || s.pour.release == "rest") {
+  if (s.pour.release == ReleaseMode::follow || s.pour.release == ReleaseMode::rest) {
     box.z0 = std::max(pile_top, floor) + s.pour.release_gap + r;
-  } else if (s.pour.release == "box") {
+  } else if (s.pour.release == ReleaseMode::box) {
     // The box hangs from the top of the cell: its walls at cell.height - box_height and cell.height.
     box.height = s.pour.box_height > 0 ? s.pour.box_height - 2 * r : fill_height(box, count, 2 * r);
     box.z0 = s.cell.height - r - box.height;
@@ -61,7 +61,7 @@ ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
 }
 
 void PourProtocol::release_batch(World& world, int count) {
-  const bool follow = s_.pour.release == "follow";
+  const bool follow = s_.pour.release == ReleaseMode::follow;
   const ReleaseBox box = release_box_of(s_, count, pile_top_);
   const double z0 = box.z0;
   std::vector<Vec3> near;

@@ -102,7 +102,7 @@ TEST(Pour, WithSleepingGrainsTheWeightBalanceHolds) {
 TEST(Pour, OnAFlatPlateTheHeapKeepsItsBatches) {
   Scene s = small_pour(1000, 125, 1);
   s.pour.rough_bottom = false;
-  s.pour.release = "rest";
+  s.pour.release = ReleaseMode::rest;
   const auto recs = run_pour(s);
   ASSERT_EQ(recs.size(), 8u);
   for (std::size_t k = 4; k < recs.size(); ++k) {

@@ -37,7 +37,7 @@ TEST(PourRelease, FollowingThePileGivesTheSamePileAsTheFullFall) {
   for (int mode = 0; mode < 2; ++mode)
     for (int seed = 1; seed <= 4; ++seed) {
       Scene s = small_pour(400, 100, seed);
-      s.pour.release = mode == 0 ? "follow" : "top";
+      s.pour.release = mode == 0 ? ReleaseMode::follow : ReleaseMode::top;
       const BatchRecord r = run_pour(s).back();
       theta[mode].push_back(r.shape.theta_deg);
       kappa[mode].push_back(r.stresses.kappa);
@@ -58,7 +58,7 @@ TEST(PourRelease, FollowingThePileGivesTheSamePileAsTheFullFall) {
 // it without overlap and at rest; its height from pour.box_height or, at 0, from the batch.
 TEST(PourRelease, TheBoxHangsFromTheTopOfTheCell) {
   Scene s = small_pour(400, 100, 1);
-  s.pour.release = "box";
+  s.pour.release = ReleaseMode::box;
   s.pour.box_height = 12.0;
   resolve_defaults(s);
   validate_scene(s);
@@ -89,19 +89,19 @@ TEST(PourRelease, TheBoxHangsFromTheTopOfTheCell) {
 TEST(PourRelease, RestAndFollowShareTheBoxTopIsHigh) {
   Scene s = small_pour(400, 100, 1);
   resolve_defaults(s);
-  s.pour.release = "follow";
+  s.pour.release = ReleaseMode::follow;
   const double follow_z0 = release_box_of(s, 100, 7.25).z0;
   EXPECT_DOUBLE_EQ(follow_z0, 7.25 + s.pour.release_gap + 0.5);
-  s.pour.release = "rest";
+  s.pour.release = ReleaseMode::rest;
   EXPECT_DOUBLE_EQ(release_box_of(s, 100, 7.25).z0, follow_z0);
-  s.pour.release = "top";
+  s.pour.release = ReleaseMode::top;
   EXPECT_DOUBLE_EQ(release_box_of(s, 100, 7.25).z0, s.cell.height - 4.0);
 }
 
 // The release velocity: follow gives each grain the speed of a fall from cell.height, the
 // others none. Seen on the first batch: its kinetic energy just after release.
 TEST(PourRelease, OnlyFollowReleasesGrainsWithTheSpeedOfAFall) {
-  for (const char* mode : {"follow", "rest", "box", "top"}) {
+  for (const ReleaseMode mode : {ReleaseMode::follow, ReleaseMode::rest, ReleaseMode::box, ReleaseMode::top}) {
     Scene s = small_pour(100, 100, 3);
     s.pour.release = mode;
     resolve_defaults(s);
@@ -118,14 +118,14 @@ TEST(PourRelease, OnlyFollowReleasesGrainsWithTheSpeedOfAFall) {
       vz_min = std::min(vz_min, w.particles().v[i].z);
       vz_mean += w.particles().v[i].z, ++n;
     }
-    ASSERT_EQ(n, 100u) << mode;
+    ASSERT_EQ(n, 100u) << static_cast<int>(mode);
     vz_mean /= static_cast<double>(n);
-    if (std::string(mode) == "follow") {
+    if (mode == ReleaseMode::follow) {
       // released a few diameters above the floor: about the fall from cell.height = 25
-      EXPECT_LT(vz_mean, -0.7 * std::sqrt(2.0 * s.cell.height)) << mode;
+      EXPECT_LT(vz_mean, -0.7 * std::sqrt(2.0 * s.cell.height)) << static_cast<int>(mode);
     } else {
       // 0.1 of free fall from rest: v = -g t (grains still in the air)
-      EXPECT_NEAR(vz_mean, -w.time() * std::fabs(s.gravity.z), 1e-6) << mode;
+      EXPECT_NEAR(vz_mean, -w.time() * std::fabs(s.gravity.z), 1e-6) << static_cast<int>(mode);
     }
   }
 }
@@ -133,7 +133,7 @@ TEST(PourRelease, OnlyFollowReleasesGrainsWithTheSpeedOfAFall) {
 // A pour from the study's box: at rest at the end, weight balance held, no grain lost.
 TEST(PourRelease, APourFromTheBoxSettlesAndBalances) {
   Scene s = small_pour(400, 100, 2);
-  s.pour.release = "box";
+  s.pour.release = ReleaseMode::box;
   const std::vector<BatchRecord> recs = run_pour(s);
   ASSERT_EQ(recs.size(), 4u);
   for (const BatchRecord& r : recs) {
