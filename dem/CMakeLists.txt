@@ -41,6 +41,7 @@ target_sources(hscell_dem PRIVATE
   pour/pile_geometry.cpp
   pour/pile_stresses.cpp
   pour/depth_profile.cpp
+  pour/stress_field.cpp
   pour/contact_clusters.cpp
   pour/flat_plate_rollers.cpp
   pour/release_box.cpp

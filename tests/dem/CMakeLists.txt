@@ -19,3 +19,6 @@ hscell_test(test_dem_physics SOURCES
   test_run_cost.cpp
   test_wall_geometry.cpp
   LIBS hscell_dem)
+
+# The 2-D coarse-grained fields (dem/pour/stress_field.hpp): a small pour, seconds.
+hscell_test(test_dem_fields SOURCES test_stress_field.cpp LIBS hscell_dem)
