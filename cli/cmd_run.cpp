@@ -23,6 +23,7 @@
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
 #include "dem/io/provenance.hpp"
+#include "dem/io/field_output.hpp"
 #include "dem/io/profile_output.hpp"
 #include "dem/io/run_folder.hpp"
 #include "dem/io/scene_particles.hpp"
@@ -255,6 +256,9 @@ int run_scene(const RunOptions& o) {
     pour.set_step_callback([&](const World& w) { frames->after_step(w); });
   }
   if (writes_frames(s) || s.output.snapshot_every > 0) write_walls_file(dir, s, world);
+  // The fields need each grain's wall forces, which the wall kernel keeps only when asked
+  // (after FrameSeries, which sets the record for its own contact frames).
+  if (s.output.field_every > 0) world.record_wall_contacts(true);
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   double last_checkpoint = 0.0;
@@ -273,6 +277,7 @@ int run_scene(const RunOptions& o) {
         engine.update(provenance_fields(s));
         outputs.write_summary(engine, false);
         if (s.output.profile) write_depth_profile(dir / kProfileFile, depth_profile(w, profile_spec(s)));
+        if (writes_fields(s, r.batch)) write_batch_fields(dir, r.batch, w, s);
         if (s.output.snapshot_every > 0 && r.batch % s.output.snapshot_every == 0) {
           fs::create_directories(dir / "snapshots");
           char name[64];

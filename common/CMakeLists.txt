@@ -21,6 +21,7 @@ add_library(hscell_common
   folder_lock.cpp
   parent_watch.cpp
   vtk_polydata.cpp
+  vtk_imagedata.cpp
 )
 add_dependencies(hscell_common hscell_build_info)
 target_include_directories(hscell_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -49,4 +49,5 @@ target_sources(hscell_dem PRIVATE
   pour/batch_eta.cpp
   io/pour_outputs.cpp
   io/profile_output.cpp
+  io/field_output.cpp
 )

@@ -100,6 +100,11 @@ struct Scene {
     double profile_x0 = 0.0;
     double profile_x1 = 10.0;
     double profile_width = 1.0;
+    // The 2-D coarse-grained fields over x-z (pour): every field_every-th batch (0: none), on a
+    // grid field_grid apart with a Gaussian kernel of standard deviation field_width.
+    std::int64_t field_every = 0;
+    double field_grid = 1.0;
+    double field_width = 1.0;
   } output;
 
   std::string particles_from;

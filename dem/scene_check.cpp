@@ -168,6 +168,14 @@ std::vector<std::string> validate_scene(const Scene& s) {
     bad("output.profile_x1", "must be larger than output.profile_x0 = " + num(s.output.profile_x0) + ", is " +
                                  num(s.output.profile_x1));
   positive("output.profile_width", s.output.profile_width);
+  if (s.output.field_every < 0) bad("output.field_every", "must be zero (no fields) or a positive number of batches");
+  positive("output.field_width", s.output.field_width);
+  positive("output.field_grid", s.output.field_grid);
+  // A coarser grid than that holds too few nodes in the kernel's disc (radius 3 widths) to
+  // sample it: the fields would alias the grid rather than average the grains.
+  if (s.output.field_grid > 2.0 * s.output.field_width)
+    bad("output.field_grid", num(s.output.field_grid) + " is more than twice output.field_width = " +
+                                 num(s.output.field_width) + ": the grid would not resolve the kernel");
 
   if (s.sleep.enabled) {
     if (s.run.integrator != IntegratorKind::verlet) bad("sleep.enabled", "sleeping grains need run.integrator = verlet");
@@ -263,6 +271,8 @@ std::vector<std::string> validate_scene(const Scene& s) {
     if (s.output.snapshot_every > 0)
       bad("output.snapshot_every", "counts batches, which a free run (protocol = \"free\") has none of; use "
                                    "output.trajectory_every (steps) and final.data");
+    if (s.output.field_every > 0)
+      bad("output.field_every", "counts batches, which a free run (protocol = \"free\") has none of");
     if (s.particles.empty() && s.particles_from.empty()) bad("particle", "a free run needs particles ([[particle]] or particles.from)");
   }
 

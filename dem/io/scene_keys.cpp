@@ -86,6 +86,11 @@ const std::vector<SceneKey>& scene_keys() {
       HS_REAL("output.profile_x0", output.profile_x0, "d", "the profile's slab starts at this x"),
       HS_REAL("output.profile_x1", output.profile_x1, "d", "the profile's slab ends at this x"),
       HS_REAL("output.profile_width", output.profile_width, "d", "standard deviation of the profile's Gaussian kernel"),
+      HS_INT("output.field_every", output.field_every, "batches",
+             "batches between 2-D coarse-grained fields (fields/batch_NNNNN.csv, .vti), pour (0: none)"),
+      HS_REAL("output.field_grid", output.field_grid, "d", "grid spacing of the 2-D fields, in x and z (at most 2 field_width)"),
+      HS_REAL("output.field_width", output.field_width, "d",
+              "standard deviation of the 2-D fields' Gaussian kernel (cut off at 3 of it)"),
       SceneKey{"particles.from", TextRef{+[](Scene& s) -> std::string& { return s.particles_from; }}, "", "path",
                "start from a LAMMPS data or dump file"},
   };
