@@ -145,6 +145,8 @@ struct PourAtRest {
   SymTensor virial;             // sum over contacts of f (x) branch, from contact_list
   double boundary_moment = 0;   // sum over boundary contacts of f_z z at the contact point
   double residual_moment = 0;   // sum over grains of z (f_z total), nothing at rest
+  double boundary_moment_y = 0; // sum over boundary contacts of f_y y at the contact point
+  double residual_moment_y = 0; // sum over grains of y f_y
   std::vector<WallLoad> loads;  // of the last step
 };
 
@@ -175,6 +177,7 @@ const std::vector<PourAtRest>& small_pour_at_rest() {
         x.mass += p.mass[i];
         x.weight_moment += p.mass[i] * norm(w.config().gravity) * p.x[i].z;
         x.residual_moment += p.f[i].z * p.x[i].z;
+        x.residual_moment_y += p.f[i].y * p.x[i].y;
       }
       for (const ContactRow& c : contact_list(w)) {
         Vec3 f = c.fn + c.ft, a = c.x1, b = c.x2;  // f on id1; b: id2's centre or the wall's point
@@ -194,6 +197,7 @@ const std::vector<PourAtRest>& small_pour_at_rest() {
         x.virial.xx += f.x * r.x, x.virial.yy += f.y * r.y, x.virial.zz += f.z * r.z;
         x.virial.xz += 0.5 * (f.x * r.z + f.z * r.x);
         if (boundary) x.boundary_moment += f.z * b.z;
+        if (boundary) x.boundary_moment_y += f.y * b.y;
       }
       x.loads = w.wall_loads();
       at_rest.push_back(std::move(x));
@@ -241,6 +245,12 @@ TEST(StressField, APourAtRestIntegratesToItsMassVirialAndWallLoads) {
     const double balance = b.weight_moment - b.boundary_moment;
     EXPECT_NEAR(c.zz, balance + b.residual_moment, 1e-9 * balance);
     EXPECT_NEAR(c.zz + grid_integral(g, g.flux, b.w).zz, balance, 1e-2 * balance) << "residual " << b.residual_moment;
+    // Across the thickness the same balance holds: of the side walls the front (y = 0) adds
+    // nothing, the rear (y = w) its force times w; the rough bottom's bumps push along y too
+    // (their moment is of the rear wall's size: int sigma_yy dA is not F_v, the side_normal
+    // map is).
+    const double rear = -b.loads[kRear].normal.y;
+    EXPECT_NEAR(c.yy, -b.boundary_moment_y + b.residual_moment_y, 1e-9 * b.w * rear);
   }
 }
 
