@@ -6,6 +6,7 @@ add_library(hscell_campaign
   results.cpp
   figures.cpp
   run_folder_view.cpp
+  field_view.cpp
   mpi_runner.cpp
   driver.cpp
 )

@@ -165,6 +165,8 @@ const std::vector<FigureDef>& figure_defs() {
       {"cmp_profile", "base", {"results.csv", "profiles.csv"}, "",
        "DEM sigma_zz against depth (coarse-grained) with the Janssen slab model and the hydrostatic line",
        {"models/slab.csv"}},
+      {"fields", "base", {"fields.dat", "fields.json"}, "",
+       "maps over x-z of the last batch's coarse-grained sigma_zz and local sigma_xx/sigma_zz (one run's fields/)"},
   };
   return defs;
 }
