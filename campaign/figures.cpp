@@ -166,7 +166,8 @@ const std::vector<FigureDef>& figure_defs() {
        "DEM sigma_zz against depth (coarse-grained) with the Janssen slab model and the hydrostatic line",
        {"models/slab.csv"}},
       {"fields", "base", {"fields.dat", "fields.json"}, "",
-       "maps over x-z of the last batch's coarse-grained sigma_zz and local sigma_xx/sigma_zz (one run's fields/)"},
+       "maps over x-z of the last batch's coarse-grained sigma_zz, sigma_xx/sigma_zz, sigma_yy/sigma_zz (one run's fields/)",
+       {}, true},
   };
   return defs;
 }
@@ -179,7 +180,8 @@ const FigureDef* find_figure(const std::string& name) {
 
 std::vector<std::string> figure_names() {
   std::vector<std::string> out;
-  for (const auto& f : figure_defs()) out.push_back(f.name);
+  for (const auto& f : figure_defs())
+    if (!f.one_run) out.push_back(f.name);
   return out;
 }
 
@@ -227,11 +229,15 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
   auto add = [&names](const std::string& n) {
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   };
+  std::vector<std::string> every;
+  for (const auto& f : figure_defs()) every.push_back(f.name);
+  const bool from_one_run = is_run_folder(opts.data);
   for (const auto& n : names_in) {
     if (n == "all") {
-      for (const auto& f : figure_defs()) add(f.name);
+      for (const auto& f : figure_defs())
+        if (!f.one_run || from_one_run) add(f.name);
     } else if (!find_figure(n)) {
-      throw_input_error("figure '" + n + "'", "no such figure" + did_you_mean(n, figure_names()) +
+      throw_input_error("figure '" + n + "'", "no such figure" + did_you_mean(n, every) +
                                                   " (hscell plot --list shows them)");
     } else {
       add(n);
@@ -289,6 +295,13 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
     if (!missing.empty() && one_run && f.group != "base") {
       rep.skipped.push_back(name + ": no data (one run's folder has the base figures only; " + name + " needs the " +
                             f.group + " campaign's tables)");
+      continue;
+    }
+    if (!missing.empty() && f.one_run) {
+      rep.skipped.push_back(name + ": no data (" + (one_run ? "the run in " + opts.data.string() +
+                                                                 " wrote no fields/: set output.field_every"
+                                                           : "it is drawn from one run's folder, --data runs/x") +
+                            ")");
       continue;
     }
     if (!missing.empty() && run_incomplete) {

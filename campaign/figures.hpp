@@ -19,10 +19,14 @@ struct FigureDef {
   // Files drawn when they exist (a fit that did not converge leaves none): the script gets
   // has_<stem> = 1 or 0 for each, and the numbers of those that are JSON.
   std::vector<std::string> optional = {};
+  // Drawn from one run's folder only (its fields/, not a campaign's tables): "all" takes it
+  // for a run folder, never for a campaign's, whose cases keep no fields.
+  bool one_run = false;
 };
 
 const std::vector<FigureDef>& figure_defs();
 const FigureDef* find_figure(const std::string& name);
+// The campaign's figures (those a campaign's "all" draws); find_figure knows the one-run ones too.
 std::vector<std::string> figure_names();
 
 // The folder with the gnuplot scripts: `explicit_dir` if given, else $HSCELL_FIGURES_DIR,
