@@ -8,3 +8,5 @@ hscell_test(test_no_silent_settings SOURCES test_no_silent_settings.cpp LIBS hsc
 add_dependencies(test_no_silent_settings hscell)
 hscell_test(test_frames SOURCES test_frames.cpp LIBS hscell_common nlohmann_json::nlohmann_json)
 add_dependencies(test_frames hscell)
+hscell_test(test_fields SOURCES test_fields.cpp LIBS hscell_common)
+add_dependencies(test_fields hscell)
