@@ -1,7 +1,8 @@
 #pragma once
 // One run's folder seen as a campaign group: `hscell plot FIG --data runs/x` draws every figure
 // that one pour has the data for (the base group's), from tables in the campaign's format made
-// from its batches.csv, summary.json and profile.csv (one point, one seed, errors zero).
+// from its batches.csv, summary.json and profile.csv (one point, one seed, errors zero), and
+// its last fields/ CSV as fields.dat for the fields figure (field_view.hpp).
 #include <filesystem>
 
 namespace hscell::campaign {
