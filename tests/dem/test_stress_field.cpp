@@ -150,60 +150,63 @@ struct PourAtRest {
   std::vector<WallLoad> loads;  // of the last step
 };
 
-const std::vector<PourAtRest>& small_pour_at_rest() {
-  static const std::vector<PourAtRest> out = [] {
-    Scene s = hscell::dem::testing::small_pour(160, 80, 3);
-    s.cell.w = 4.0;
-    resolve_defaults(s);
-    validate_scene(s);
-    World world = make_world(s);
-    world.record_wall_contacts(true);
-    PourProtocol pour(s);
-    std::atomic<bool> stop{false};
-    hscell::Progress quiet(hscell::Progress::Mode::quiet);
-    std::vector<PourAtRest> at_rest;
-    pour.run(world, stop, [&](const BatchRecord& r, const World& w) {
-      PourAtRest x;
-      x.rec = r;
-      x.w = s.cell.w;
-      StressFieldSpec spec;
-      spec.thickness = s.cell.w;
-      x.field = stress_field(w, spec);
-      const Particles& p = w.particles();
-      std::map<std::uint64_t, std::size_t> index;
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        index[p.id[i] + 1] = i;
-        if (p.fixed[i]) continue;
-        x.mass += p.mass[i];
-        x.weight_moment += p.mass[i] * norm(w.config().gravity) * p.x[i].z;
-        x.residual_moment += p.f[i].z * p.x[i].z;
-        x.residual_moment_y += p.f[i].y * p.x[i].y;
-      }
-      for (const ContactRow& c : contact_list(w)) {
-        Vec3 f = c.fn + c.ft, a = c.x1, b = c.x2;  // f on id1; b: id2's centre or the wall's point
-        bool boundary = c.wall != 0;
-        if (c.wall == 0) {
-          const bool f1 = p.fixed[index.at(c.id1)], f2 = p.fixed[index.at(c.id2)];
-          if (f1 && f2) continue;
-          if (f1 || f2) {  // the rough bottom: from the moving grain's centre to the contact point
-            boundary = true;
-            if (f1) f = -f, a = c.x2;
-            b = c.point;
-          }
-        } else if (p.fixed[index.at(c.id1)]) {
-          continue;
+std::vector<PourAtRest> pour_at_rest(bool rough_bottom) {
+  Scene s = hscell::dem::testing::small_pour(160, 80, 3);
+  s.cell.w = 4.0;
+  s.pour.rough_bottom = rough_bottom;
+  resolve_defaults(s);
+  validate_scene(s);
+  World world = make_world(s);
+  world.record_wall_contacts(true);
+  PourProtocol pour(s);
+  std::atomic<bool> stop{false};
+  hscell::Progress quiet(hscell::Progress::Mode::quiet);
+  std::vector<PourAtRest> at_rest;
+  pour.run(world, stop, [&](const BatchRecord& r, const World& w) {
+    PourAtRest x;
+    x.rec = r;
+    x.w = s.cell.w;
+    StressFieldSpec spec;
+    spec.thickness = s.cell.w;
+    x.field = stress_field(w, spec);
+    const Particles& p = w.particles();
+    std::map<std::uint64_t, std::size_t> index;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      index[p.id[i] + 1] = i;
+      if (p.fixed[i]) continue;
+      x.mass += p.mass[i];
+      x.weight_moment += p.mass[i] * norm(w.config().gravity) * p.x[i].z;
+      x.residual_moment += p.f[i].z * p.x[i].z;
+      x.residual_moment_y += p.f[i].y * p.x[i].y;
+    }
+    for (const ContactRow& c : contact_list(w)) {
+      Vec3 f = c.fn + c.ft, a = c.x1, b = c.x2;  // f on id1; b: id2's centre or the wall's point
+      bool boundary = c.wall != 0;
+      if (c.wall == 0) {
+        const bool f1 = p.fixed[index.at(c.id1)], f2 = p.fixed[index.at(c.id2)];
+        if (f1 && f2) continue;
+        if (f1 || f2) {  // the rough bottom: from the moving grain's centre to the contact point
+          boundary = true;
+          if (f1) f = -f, a = c.x2;
+          b = c.point;
         }
-        const Vec3 r = a - b;
-        x.virial.xx += f.x * r.x, x.virial.yy += f.y * r.y, x.virial.zz += f.z * r.z;
-        x.virial.xz += 0.5 * (f.x * r.z + f.z * r.x);
-        if (boundary) x.boundary_moment += f.z * b.z;
-        if (boundary) x.boundary_moment_y += f.y * b.y;
+      } else if (p.fixed[index.at(c.id1)]) {
+        continue;
       }
-      x.loads = w.wall_loads();
-      at_rest.push_back(std::move(x));
-    }, quiet);
-    return at_rest;
-  }();
+      const Vec3 r = a - b;
+      x.virial.xx += f.x * r.x, x.virial.yy += f.y * r.y, x.virial.zz += f.z * r.z;
+      x.virial.xz += 0.5 * (f.x * r.z + f.z * r.x);
+      if (boundary) x.boundary_moment += f.z * b.z;
+      if (boundary) x.boundary_moment_y += f.y * b.y;
+    }
+    x.loads = w.wall_loads();
+    at_rest.push_back(std::move(x));
+  }, quiet);
+  return at_rest;
+}
+
+const std::vector<PourAtRest>& small_pour_at_rest() {
+  static const std::vector<PourAtRest> out = pour_at_rest(true);
   return out;
 }
 
@@ -277,4 +280,23 @@ TEST(StressField, APourAtRestHasCompressionAndRatiosOnlyWhereItIsLoaded) {
   EXPECT_GT(deepest, 0.3 * b.rec.shape.H * 0.6 * 6.0 / kPi);
   EXPECT_LT(deepest, 2.0 * b.rec.shape.H * 0.6 * 6.0 / kPi);
   EXPECT_GT(with_ratio, loaded / 4);
+}
+
+TEST(StressField, OnAFlatPlateTheBottomsLoadIsThePlatesContacts) {
+  // No fixed grains: the plate's contacts (a wall's record) are the bottom's, and their sum is
+  // the plate's force of the last step (batches.csv's F_b is the window's mean of it).
+  const auto batches = pour_at_rest(false);
+  ASSERT_FALSE(batches.empty());
+  for (const PourAtRest& b : batches) {
+    SCOPED_TRACE("batch " + std::to_string(b.rec.batch));
+    const StressField& g = b.field;
+    const double Fb = b.loads[kBottom].normal.z;
+    EXPECT_GT(Fb, 0.5 * b.mass);
+    EXPECT_NEAR(grid_integral(g, g.bottom_fz) * b.w, Fb, 1e-9 * Fb);
+    EXPECT_NEAR(grid_integral(g, g.mass) * b.w, b.mass, 1e-12 * b.mass);
+    const SymTensor c = grid_integral(g, g.contact, b.w);
+    EXPECT_NEAR(c.zz, b.virial.zz, 1e-9 * b.virial.zz);
+    EXPECT_NEAR(c.xz, b.virial.xz, 1e-9 * b.virial.zz);
+    EXPECT_NEAR(c.zz, b.weight_moment - b.boundary_moment + b.residual_moment, 1e-9 * b.virial.zz);
+  }
 }
