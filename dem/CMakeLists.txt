@@ -42,6 +42,7 @@ target_sources(hscell_dem PRIVATE
   pour/pile_geometry.cpp
   pour/pile_stresses.cpp
   pour/depth_profile.cpp
+  pour/stress_field.cpp
   pour/contact_clusters.cpp
   pour/flat_plate_rollers.cpp
   pour/release_box.cpp
@@ -49,4 +50,5 @@ target_sources(hscell_dem PRIVATE
   pour/batch_eta.cpp
   io/pour_outputs.cpp
   io/profile_output.cpp
+  io/field_output.cpp
 )
