@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "common/atomic_file.hpp"
@@ -39,18 +40,36 @@ nlohmann::json engine_summary(const World& w, double wall_time_s) {
 
 namespace {
 
+// The lowest a grain can fall, as -g.x: the highest floor (a plane facing against gravity over
+// its whole extent) below the grains; none (a scene without a floor, or with only a plate that
+// ends, as a cell's bottom does at its open side): a fall without end.
+std::optional<double> floor_level(const World& world, const Scene& s) {
+  const double g = norm(s.gravity);
+  if (!(g > 0.0)) return std::nullopt;
+  const Vec3 up = s.gravity * (-1.0 / g);
+  std::optional<double> level;
+  for (const Wall& w : world.walls())
+    if (w.x_max == std::numeric_limits<double>::infinity() && dot(w.normal, up) > 1.0 - 1e-12)
+      level = std::max(level.value_or(-1e300), -dot(s.gravity, w.point));
+  return level;
+}
+
 // Contacts only dissipate (or, undamped, conserve): the kinetic energy can never exceed the
-// initial kinetic plus potential energy (measured from the lowest grain) by much.
+// initial kinetic plus potential energy (measured from the floor) by much. Without a floor
+// there is no such bound: a falling grain gains without end, and only the mechanical-energy
+// ceiling (which a fall conserves) is checked.
 WatchdogLimits limits_of_start(const World& world, const Scene& s) {
   WatchdogLimits limits;
   const Particles& p = world.particles();
-  double e = world.kinetic_energy(), lowest = 1e300;
+  const std::optional<double> floor = floor_level(world, s);
+  double e = world.kinetic_energy();
   std::size_t moving = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i]) lowest = std::min(lowest, -dot(s.gravity, p.x[i])), ++moving;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i]) e += p.mass[i] * (-dot(s.gravity, p.x[i]) - lowest);
-  if (moving) limits.max_ke_per_grain = 2.0 * e / moving + 1.0;
+    if (!p.fixed[i]) {
+      ++moving;
+      if (floor) e += p.mass[i] * std::max(0.0, -dot(s.gravity, p.x[i]) - *floor);
+    }
+  if (moving && (floor || !(norm(s.gravity) > 0.0))) limits.max_ke_per_grain = 2.0 * e / moving + 1.0;
   limits.max_energy = energy_ceiling(world);
   return limits;
 }

@@ -94,7 +94,9 @@ TEST(StressField, TwoGrainsSpreadTheirContactAlongTheLineBetweenThem) {
   // At rest: nothing kinetic, and the velocity is that of grains at rest.
   for (std::size_t n = 0; n < g.size(); ++n) {
     EXPECT_EQ(g.kinetic(n).zz, 0.0);
-    if (g.mass[n] > 0) EXPECT_EQ(g.velocity(n).z, 0.0);
+    if (g.mass[n] > 0) {
+      EXPECT_EQ(g.velocity(n).z, 0.0);
+    }
   }
 }
 

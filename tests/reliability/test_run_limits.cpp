@@ -105,6 +105,22 @@ TEST_F(RunLimits, ForceRunsPastASoftLimit) {
   EXPECT_EQ(WEXITSTATUS(status), 130);
 }
 
+// The watchdog's kinetic-energy bound is what the scene can give: a grain falling with no floor
+// below it gains without end, and one falling from high onto a floor gains what the floor
+// allows, not what its own starting height does (both were once stopped as "unstable", the
+// first as soon as it fell faster than 1.4: the signal test above lost that race once free
+// runs got faster).
+TEST_F(RunLimits, AFreeFallIsNotAnInstability) {
+  const fs::path no_floor = write("fall.toml", "protocol = \"free\"\n[run]\nduration = 4.0\n[[particle]]\nx = [0.0, 0.0, 5.0]\n");
+  auto r = bounded("run " + q(no_floor) + " --out " + q(dir_ / "a") + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const fs::path floor = write("floor.toml",
+                               "protocol = \"free\"\n[run]\nduration = 12.0\n[[particle]]\nx = [0.0, 0.0, 50.0]\n"
+                               "[[plane]]\nname = \"floor\"\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n");
+  r = bounded("run " + q(floor) + " --out " + q(dir_ / "b") + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
 TEST_F(RunLimits, ModelPointsAreBounded) {
   const fs::path out = dir_ / "profile.csv";
   expect_refused("model slab --points 100000000 --out " + q(out), {"--points", "100000000"}, out);
