@@ -1,15 +1,13 @@
 #include "common/vtk_imagedata.hpp"
 
-#include <bit>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/csv_table.hpp"
+#include "common/vtk_appended.hpp"
 
 namespace hscell {
-
-static_assert(std::endian::native == std::endian::little, "the .vti writer declares byte_order=\"LittleEndian\"");
 
 void VtkImageData::point_array(std::string name, int components, std::vector<double> v) {
   if (components < 1 || v.size() != points() * static_cast<std::size_t>(components))
@@ -38,12 +36,9 @@ std::string VtkImageData::xml() const {
       << format_double(time_) << "</DataArray>\n    </FieldData>\n";
   x << "    <Piece Extent=\"" << extent.str() << "\">\n      <PointData>\n";
   for (const Array& a : arrays_) {
-    // Names are ours (field names), never user text: no XML escaping needed.
-    x << "        <DataArray type=\"Float64\" Name=\"" << a.name << "\" NumberOfComponents=\"" << a.components
+    x << "        <DataArray type=\"Float64\" Name=\"" << xml_escape(a.name) << "\" NumberOfComponents=\"" << a.components
       << "\" format=\"appended\" offset=\"" << data.size() << "\"/>\n";
-    const std::uint64_t bytes = a.v.size() * sizeof(double);
-    data.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-    if (bytes) data.append(reinterpret_cast<const char*>(a.v.data()), bytes);
+    append_vtk_block(data, a.v);
   }
   x << "      </PointData>\n      <CellData>\n      </CellData>\n    </Piece>\n  </ImageData>\n"
     << "  <AppendedData encoding=\"raw\">\n   _";

@@ -1,39 +1,14 @@
 #include "common/vtk_polydata.hpp"
 
-#include <bit>
 #include <cstring>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/csv_table.hpp"
+#include "common/vtk_appended.hpp"
 
 namespace hscell {
-namespace {
-
-static_assert(std::endian::native == std::endian::little, "the .vtp writer declares byte_order=\"LittleEndian\"");
-
-// Appends one block of the raw appended section: its byte count (UInt64), then the bytes.
-template <class T>
-void append_block(std::string& data, const std::vector<T>& v) {
-  const std::uint64_t bytes = v.size() * sizeof(T);
-  data.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);
-  if (bytes) data.append(reinterpret_cast<const char*>(v.data()), bytes);
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string VtkPolyData::xml() const {
   const std::size_t n = points();
@@ -47,7 +22,7 @@ std::string VtkPolyData::xml() const {
     x << "      <" << tag << ">\n";
     for (const Array& a : list) {
       array_tag(a.is_int ? "Int64" : "Float64", a.name, a.components);
-      a.is_int ? append_block(data, a.integer) : append_block(data, a.real);
+      a.is_int ? append_vtk_block(data, a.integer) : append_vtk_block(data, a.real);
     }
     x << "      </" << tag << ">\n";
   };
@@ -60,9 +35,9 @@ std::string VtkPolyData::xml() const {
     }
     x << "      <" << tag << ">\n";
     array_tag("Int64", "connectivity", 1);
-    append_block(data, connectivity);
+    append_vtk_block(data, connectivity);
     array_tag("Int64", "offsets", 1);
-    append_block(data, offsets);
+    append_vtk_block(data, offsets);
     x << "      </" << tag << ">\n";
   };
   const std::size_t nverts = verts_ ? n : 0, nlines = lines_.size() / 2;
@@ -81,7 +56,7 @@ std::string VtkPolyData::xml() const {
   arrays("CellData", cd_);
   x << "      <Points>\n";
   array_tag("Float64", "Points", 3);
-  append_block(data, xyz_);
+  append_vtk_block(data, xyz_);
   x << "      </Points>\n";
   if (nverts) cells("Verts", verts);
   if (nlines) cells("Lines", lines);
