@@ -192,6 +192,7 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
   bool in_atoms = false, count_next = false;
   std::size_t declared = 0;  // ITEM: NUMBER OF ATOMS of the snapshot being read
   bool has_declared = false;
+  bool atoms_seen = false;  // the snapshot being read has had its ITEM: ATOMS line
   std::string declared_where = file;
   // A snapshot is complete when it holds as many rows as its header declared.
   auto close_snapshot = [&] {
@@ -211,16 +212,24 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
       continue;
     }
     if (line.rfind("ITEM:", 0) == 0) {
+      const std::string where = file + ":" + std::to_string(lineno);
       in_atoms = line.rfind("ITEM: ATOMS", 0) == 0;
       if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
         close_snapshot();
         if (!current.empty()) last.swap(current), current.clear();
         has_declared = false;
+        atoms_seen = false;
       }
       count_next = line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0;
+      // A second section in one snapshot replaced the first without a word (fuzz_lammps, CI):
+      // which of the two was meant cannot be told, so neither is taken.
+      if (count_next && has_declared)
+        throw_input_error(where, "a second ITEM: NUMBER OF ATOMS in one snapshot; each snapshot starts with ITEM: TIMESTEP");
       if (in_atoms) {
+        if (atoms_seen)
+          throw_input_error(where, "a second ITEM: ATOMS section in one snapshot; each snapshot starts with ITEM: TIMESTEP");
+        atoms_seen = true;
         cols = words(line.substr(11));
-        current.clear();
       }
       continue;
     }

@@ -160,6 +160,13 @@ TEST_F(BadInput, LammpsDataGivenAsParticlesFromIsRefusedWithFileLine) {
             {"grains.data:13", "atom type '3'", "type 1 (a moving grain) and type 2 (a fixed grain) only"}},
            {"a third atom type in a dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id type x y z\n1 7 0 0 0.5\n",
             {"grains.data:6", "atom type '7'"}},
+           // Found by fuzz_lammps in CI: the second section silently replaced the first.
+           {"two ATOMS sections in one dump snapshot",
+            "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z\n1 0 0 0.5\nITEM: ATOMS id x y z\n1 2 0 0.5\n",
+            {"grains.data:7", "a second ITEM: ATOMS section in one snapshot"}},
+           {"two atom counts in one dump snapshot",
+            "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS id x y z\n1 0 0 0.5\n",
+            {"grains.data:5", "a second ITEM: NUMBER OF ATOMS in one snapshot"}},
            {"one id twice in a dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: ATOMS id x y z\n3 0 0 0.5\n3 2 0 0.5\n",
             {"grains.data:7", "atom id 3 appears twice (first at line 6)"}},
        }) {
