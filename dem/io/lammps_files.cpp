@@ -193,6 +193,7 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
   std::size_t declared = 0;  // ITEM: NUMBER OF ATOMS of the snapshot being read
   bool has_declared = false;
   bool atoms_seen = false;  // the snapshot being read has had its ITEM: ATOMS line
+  bool timestep_seen = false;
   std::string declared_where = file;
   // A snapshot is complete when it holds as many rows as its header declared.
   auto close_snapshot = [&] {
@@ -219,8 +220,13 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
         if (!current.empty()) last.swap(current), current.clear();
         has_declared = false;
         atoms_seen = false;
+        timestep_seen = true;
       }
       count_next = line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0;
+      // LAMMPS starts every snapshot with ITEM: TIMESTEP; without it, where the first snapshot
+      // ends and the next begins is a guess (fuzz_lammps: a damaged first header line).
+      if ((count_next || in_atoms) && !timestep_seen)
+        throw_input_error(where, "'" + line.substr(0, 40) + "' before any ITEM: TIMESTEP; a LAMMPS dump snapshot starts with ITEM: TIMESTEP");
       // A second section in one snapshot replaced the first without a word (fuzz_lammps, CI):
       // which of the two was meant cannot be told, so neither is taken.
       if (count_next && has_declared)
