@@ -236,8 +236,8 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
         }
         const double ri = p.radius[i];
         Vec3* history = hist_w + W * i;
-        const double h = dot(p.x[i] - wall.point, wall.normal);
-        if (h >= ri || p.x[i].x > wall.x_max) {
+        const double h = wall.gap(p.x[i]);
+        if (!(h < ri && wall.covers(p.x[i]))) {
           for (std::size_t s = 0; s < W; ++s) history[s] = {};
           if (kept) kept[m] = {};
           continue;
@@ -303,8 +303,7 @@ void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, d
     list.clear();
     for (std::uint32_t i = 0; i < p.size(); ++i) {
       if (p.fixed[i]) continue;
-      const double h = dot(p.x[i] - wall.point, wall.normal);
-      if (h < p.radius[i] + skin && p.x[i].x <= wall.x_max + skin) list.push_back(i);
+      if (wall.reaches(p.x[i], p.radius[i], skin)) list.push_back(i);
     }
     if (!carry) continue;
     // Both lists are in index order: a merge.

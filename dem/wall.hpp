@@ -18,6 +18,18 @@ struct Wall {
   // that is open at +x ends there.
   double x_max = std::numeric_limits<double>::infinity();
   ContactParams params;
+
+  // Distance of a point from the plane, positive on the grains' side.
+  double gap(const Vec3& x) const { return dot(x - point, normal); }
+  // Whether the plane acts on the centre x at all (its x range).
+  bool covers(const Vec3& x, double margin = 0.0) const { return x.x <= x_max + margin; }
+  // Whether a sphere of this radius at x overlaps the wall; with a margin, whether it comes
+  // within `margin` of touching it (the candidate test with the neighbour skin).
+  bool reaches(const Vec3& x, double radius, double margin = 0.0) const {
+    return gap(x) < radius + margin && covers(x, margin);
+  }
+  // The foot of a centre at distance h (= gap(x)) on the plane: the contact point.
+  Vec3 foot(const Vec3& x, double h) const { return x - normal * h; }
 };
 
 // Force the wall exerts on the grains over one step, split along its normal.

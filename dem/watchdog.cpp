@@ -54,8 +54,8 @@ void check_world(const World& w, const WatchdogLimits& limits) {
   }
   for (const Wall& wall : w.walls())
     for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.fixed[i] || p.x[i].x > wall.x_max) continue;
-      const double overlap = p.radius[i] - dot(p.x[i] - wall.point, wall.normal);
+      if (p.fixed[i] || !wall.covers(p.x[i])) continue;
+      const double overlap = p.radius[i] - wall.gap(p.x[i]);
       if (overlap > limits.max_overlap * 2 * p.radius[i])
         fail(w, "particle " + std::to_string(p.id[i]) + " is " + std::to_string(overlap / (2 * p.radius[i])) +
                     " of a diameter deep in wall '" + wall.name + "' (x " + vec(p.x[i]) + ", v " + vec(p.v[i]) + ")");
@@ -100,8 +100,8 @@ double energy_ceiling(const World& w) {
   with_evaluator(model, any_wall_rolling(w.walls()), [&]<class E>() {
     for (const Wall& wall : w.walls())
       for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.fixed[i] || p.x[i].x > wall.x_max) continue;
-        const double delta = p.radius[i] - dot(p.x[i] - wall.point, wall.normal);
+        if (p.fixed[i] || !wall.covers(p.x[i])) continue;
+        const double delta = p.radius[i] - wall.gap(p.x[i]);
         if (delta <= 0.0) continue;
         elastic += E::normal_energy(wall.params, delta, p.radius[i]);
         elastic += E::history_energy_bound(wall.params, delta, p.radius[i]);

@@ -48,12 +48,12 @@ std::vector<ContactRow> contact_list(const World& w) {
       const WallCandidates::Kept& c = cand.record[k][m];
       if (!c.touching) continue;
       const std::size_t i = cand.of_wall[k][m];
-      const double h = dot(p.x[i] - wall.point, wall.normal);
+      const double h = wall.gap(p.x[i]);
       ContactRow r;
       r.id1 = p.id[i] + 1;
       r.wall = static_cast<int>(k) + 1;
       r.overlap = p.radius[i] - h;
-      r.point = p.x[i] - wall.normal * h;
+      r.point = wall.foot(p.x[i], h);
       r.fn = c.normal, r.ft = c.tangential;
       r.fn_signed = dot(c.normal, wall.normal);
       r.sliding = at_coulomb_limit(r.fn, r.ft, wall.params.mu);

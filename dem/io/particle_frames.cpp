@@ -25,7 +25,7 @@ std::vector<int> contact_counts(const World& w) {
       if (nl.touching()[k]) ++n[i], ++n[nl.partner()[k]];
   for (std::size_t i = 0; i < p.size(); ++i)
     for (const Wall& wall : w.walls())
-      if (!p.fixed[i] && dot(p.x[i] - wall.point, wall.normal) < p.radius[i] && p.x[i].x <= wall.x_max) ++n[i];
+      if (!p.fixed[i] && wall.reaches(p.x[i], p.radius[i])) ++n[i];
   return n;
 }
 

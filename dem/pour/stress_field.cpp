@@ -112,7 +112,7 @@ std::vector<Segment> segments(const World& world, const StressFieldSpec& spec) {
       const WallCandidates::Kept& c = cand.record[k][m];
       const std::size_t i = cand.of_wall[k][m];
       if (!c.touching || p.fixed[i]) continue;
-      const Vec3 point = p.x[i] - wall.normal * dot(p.x[i] - wall.point, wall.normal);
+      const Vec3 point = wall.foot(p.x[i], wall.gap(p.x[i]));
       out.push_back({p.x[i], point, c.normal + c.tangential, role, dot(c.normal, wall.normal)});
     }
   }
