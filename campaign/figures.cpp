@@ -223,15 +223,15 @@ bool is_png(const fs::path& p) {
   return static_cast<bool>(in.read(&more, 1));
 }
 
-PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOptions& opts) {
-  PlotReport rep;
-  std::vector<std::string> names;
+namespace {
+
+// The figures asked for, in order, each once: "all" is every figure the data can have.
+std::vector<std::string> resolve_names(const std::vector<std::string>& names_in, bool from_one_run) {
+  std::vector<std::string> names, every;
   auto add = [&names](const std::string& n) {
     if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
   };
-  std::vector<std::string> every;
   for (const auto& f : figure_defs()) every.push_back(f.name);
-  const bool from_one_run = is_run_folder(opts.data);
   for (const auto& n : names_in) {
     if (n == "all") {
       for (const auto& f : figure_defs())
@@ -243,6 +243,133 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
       add(n);
     }
   }
+  return names;
+}
+
+// The terminals each figure is drawn with, as this gnuplot has them: (gnuplot terminal, extension).
+struct Formats {
+  bool gnuplot_found = true;
+  std::vector<std::pair<std::string, std::string>> list;
+};
+
+Formats find_formats(const PlotOptions& opts, const fs::path& out, PlotReport& rep) {
+  Formats f;
+  int code = 0;
+  const std::string terms = capture({opts.gnuplot, "-e", "set terminal"}, out / "logs" / ".terminals", code);
+  if (terms.empty() && code != 0) {
+    f.gnuplot_found = false;
+    return f;
+  }
+  std::string png_term = "pngcairo";
+  if (terms.find("pngcairo") == std::string::npos) {
+    png_term = "png";
+    rep.notes.push_back("gnuplot has no pngcairo terminal; using 'png' (libgd)");
+  }
+  f.list.push_back({png_term, "png"});
+  if (opts.pdf && terms.find("pdfcairo") == std::string::npos)
+    rep.notes.push_back("gnuplot has no pdfcairo terminal; PDFs not drawn (PNG only)");
+  else if (opts.pdf)
+    f.list.push_back({"pdfcairo", "pdf"});
+  if (opts.svg) f.list.push_back({"svg", "svg"});
+  return f;
+}
+
+// Why a figure cannot be drawn from this folder ("" when its tables are there).
+std::string missing_data(const FigureDef& f, const fs::path& gdir, const fs::path& data, bool one_run, bool run_incomplete) {
+  std::string missing;
+  for (const auto& need : f.needs) {
+    bool ok = readable(gdir / need);
+    if (ok && fs::path(need).extension() == ".csv") {  // a table with its header only is no data
+      try {
+        ok = CsvTable::read(gdir / need).rows() > 0;
+      } catch (const std::exception&) {
+        ok = false;
+      }
+    }
+    if (!ok) missing += (missing.empty() ? "" : ", ") + (gdir / need).string();
+  }
+  if (missing.empty()) return {};
+  if (one_run && f.group != "base")
+    return "no data (one run's folder has the base figures only; " + f.name + " needs the " + f.group + " campaign's tables)";
+  if (f.one_run)
+    return "no data (" + (one_run ? "the run in " + data.string() + " wrote no fields/: set output.field_every"
+                                  : std::string("it is drawn from one run's folder, --data runs/x")) + ")";
+  if (run_incomplete)
+    return "no data (the run in " + data.string() + " is not complete: its summary.json does not say \"complete\": true)";
+  return "no data (" + missing + ")";
+}
+
+// The gnuplot variables a figure's script reads (common.gp lists them).
+std::vector<std::string> figure_variables(const FigureDef& f, const fs::path& gdir, const fs::path& scripts) {
+  std::vector<std::string> defs = {"datadir = " + gp_string(gdir.string()), "figdir = " + gp_string(scripts.string())};
+  // One seed per point: the error bars are zero, and the figure says so (common.gp).
+  defs.push_back(std::string("single_seed = ") + (one_seed(gdir, f.needs) ? "1" : "0"));
+  if (!f.family.empty()) {
+    std::string fam;
+    for (const auto& need : f.needs)
+      if (need.size() > 4 && need.substr(need.size() - 4) == ".csv") {
+        CsvTable t = CsvTable::read(gdir / need);
+        if (t.has_column(f.family)) {
+          fam = family_values(gdir / need, f.family);
+          break;
+        }
+      }
+    defs.push_back("fam = " + gp_string(fam));
+  }
+  for (const auto& need : f.needs)
+    if (need.size() > 5 && need.substr(need.size() - 5) == ".json") json_vars(gdir / need, defs);
+  std::set<std::string> flagged;
+  for (const auto& opt : f.optional) {
+    const fs::path p = gdir / opt;
+    const std::string id = "has_" + gp_ident(p.stem().string());
+    if (flagged.insert(id).second) {
+      bool all = true;  // has_<stem>: every optional file with that stem exists
+      for (const auto& o2 : f.optional)
+        if (fs::path(o2).stem() == p.stem()) all = all && readable(gdir / o2);
+      defs.push_back(id + " = " + (all ? "1" : "0"));
+    }
+    if (readable(p) && p.extension() == ".json") json_vars(p, defs);
+  }
+  return defs;
+}
+
+// Runs the script once per format; "" when every file was drawn without a warning, else why not.
+std::string draw_figure(const std::string& name, const std::vector<std::string>& defs, const Formats& formats,
+                        const fs::path& scripts, const fs::path& out, const std::string& gnuplot) {
+  const fs::path log = out / "logs" / (name + ".log");
+  std::error_code ec;
+  fs::remove(log, ec);
+  std::string why;
+  for (const auto& [term, ext] : formats.list) {
+    const fs::path file = out / (name + "." + ext);
+    fs::remove(file, ec);
+    std::string e;
+    for (const auto& d : defs) e += d + "; ";
+    e += "term = " + gp_string(term) + "; outfile = " + gp_string(file.string());
+    int rc = 0;
+    try {
+      rc = wait_child(spawn({gnuplot, "-e", e, (scripts / (name + ".gp")).string()}, log));
+    } catch (const std::exception& ex) {
+      rc = 127;
+      why = ex.what();
+    }
+    const bool good = rc == 0 && readable(file) && (ext != "png" || is_png(file));
+    if (!good) {
+      if (why.empty()) why = "gnuplot exit " + std::to_string(rc) + " for " + ext + ", see " + log.string();
+    } else if (const std::string w = first_warning(log); !w.empty() && why.empty()) {
+      // A warning is a figure that lies: "Skipping data file with no valid points" drew a
+      // key entry for a curve that is not there.
+      why = "gnuplot warned: " + w + " (" + log.string() + ")";
+    }
+  }
+  return why;
+}
+
+}  // namespace
+
+PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOptions& opts) {
+  PlotReport rep;
+  const std::vector<std::string> names = resolve_names(names_in, is_run_folder(opts.data));
   if (!fs::is_directory(opts.data)) throw_input_error("--data " + opts.data.string(), "not a folder");
   const fs::path scripts = figures_dir(opts.scripts);
   const fs::path out = opts.out.empty() ? opts.data / "figures" : opts.out;
@@ -256,135 +383,33 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
     run_incomplete = CsvTable::read(data / "results.csv").rows() == 0;
     rep.notes.push_back("one run's folder: the base figures from its batches.csv, summary.json and profile.csv");
   }
-
-  // Which terminals does this gnuplot have?
-  int code = 0;
-  const std::string terms = capture({opts.gnuplot, "-e", "set terminal"}, out / "logs" / ".terminals", code);
-  if (terms.empty() && code != 0) {
+  const Formats formats = find_formats(opts, out, rep);
+  if (!formats.gnuplot_found) {
     for (const auto& n : names) rep.skipped.push_back(n + ": gnuplot not found ('" + opts.gnuplot + "')");
     return rep;
   }
-  std::string png_term = "pngcairo";
-  if (terms.find("pngcairo") == std::string::npos) {
-    png_term = "png";
-    rep.notes.push_back("gnuplot has no pngcairo terminal; using 'png' (libgd)");
-  }
-  bool pdf = opts.pdf;
-  if (pdf && terms.find("pdfcairo") == std::string::npos) {
-    pdf = false;
-    rep.notes.push_back("gnuplot has no pdfcairo terminal; PDFs not drawn (PNG only)");
-  }
-
-  std::set<std::string> done;
   for (const auto& name : names) {
-    if (!done.insert(name).second) continue;
     const FigureDef& f = *find_figure(name);
     const fs::path gdir = group_dir(data, f.group);
-    std::string missing;
-    for (const auto& need : f.needs) {
-      bool ok = readable(gdir / need);
-      if (ok && fs::path(need).extension() == ".csv") {  // a table with its header only is no data
-        try {
-          ok = CsvTable::read(gdir / need).rows() > 0;
-        } catch (const std::exception&) {
-          ok = false;
-        }
-      }
-      if (!ok) missing += (missing.empty() ? "" : ", ") + (gdir / need).string();
-    }
-    if (!missing.empty() && one_run && f.group != "base") {
-      rep.skipped.push_back(name + ": no data (one run's folder has the base figures only; " + name + " needs the " +
-                            f.group + " campaign's tables)");
-      continue;
-    }
-    if (!missing.empty() && f.one_run) {
-      rep.skipped.push_back(name + ": no data (" + (one_run ? "the run in " + opts.data.string() +
-                                                                 " wrote no fields/: set output.field_every"
-                                                           : "it is drawn from one run's folder, --data runs/x") +
-                            ")");
-      continue;
-    }
-    if (!missing.empty() && run_incomplete) {
-      rep.skipped.push_back(name + ": no data (the run in " + opts.data.string() +
-                            " is not complete: its summary.json does not say \"complete\": true)");
-      continue;
-    }
-    if (!missing.empty()) {
-      rep.skipped.push_back(name + ": no data (" + missing + ")");
+    if (const std::string why = missing_data(f, gdir, opts.data, one_run, run_incomplete); !why.empty()) {
+      rep.skipped.push_back(name + ": " + why);
       continue;
     }
     if (!fs::exists(scripts / (name + ".gp"))) {
       rep.failed.push_back(name + ": no script " + (scripts / (name + ".gp")).string());
       continue;
     }
-    std::vector<std::string> defs = {"datadir = " + gp_string(gdir.string()), "figdir = " + gp_string(scripts.string())};
-    // One seed per point: the error bars are zero, and the figure says so (common.gp).
-    defs.push_back(std::string("single_seed = ") + (one_seed(gdir, f.needs) ? "1" : "0"));
+    std::vector<std::string> defs;
     try {
-      if (!f.family.empty()) {
-        std::string fam;
-        for (const auto& need : f.needs)
-          if (need.size() > 4 && need.substr(need.size() - 4) == ".csv") {
-            CsvTable t = CsvTable::read(gdir / need);
-            if (t.has_column(f.family)) {
-              fam = family_values(gdir / need, f.family);
-              break;
-            }
-          }
-        defs.push_back("fam = " + gp_string(fam));
-      }
-      for (const auto& need : f.needs)
-        if (need.size() > 5 && need.substr(need.size() - 5) == ".json") json_vars(gdir / need, defs);
-      std::set<std::string> flagged;
-      for (const auto& opt : f.optional) {
-        const fs::path p = gdir / opt;
-        const std::string id = "has_" + gp_ident(p.stem().string());
-        const bool here = readable(p);
-        if (flagged.insert(id).second) {
-          bool all = true;  // has_<stem>: every optional file with that stem exists
-          for (const auto& o2 : f.optional)
-            if (fs::path(o2).stem() == p.stem()) all = all && readable(gdir / o2);
-          defs.push_back(id + " = " + (all ? "1" : "0"));
-        }
-        if (here && p.extension() == ".json") json_vars(p, defs);
-      }
+      defs = figure_variables(f, gdir, scripts);
     } catch (const std::exception& e) {
       rep.failed.push_back(name + ": cannot read its data: " + e.what());
       continue;
     }
-    const fs::path log = out / "logs" / (name + ".log");
-    std::error_code ec;
-    fs::remove(log, ec);
-    bool ok = true;
-    std::string why;
-    std::vector<std::pair<std::string, std::string>> formats = {{png_term, "png"}};
-    if (pdf) formats.push_back({"pdfcairo", "pdf"});
-    for (const auto& [term, ext] : formats) {
-      const fs::path file = out / (name + "." + ext);
-      fs::remove(file, ec);
-      std::string e;
-      for (const auto& d : defs) e += d + "; ";
-      e += "term = " + gp_string(term) + "; outfile = " + gp_string(file.string());
-      int rc = 0;
-      try {
-        rc = wait_child(spawn({opts.gnuplot, "-e", e, (scripts / (name + ".gp")).string()}, log));
-      } catch (const std::exception& ex) {
-        rc = 127;
-        why = ex.what();
-      }
-      const bool good = rc == 0 && readable(file) && (ext != "png" || is_png(file));
-      if (!good) {
-        ok = false;
-        if (why.empty()) why = "gnuplot exit " + std::to_string(rc) + " for " + ext + ", see " + log.string();
-      } else if (const std::string w = first_warning(log); !w.empty()) {
-        // A warning is a figure that lies: "Skipping data file with no valid points" drew a
-        // key entry for a curve that is not there.
-        ok = false;
-        why = "gnuplot warned: " + w + " (" + log.string() + ")";
-      }
-    }
-    if (ok) rep.drawn.push_back(name);
-    else rep.failed.push_back(name + ": " + why);
+    if (const std::string why = draw_figure(name, defs, formats, scripts, out, opts.gnuplot); why.empty())
+      rep.drawn.push_back(name);
+    else
+      rep.failed.push_back(name + ": " + why);
   }
   return rep;
 }

@@ -43,6 +43,7 @@ struct PlotOptions {
   fs::path scripts;   // default figures_dir()
   std::string gnuplot = "gnuplot";
   bool pdf = true;
+  bool svg = false;  // also an SVG: vector and text, for the web and for tests that read the labels
 };
 
 struct PlotReport {

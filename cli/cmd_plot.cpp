@@ -11,7 +11,7 @@ namespace {
 struct PlotArgs {
   std::string figure;
   std::string data, out, scripts;
-  bool no_pdf = false, list = false;
+  bool no_pdf = false, svg = false, list = false;
 };
 
 int plot(const PlotArgs& a) {
@@ -28,6 +28,7 @@ int plot(const PlotArgs& a) {
   po.out = a.out;
   po.scripts = a.scripts;
   po.pdf = !a.no_pdf;
+  po.svg = a.svg;
   campaign::PlotReport r = campaign::plot_figures({a.figure}, po);
   const std::string out = (po.out.empty() ? po.data / "figures" : po.out).string();
   for (const auto& n : r.notes) std::fprintf(stderr, "hscell plot: %s\n", n.c_str());
@@ -55,6 +56,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   sub->add_option("--out", a->out, "where the PNG and PDF go (default DATA/figures)");
   sub->add_option("--scripts", a->scripts, "folder of the gnuplot scripts (default: figures/)");
   sub->add_flag("--no-pdf", a->no_pdf, "PNG only");
+  sub->add_flag("--svg", a->svg, "also an SVG of each figure (vector graphics with searchable text)");
   sub->add_flag("--list", a->list, "list the figures and the files each one reads");
   sub->callback([a, &exit_code, sub] {
     if (!a->list && !a->figure.empty() && a->data.empty()) throw CLI::RequiredError("--data");

@@ -1,7 +1,7 @@
 # Shared by every figure script. The driver (hscell plot / hscell campaign) passes:
 #   datadir  the campaign group folder (results.csv, curves.csv, fits/, models/)
 #   figdir   this folder
-#   term     pngcairo | pdfcairo | png
+#   term     pngcairo | pdfcairo | svg | png
 #   outfile  the file to write
 #   fam      (figures with one curve per parameter value) the values, e.g. "0.1 0.3 0.5"
 #   <stem>__<key>, <stem>__p_<param>, <stem>__e_<param>: numbers from the fit JSONs it reads
@@ -17,7 +17,11 @@ if (term eq 'pdfcairo') {
   if (term eq 'pngcairo') {
     set terminal pngcairo enhanced color size 900,630 font 'Sans,12' linewidth 1.5
   } else {
-    set terminal png size 900,630
+    if (term eq 'svg') {
+      set terminal svg enhanced size 900,630 font 'Sans,12' linewidth 1.5
+    } else {
+      set terminal png size 900,630
+    }
   }
 }
 set output outfile
@@ -41,7 +45,7 @@ if (exists("single_seed") && single_seed) \
 # construction and is not printed as if it tested anything.
 chi2_dof(stem) = value(stem.'__dof') > 0 ? value(stem.'__chi2') / value(stem.'__dof') : NaN
 poor_fit(stem) = !value(stem.'__errors_scaled') && chi2_dof(stem) > 1 + 3 * sqrt(2.0 / value(stem.'__dof'))
-fit_quality(stem) = value(stem.'__errors_scaled') ? "errors from the scatter (no χ^2 test)" : \
+fit_quality(stem) = value(stem.'__errors_scaled') ? "errors from the scatter" : \
   (poor_fit(stem) ? sprintf("POOR FIT: χ^2/dof = %.3g", chi2_dof(stem)) : sprintf("χ^2/dof = %.2g", chi2_dof(stem)))
 
 results = datadir.'/results.csv'

@@ -14,7 +14,11 @@ if (term eq 'pdfcairo') {
   if (term eq 'pngcairo') {
     set terminal pngcairo enhanced color size 900,1300 font 'Sans,12' linewidth 1.5
   } else {
-    set terminal png size 900,1300
+    if (term eq 'svg') {
+      set terminal svg enhanced size 900,1300 font 'Sans,12' linewidth 1.5
+    } else {
+      set terminal png size 900,1300
+    }
   }
 }
 set output outfile

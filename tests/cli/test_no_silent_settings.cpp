@@ -259,3 +259,86 @@ TEST(NoSilentSettings, AGnuplotWarningFailsTheFigure) {
   EXPECT_NE(bad.output.find("no valid points"), std::string::npos) << bad.output;
   fs::remove_all(dir);
 }
+
+// What a figure says of its error bars and fits, read from its SVG (`plot --svg`): a table of
+// one seed per point says it has no error bars; a fit with y errors that misses the data by
+// far more than they allow says POOR FIT (and cmp_theta_w that both laws miss); a fit whose
+// errors came from the scatter prints no chi2/dof as if it tested anything.
+TEST(NoSilentSettings, FiguresSayWhatTheirErrorBarsAndFitsAre) {
+  fs::path dir = fresh_dir("figure_text");
+  const fs::path w = dir / "w";
+  fs::create_directories(w / "fits");
+  std::ofstream(w / "campaign.json") << "{\"name\": \"w\"}\n";
+  // theta(w) scattered by ~1 degree about a smooth decay, with errors of 0.05 degree claimed.
+  const std::string rows[] = {"4,26.5", "6,24.1", "8,23.6", "10,21.9", "12,21.8", "14,20.4", "18,21.1"};
+  auto table = [&](int seeds, const std::string& err) {
+    std::ofstream t(w / "results.csv", std::ios::trunc);
+    t << "point,cell.w,seeds,kappa,kappa_err,theta_deg,theta_deg_err\n";
+    for (int i = 0; i < 7; ++i) t << i << "," << rows[i].substr(0, rows[i].find(',')) << "," << seeds << ",0.5," << err << ","
+                                  << rows[i].substr(rows[i].find(',') + 1) << "," << err << "\n";
+  };
+  auto fit_both = [&](bool with_errors) {
+    for (const char* law : {"courrech", "exponential"}) {
+      const std::string stem = (w / "fits" / (std::string("theta_") + law)).string();
+      auto f = run_hscell(std::string("fit ") + law + " --quiet --data '" + (w / "results.csv").string() +
+                          "' --x cell.w --y theta_deg" + (with_errors ? " --yerr theta_deg_err" : "") + " --out '" + stem +
+                          ".json' --curve '" + stem + ".csv'");
+      ASSERT_EQ(f.exit_code, 0) << f.output;
+    }
+  };
+  auto svg = [&](const std::string& fig, const std::string& out) {
+    auto p = run_hscell("plot " + fig + " --no-pdf --svg --data '" + w.string() + "' --out '" + (dir / out).string() + "'");
+    EXPECT_EQ(p.exit_code, 0) << p.output;
+    return read_text(dir / out / (fig + ".svg"));
+  };
+
+  table(3, "0.05");
+  fit_both(true);
+  std::string s = svg("cmp_theta_w", "poor");
+  EXPECT_EQ(std::count(s.begin(), s.end(), '\n') > 0 && s.find("<svg") != std::string::npos, true);
+  EXPECT_NE(s.find("POOR FIT"), std::string::npos) << "chi2/dof ~ 100 with the errors given";
+  EXPECT_NE(s.find("both laws miss the data"), std::string::npos);
+  EXPECT_EQ(s.find("one seed per point"), std::string::npos) << "three seeds per point";
+
+  // The same points with errors that allow the scatter: no POOR FIT.
+  table(3, "1.0");
+  fit_both(true);
+  s = svg("cmp_theta_w", "fair");
+  EXPECT_EQ(s.find("POOR FIT"), std::string::npos);
+  EXPECT_EQ(s.find("both laws miss"), std::string::npos);
+
+  // Fitted without y errors: the covariance is scaled by the scatter, and no chi2/dof is shown.
+  fit_both(false);
+  s = svg("cmp_theta_w", "scatter");
+  EXPECT_NE(s.find("errors from the scatter"), std::string::npos);
+  EXPECT_EQ(s.find("POOR FIT"), std::string::npos);
+  EXPECT_EQ(s.find("dof ="), std::string::npos);
+
+  // One seed per point: zero-length error bars, said on the figure.
+  table(1, "0");
+  s = svg("fig17", "one_seed");
+  EXPECT_NE(s.find("one seed per point: no error bars"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Keys go below the plot, never over a point (issue 17: cmp_janssen's key hid the N = 100 point
+// and fig14's a point): no figure script moves its key back inside the frame.
+TEST(NoSilentSettings, NoFigureScriptPutsItsKeyOverTheData) {
+  const std::regex key_line(R"(^\s*set\s+key\b(.*)$)");
+  int scripts = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(HSCELL_SOURCE_DIR) / "figures")) {
+    if (e.path().extension() != ".gp") continue;
+    ++scripts;
+    std::istringstream in(read_text(e.path()));
+    int lineno = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++lineno;
+      std::smatch m;
+      if (!std::regex_match(line, m, key_line)) continue;
+      const std::string rest = m[1];
+      EXPECT_TRUE(rest.find("below") != std::string::npos || rest.find("off") != std::string::npos)
+          << e.path().filename().string() << ":" << lineno << ": '" << line << "' puts the key inside the plot";
+    }
+  }
+  EXPECT_GE(scripts, 20);
+}
