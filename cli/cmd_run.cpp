@@ -146,21 +146,19 @@ bool usable_checkpoint(const fs::path& dir, const Scene& s, const std::vector<Pa
   }
 }
 
-int run_scene(const RunOptions& o) {
-  if (!end_with_parent_if_asked()) {
-    std::cerr << "hscell: the campaign that started this run has ended; not starting\n";
-    return 1;
-  }
-  const bool resuming = !o.resume_dir.empty();
+// What --resume, --or-restart, --overwrite and --set pour.grains allow together.
+void check_resume_options(const RunOptions& o, bool resuming, bool continuing) {
   if (o.or_restart && !resuming) throw_input_error("--or-restart", "goes with --resume DIR");
   if (resuming && o.overwrite) throw_input_error("--overwrite", "starts a run afresh: it does not go with --resume");
   if (resuming && (!o.scene_file.empty() || !o.out.empty()))
     throw_input_error("--resume", "continues a run folder as it is: give no scene or --out with it (--set only pour.grains)");
-  // --resume DIR --set pour.grains=M: the pour in DIR continued to M grains (pour_continuation.hpp).
-  const bool continuing = resuming && asks_to_continue(o.sets);
   if (continuing && o.or_restart) throw_input_error("--or-restart", "does not go with --set pour.grains (a continuation)");
   if (resuming && !fs::exists(fs::path(o.resume_dir) / "scene.toml"))
     throw_input_error("--resume " + o.resume_dir, "not a run folder (no scene.toml)");
+}
+
+// The scene of the run: the scene file, or the run folder's own scene.toml when resuming, with --set.
+Scene scene_of_run(const RunOptions& o, bool resuming, bool continuing) {
   RunOptions so = o;
   if (resuming) so.scene_file = (fs::path(o.resume_dir) / "scene.toml").string();
   Scene s = resolve_scene(so);
@@ -170,14 +168,160 @@ int run_scene(const RunOptions& o) {
     check_continuation(was, s);
   }
   if (!s.particles_from.empty()) s.particles_from = fs::absolute(s.particles_from).string();
-  const std::vector<ParticleSpec> particles = scene_particles(s);
-  check_run_cost(s, particles.size() - s.particles.size(), o.force);
+  return s;
+}
+
+fs::path run_folder_of(const RunOptions& o, bool resuming) {
   fs::path dir = resuming      ? fs::path(o.resume_dir)
                  : o.out.empty() ? fs::path("runs") / (o.scene_file.empty() ? "default" : fs::path(o.scene_file).stem())
                                  : fs::path(o.out);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw_input_error("--out " + dir.string(), "cannot create the folder: " + ec.message());
+  return dir;
+}
+
+// --or-restart: a checkpoint this run cannot continue from is set aside, and the run starts again.
+void set_aside_unusable_checkpoint(const fs::path& dir, const Scene& s, const std::vector<ParticleSpec>& particles) {
+  if (!fs::exists(dir / kCheckpointFile)) return;
+  std::string why;
+  if (usable_checkpoint(dir, s, particles, why)) return;
+  const fs::path aside = dir / (std::string(kCheckpointFile) + ".refused");
+  fs::rename(dir / kCheckpointFile, aside);
+  std::cerr << "hscell: warning: " << why << "; set aside as " << aside.string() << ", starting the run again\n";
+}
+
+int run_free_scene(World& world, const Scene& s, const fs::path& dir, const RunOptions& o, bool resuming, Progress& progress) {
+  const bool from_checkpoint = resuming && fs::exists(dir / kCheckpointFile);
+  if (resuming && !from_checkpoint) std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
+  if (writes_frames(s)) write_walls_file(dir, s, world);
+  nlohmann::json j = run_free(world, s, dir, g_stop, progress, {o.checkpoint_seconds, from_checkpoint});
+  // The state it ended in, as a pour leaves its pile: for a next scene (particles.from) or LAMMPS.
+  write_data_snapshot(dir / "final.data", world);
+  if (from_checkpoint) std::cerr << "hscell: resumed " << dir.string() << "\n";
+  std::printf("free run: %zu particles, %llu steps, t = %g, %.1f ns per particle-step -> %s\n", world.particles().size(),
+              static_cast<unsigned long long>(world.steps()), world.time(), j.value("ns_per_particle_step", 0.0),
+              dir.c_str());
+  return g_stop ? 130 : 0;
+}
+
+// A pour resumed from its checkpoint (and, continuing, re-scened to more grains).
+struct PourStart {
+  std::optional<std::uint64_t> resumed_at;  // the checkpoint's step
+  bool already_complete = false;
+};
+
+PourStart resume_pour(const fs::path& dir, const Scene& s, World& world, PourProtocol& pour, PourOutputs& outputs,
+                      bool resuming, bool continuing) {
+  PourStart start;
+  const fs::path ck = dir / kCheckpointFile;
+  if (continuing && !fs::exists(ck))
+    throw_input_error(ck.string(), "is missing: a pour is continued from its last checkpoint");
+  if (!resuming) return start;
+  if (!fs::exists(ck)) {
+    std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
+    return start;
+  }
+  // A continuation's checkpoint is the folder's scene.toml's, which read_checkpoint accepts.
+  CheckpointProgress cp = read_checkpoint(ck, s, world, pour);
+  start.resumed_at = world.steps();
+  outputs.resume(cp.batch_rows, cp.last);
+  if (cp.rows_digest && *cp.rows_digest != batch_rows_digest(outputs.table(), cp.batch_rows))
+    throw_input_error((dir / "batches.csv").string(), "its first " + std::to_string(cp.batch_rows) +
+                                                          " rows are not those the checkpoint was written after (edited?)");
+  if (continuing) {
+    // The checkpoint first, for the scene with M grains, then the scene: a kill in between
+    // leaves a folder that the same command continues.
+    write_checkpoint(ck, s, world, pour, cp);
+    write_file_atomic(dir / "scene.toml", scene_to_toml(s));
+    std::cerr << "hscell: continuing the pour in " << dir.string() << " to pour.grains = " << s.pour.grains << "\n";
+  }
+  // A finished pour resumed once rewrote its summary.json (with "walls": null): leave it be.
+  if (run_is_complete(dir) && pour.done()) {
+    std::cerr << "hscell: " << dir.string() << " holds a complete pour: nothing to resume, nothing changed\n";
+    start.already_complete = true;
+    return start;
+  }
+  std::cerr << "hscell: resuming " << dir.string() << " at t = " << world.time() << " after " << cp.batch_rows << " batches\n";
+  return start;
+}
+
+// What a pour writes at the rest of a batch besides its row: profile, fields, snapshots.
+void write_batch_files(const fs::path& dir, const Scene& s, const BatchRecord& r, const World& w) {
+  if (s.output.profile) write_depth_profile(dir / kProfileFile, depth_profile(w, profile_spec(s)));
+  if (writes_fields(s, r.batch)) write_batch_fields(dir, r.batch, w, s);
+  if (s.output.snapshot_every > 0 && r.batch % s.output.snapshot_every == 0) {
+    fs::create_directories(dir / "snapshots");
+    char name[64];
+    std::snprintf(name, sizeof name, "batch_%05d", r.batch);
+    write_dump_snapshot(dir / "snapshots" / (std::string(name) + ".dump"), w);
+    write_vtk_snapshot(dir / "snapshots" / (std::string(name) + ".vtk"), w);
+  }
+}
+
+int run_pour_scene(World& world, const Scene& s, const fs::path& dir, const RunOptions& o, bool resuming, bool continuing,
+                   Progress& progress) {
+  PourOutputs outputs(dir);
+  PourProtocol pour(s);
+  const PourStart start = resume_pour(dir, s, world, pour, outputs, resuming, continuing);
+  if (start.already_complete) return 0;
+  std::optional<FrameSeries> frames;
+  if (writes_frames(s)) {
+    frames.emplace(dir, s, world, start.resumed_at);
+    pour.set_step_callback([&](const World& w) { frames->after_step(w); });
+  }
+  if (writes_frames(s) || s.output.snapshot_every > 0) write_walls_file(dir, s, world);
+  // The fields need each grain's wall forces, which the wall kernel keeps only when asked
+  // (after FrameSeries, which sets the record for its own contact frames).
+  if (s.output.field_every > 0) world.record_wall_contacts(true);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  double last_checkpoint = 0.0;
+  auto on_checkpoint = [&](const World& w, const PourProtocol& pp, bool batch_end, bool stopping) {
+    if (!batch_end && !stopping && elapsed() - last_checkpoint < o.checkpoint_seconds) return;
+    // The frames up to this step on disk before the checkpoint that counts them.
+    if (frames) frames->sync();
+    write_checkpoint(dir / kCheckpointFile, s, w, pp,
+                     {outputs.rows(), outputs.last_record(), batch_rows_digest(outputs.table(), outputs.rows())});
+    last_checkpoint = elapsed();
+  };
+  auto on_batch = [&](const BatchRecord& r, const World& w) {
+    outputs.add(r);
+    nlohmann::json engine = engine_summary(w, elapsed());
+    engine.update(provenance_fields(s));
+    outputs.write_summary(engine, false);
+    write_batch_files(dir, s, r, w);
+  };
+  const bool complete = pour.run(world, g_stop, on_batch, progress, on_checkpoint);
+  progress.finish();
+  if (frames) frames->finish();
+  nlohmann::json engine = engine_summary(world, elapsed());
+  engine.update(provenance_fields(s));
+  outputs.write_summary(engine, complete);
+  // The final pile, for a later scene to start from (particles.from) or for LAMMPS.
+  write_data_snapshot(dir / "final.data", world);
+  if (!complete) std::cerr << "hscell: interrupted; " << dir.string() << " holds the batches measured so far\n";
+  if (!outputs.empty()) {
+    print_pour_table(outputs.last(), engine);
+    std::printf("\noutputs in %s\n", dir.c_str());
+    if (complete && lost_too_many(outputs.last(), s, dir)) return 1;
+  }
+  return complete ? 0 : 130;
+}
+
+int run_scene(const RunOptions& o) {
+  if (!end_with_parent_if_asked()) {
+    std::cerr << "hscell: the campaign that started this run has ended; not starting\n";
+    return 1;
+  }
+  const bool resuming = !o.resume_dir.empty();
+  // --resume DIR --set pour.grains=M: the pour in DIR continued to M grains (pour_continuation.hpp).
+  const bool continuing = resuming && asks_to_continue(o.sets);
+  check_resume_options(o, resuming, continuing);
+  const Scene s = scene_of_run(o, resuming, continuing);
+  const std::vector<ParticleSpec> particles = scene_particles(s);
+  check_run_cost(s, particles.size() - s.particles.size(), o.force);
+  const fs::path dir = run_folder_of(o, resuming);
   // Before the lock is taken: whoever sees it held may stop this run, and the stop must find
   // the handler (a campaign stopped at once by SIGHUP left a case without its checkpoint).
   g_stop = false;
@@ -193,114 +337,11 @@ int run_scene(const RunOptions& o) {
     write_file_atomic(dir / "scene.toml", scene_text);
   }
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  if (resuming && o.or_restart && fs::exists(dir / kCheckpointFile)) {
-    std::string why;
-    if (!usable_checkpoint(dir, s, particles, why)) {
-      const fs::path aside = dir / (std::string(kCheckpointFile) + ".refused");
-      fs::rename(dir / kCheckpointFile, aside);
-      std::cerr << "hscell: warning: " << why << "; set aside as " << aside.string() << ", starting the run again\n";
-    }
-  }
-
+  if (resuming && o.or_restart) set_aside_unusable_checkpoint(dir, s, particles);
   Progress progress(Progress::detect(o.quiet));
   World world = make_world(s, particles);
-
-  if (s.protocol == "free") {
-    const bool from_checkpoint = resuming && fs::exists(dir / kCheckpointFile);
-    if (resuming && !from_checkpoint) std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
-    if (writes_frames(s)) write_walls_file(dir, s, world);
-    nlohmann::json j = run_free(world, s, dir, g_stop, progress, {o.checkpoint_seconds, from_checkpoint});
-    // The state it ended in, as a pour leaves its pile: for a next scene (particles.from) or LAMMPS.
-    write_data_snapshot(dir / "final.data", world);
-    if (from_checkpoint) std::cerr << "hscell: resumed " << dir.string() << "\n";
-    std::printf("free run: %zu particles, %llu steps, t = %g, %.1f ns per particle-step -> %s\n", world.particles().size(),
-                  static_cast<unsigned long long>(world.steps()), world.time(), j.value("ns_per_particle_step", 0.0),
-                  dir.c_str());
-    return g_stop ? 130 : 0;
-  }
-
-  PourOutputs outputs(dir);
-  PourProtocol pour(s);
-  const fs::path ck = dir / kCheckpointFile;
-  std::optional<std::uint64_t> resumed_at;  // the checkpoint's step
-  if (continuing && !fs::exists(ck))
-    throw_input_error((dir / kCheckpointFile).string(), "is missing: a pour is continued from its last checkpoint");
-  if (resuming && fs::exists(ck)) {
-    // A continuation's checkpoint is the folder's scene.toml's, which read_checkpoint accepts.
-    CheckpointProgress cp = read_checkpoint(ck, s, world, pour);
-    resumed_at = world.steps();
-    outputs.resume(cp.batch_rows, cp.last);
-    if (cp.rows_digest && *cp.rows_digest != batch_rows_digest(outputs.table(), cp.batch_rows))
-      throw_input_error((dir / "batches.csv").string(), "its first " + std::to_string(cp.batch_rows) +
-                                                            " rows are not those the checkpoint was written after (edited?)");
-    if (continuing) {
-      // The checkpoint first, for the scene with M grains, then the scene: a kill in between
-      // leaves a folder that the same command continues.
-      write_checkpoint(ck, s, world, pour, cp);
-      write_file_atomic(dir / "scene.toml", scene_to_toml(s));
-      std::cerr << "hscell: continuing the pour in " << dir.string() << " to pour.grains = " << s.pour.grains << "\n";
-    }
-    // A finished pour resumed once rewrote its summary.json (with "walls": null): leave it be.
-    if (run_is_complete(dir) && pour.done()) {
-      std::cerr << "hscell: " << dir.string() << " holds a complete pour: nothing to resume, nothing changed\n";
-      return 0;
-    }
-    std::cerr << "hscell: resuming " << dir.string() << " at t = " << world.time() << " after " << cp.batch_rows
-              << " batches\n";
-  } else if (resuming) {
-    std::cerr << "hscell: no checkpoint in " << dir.string() << ": starting the run again\n";
-  }
-  std::optional<FrameSeries> frames;
-  if (writes_frames(s)) {
-    frames.emplace(dir, s, world, resumed_at);
-    pour.set_step_callback([&](const World& w) { frames->after_step(w); });
-  }
-  if (writes_frames(s) || s.output.snapshot_every > 0) write_walls_file(dir, s, world);
-  // The fields need each grain's wall forces, which the wall kernel keeps only when asked
-  // (after FrameSeries, which sets the record for its own contact frames).
-  if (s.output.field_every > 0) world.record_wall_contacts(true);
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  double last_checkpoint = 0.0;
-  auto on_checkpoint = [&](const World& w, const PourProtocol& pp, bool batch_end, bool stopping) {
-    if (!batch_end && !stopping && elapsed() - last_checkpoint < o.checkpoint_seconds) return;
-    // The frames up to this step on disk before the checkpoint that counts them.
-    if (frames) frames->sync();
-    write_checkpoint(ck, s, w, pp, {outputs.rows(), outputs.last_record(), batch_rows_digest(outputs.table(), outputs.rows())});
-    last_checkpoint = elapsed();
-  };
-  bool complete = pour.run(
-      world, g_stop,
-      [&](const BatchRecord& r, const World& w) {
-        outputs.add(r);
-        nlohmann::json engine = engine_summary(w, elapsed());
-        engine.update(provenance_fields(s));
-        outputs.write_summary(engine, false);
-        if (s.output.profile) write_depth_profile(dir / kProfileFile, depth_profile(w, profile_spec(s)));
-        if (writes_fields(s, r.batch)) write_batch_fields(dir, r.batch, w, s);
-        if (s.output.snapshot_every > 0 && r.batch % s.output.snapshot_every == 0) {
-          fs::create_directories(dir / "snapshots");
-          char name[64];
-          std::snprintf(name, sizeof name, "batch_%05d", r.batch);
-          write_dump_snapshot(dir / "snapshots" / (std::string(name) + ".dump"), w);
-          write_vtk_snapshot(dir / "snapshots" / (std::string(name) + ".vtk"), w);
-        }
-      },
-      progress, on_checkpoint);
-  progress.finish();
-  if (frames) frames->finish();
-  nlohmann::json engine = engine_summary(world, elapsed());
-  engine.update(provenance_fields(s));
-  outputs.write_summary(engine, complete);
-  // The final pile, for a later scene to start from (particles.from) or for LAMMPS.
-  write_data_snapshot(dir / "final.data", world);
-  if (!complete) std::cerr << "hscell: interrupted; " << dir.string() << " holds the batches measured so far\n";
-  if (!outputs.empty()) {
-    print_pour_table(outputs.last(), engine);
-    std::printf("\noutputs in %s\n", dir.c_str());
-    if (complete && lost_too_many(outputs.last(), s, dir)) return 1;
-  }
-  return complete ? 0 : 130;
+  if (s.protocol == "free") return run_free_scene(world, s, dir, o, resuming, progress);
+  return run_pour_scene(world, s, dir, o, resuming, continuing, progress);
 }
 
 }  // namespace
