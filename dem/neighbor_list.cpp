@@ -48,20 +48,32 @@ void NeighborList::build(const Particles& p) {
   // the same owner before and after, so its history is found in the owner's old list; after a
   // permutation, by ids.
   const bool by_index = !saved_valid_ && !start_.empty() && start_.size() <= p.size() + 1;
-  std::vector<std::uint32_t> old_start, old_j;
-  std::vector<Vec3> old_hist;
-  std::vector<std::uint8_t> old_touch;
+  OldLists old;
   if (by_index) {
-    old_start.swap(start_);
-    old_j.swap(j_);
-    old_hist.swap(hist_);
-    old_touch.swap(touch_);
+    old.start.swap(start_);
+    old.j.swap(j_);
+    old.hist.swap(hist_);
+    old.touch.swap(touch_);
   } else if (!saved_valid_) {
     save_history_from(p);
   }
   saved_valid_ = false;
   ++builds_;
 
+  find_pairs(p);
+  hist_.assign(j_.size() * width_, Vec3{});
+  touch_.assign(j_.size(), 0);
+  carried_from_.clear();
+  if (by_index) carry_by_index(old);
+  else if (!saved_.empty()) carry_by_id(p);
+  saved_.clear();
+  saved_hist_.clear();
+  build_reverse_index(p.size());
+  x_at_build_ = p.x;
+}
+
+// Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
+void NeighborList::find_pairs(const Particles& p) {
   const std::size_t n = p.size();
   double rmax = 0.0;
   for (double r : p.radius) rmax = std::max(rmax, r);
@@ -96,62 +108,60 @@ void NeighborList::build(const Particles& p) {
     }
     start_[i + 1] = static_cast<std::uint32_t>(j_.size());
   }
-
   i_.resize(j_.size());
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
+}
 
-  // Carry the histories of touching pairs over.
+// Same indices as the last build: a pair's history is in its owner's old list.
+void NeighborList::carry_by_index(const OldLists& old) {
   const std::size_t w = width_;
-  hist_.assign(j_.size() * w, Vec3{});
-  touch_.assign(j_.size(), 0);
-  carried_from_.clear();
-  if (by_index) {
-    carried_from_.assign(j_.size(), kNotCarried);
-    for (std::size_t i = 0; i + 1 < old_start.size(); ++i) {
-      const std::uint32_t o0 = old_start[i], o1 = old_start[i + 1];
-      for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
-        for (std::uint32_t o = o0; o < o1; ++o)
-          if (old_j[o] == j_[k]) {
-            if (old_touch[o]) {
-              for (std::size_t c = 0; c < w; ++c) hist_[w * k + c] = old_hist[w * o + c];
-              touch_[k] = 1;
-            }
-            carried_from_[k] = o;
-            break;
+  carried_from_.assign(j_.size(), kNotCarried);
+  for (std::size_t i = 0; i + 1 < old.start.size(); ++i) {
+    const std::uint32_t o0 = old.start[i], o1 = old.start[i + 1];
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
+      for (std::uint32_t o = o0; o < o1; ++o)
+        if (old.j[o] == j_[k]) {
+          if (old.touch[o]) {
+            for (std::size_t c = 0; c < w; ++c) hist_[w * k + c] = old.hist[w * o + c];
+            touch_[k] = 1;
           }
-    }
-  } else if (!saved_.empty()) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-        std::uint64_t a = p.id[i], b = p.id[j_[k]];
-        bool flip = a > b;
-        SavedContact key{flip ? b : a, flip ? a : b, 0};
-        auto it = std::lower_bound(saved_.begin(), saved_.end(), key, [](const SavedContact& u, const SavedContact& v) {
-          return u.lo != v.lo ? u.lo < v.lo : u.hi < v.hi;
-        });
-        if (it != saved_.end() && it->lo == key.lo && it->hi == key.hi) {
-          for (std::size_t c = 0; c < w; ++c) {
-            const Vec3 h = saved_hist_[it->at + c];
-            hist_[w * k + c] = flip ? -h : h;
-          }
-          touch_[k] = 1;
+          carried_from_[k] = o;
+          break;
         }
+  }
+}
+
+// After a permutation: histories saved by the id pair, turned when the owner changed sides.
+void NeighborList::carry_by_id(const Particles& p) {
+  const std::size_t w = width_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      std::uint64_t a = p.id[i], b = p.id[j_[k]];
+      bool flip = a > b;
+      SavedContact key{flip ? b : a, flip ? a : b, 0};
+      auto it = std::lower_bound(saved_.begin(), saved_.end(), key, [](const SavedContact& u, const SavedContact& v) {
+        return u.lo != v.lo ? u.lo < v.lo : u.hi < v.hi;
+      });
+      if (it != saved_.end() && it->lo == key.lo && it->hi == key.hi) {
+        for (std::size_t c = 0; c < w; ++c) {
+          const Vec3 h = saved_hist_[it->at + c];
+          hist_[w * k + c] = flip ? -h : h;
+        }
+        touch_[k] = 1;
       }
     }
   }
-  saved_.clear();
-  saved_hist_.clear();
+}
 
-  // Reverse index: for each particle, the pairs in which it is the partner.
+// For each particle, the pairs in which it is the partner.
+void NeighborList::build_reverse_index(std::size_t n) {
   rstart_.assign(n + 1, 0);
   for (std::uint32_t j : j_) ++rstart_[j + 1];
   for (std::size_t i = 0; i < n; ++i) rstart_[i + 1] += rstart_[i];
   rpair_.resize(j_.size());
   std::vector<std::uint32_t> fill(rstart_.begin(), rstart_.end() - 1);
   for (std::uint32_t k = 0; k < j_.size(); ++k) rpair_[fill[j_[k]]++] = k;
-
-  x_at_build_ = p.x;
 }
 
 void NeighborList::save(BinaryWriter& out) const {

@@ -73,6 +73,16 @@ class NeighborList {
     std::size_t at;        // its history in saved_hist_, oriented from hi to lo (del = x_lo - x_hi)
   };
   void save_history_from(const Particles& p);
+  // The stages of build().
+  struct OldLists {
+    std::vector<std::uint32_t> start, j;
+    std::vector<Vec3> hist;
+    std::vector<std::uint8_t> touch;
+  };
+  void find_pairs(const Particles& p);
+  void carry_by_index(const OldLists& old);
+  void carry_by_id(const Particles& p);
+  void build_reverse_index(std::size_t n);
 
   double skin_;
   std::size_t width_;
