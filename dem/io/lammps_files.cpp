@@ -183,72 +183,82 @@ std::vector<ParticleSpec> parse_lammps_data(const std::string& text, const std::
   return in_id_order(atoms);
 }
 
-std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::string& file) {
-  std::istringstream in(text);
-  std::string line;
-  std::vector<std::string> cols;
-  std::map<long, std::pair<ParticleSpec, std::size_t>> last, current;
-  std::size_t lineno = 0;
-  bool in_atoms = false, count_next = false;
-  std::size_t declared = 0;  // ITEM: NUMBER OF ATOMS of the snapshot being read
-  bool has_declared = false;
-  bool atoms_seen = false;  // the snapshot being read has had its ITEM: ATOMS line
-  bool timestep_seen = false;
-  std::string declared_where = file;
+// A LAMMPS dump read line by line: snapshots of ITEM: TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS and
+// ATOMS; the last complete snapshot is the one taken.
+class DumpReader {
+ public:
+  explicit DumpReader(std::string file) : file_(std::move(file)), declared_where_(file_) {}
+
+  void line(const std::string& line, std::size_t lineno) {
+    if (count_next_) return count_line(line, lineno);
+    if (line.rfind("ITEM:", 0) == 0) return item_line(line, lineno);
+    if (in_atoms_) atom_line(line, lineno);
+  }
+
+  std::vector<ParticleSpec> finish() {
+    close_snapshot();
+    if (!current_.empty()) last_.swap(current_);
+    if (last_.empty()) throw_input_error(file_, "no ITEM: ATOMS snapshot found");
+    return in_id_order(last_);
+  }
+
+ private:
+  using Atoms = std::map<long, std::pair<ParticleSpec, std::size_t>>;
+
   // A snapshot is complete when it holds as many rows as its header declared.
-  auto close_snapshot = [&] {
-    if (current.empty() && !has_declared) return;
-    if (!has_declared) throw_input_error(file, "a snapshot without ITEM: NUMBER OF ATOMS");
-    check_count(declared, current.size(), declared_where, "its ITEM: ATOMS section");
-  };
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (count_next) {
-      const auto w = words(line);
-      declared_where = file + ":" + std::to_string(lineno);
-      if (w.size() != 1) throw_input_error(declared_where, "ITEM: NUMBER OF ATOMS must be followed by one count");
-      declared = atom_count(w[0], declared_where);
-      has_declared = true;
-      count_next = false;
-      continue;
+  void close_snapshot() const {
+    if (current_.empty() && !has_declared_) return;
+    if (!has_declared_) throw_input_error(file_, "a snapshot without ITEM: NUMBER OF ATOMS");
+    check_count(declared_, current_.size(), declared_where_, "its ITEM: ATOMS section");
+  }
+
+  void count_line(const std::string& line, std::size_t lineno) {
+    const auto w = words(line);
+    declared_where_ = file_ + ":" + std::to_string(lineno);
+    if (w.size() != 1) throw_input_error(declared_where_, "ITEM: NUMBER OF ATOMS must be followed by one count");
+    declared_ = atom_count(w[0], declared_where_);
+    has_declared_ = true;
+    count_next_ = false;
+  }
+
+  void item_line(const std::string& line, std::size_t lineno) {
+    const std::string where = file_ + ":" + std::to_string(lineno);
+    in_atoms_ = line.rfind("ITEM: ATOMS", 0) == 0;
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
+      close_snapshot();
+      if (!current_.empty()) last_.swap(current_), current_.clear();
+      has_declared_ = false;
+      atoms_seen_ = false;
+      timestep_seen_ = true;
     }
-    if (line.rfind("ITEM:", 0) == 0) {
-      const std::string where = file + ":" + std::to_string(lineno);
-      in_atoms = line.rfind("ITEM: ATOMS", 0) == 0;
-      if (line.rfind("ITEM: TIMESTEP", 0) == 0) {
-        close_snapshot();
-        if (!current.empty()) last.swap(current), current.clear();
-        has_declared = false;
-        atoms_seen = false;
-        timestep_seen = true;
-      }
-      count_next = line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0;
-      // LAMMPS starts every snapshot with ITEM: TIMESTEP; without it, where the first snapshot
-      // ends and the next begins is a guess (fuzz_lammps: a damaged first header line).
-      if ((count_next || in_atoms) && !timestep_seen)
-        throw_input_error(where, "'" + line.substr(0, 40) + "' before any ITEM: TIMESTEP; a LAMMPS dump snapshot starts with ITEM: TIMESTEP");
-      // A second section in one snapshot replaced the first without a word (fuzz_lammps, CI):
-      // which of the two was meant cannot be told, so neither is taken.
-      if (count_next && has_declared)
-        throw_input_error(where, "a second ITEM: NUMBER OF ATOMS in one snapshot; each snapshot starts with ITEM: TIMESTEP");
-      if (in_atoms) {
-        if (atoms_seen)
-          throw_input_error(where, "a second ITEM: ATOMS section in one snapshot; each snapshot starts with ITEM: TIMESTEP");
-        atoms_seen = true;
-        cols = words(line.substr(11));
-      }
-      continue;
+    count_next_ = line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0;
+    // LAMMPS starts every snapshot with ITEM: TIMESTEP; without it, where the first snapshot
+    // ends and the next begins is a guess (fuzz_lammps: a damaged first header line).
+    if ((count_next_ || in_atoms_) && !timestep_seen_)
+      throw_input_error(where, "'" + line.substr(0, 40) + "' before any ITEM: TIMESTEP; a LAMMPS dump snapshot starts with ITEM: TIMESTEP");
+    // A second section in one snapshot replaced the first without a word (fuzz_lammps, CI):
+    // which of the two was meant cannot be told, so neither is taken.
+    if (count_next_ && has_declared_)
+      throw_input_error(where, "a second ITEM: NUMBER OF ATOMS in one snapshot; each snapshot starts with ITEM: TIMESTEP");
+    if (in_atoms_) {
+      if (atoms_seen_)
+        throw_input_error(where, "a second ITEM: ATOMS section in one snapshot; each snapshot starts with ITEM: TIMESTEP");
+      atoms_seen_ = true;
+      cols_ = words(line.substr(11));
     }
-    if (!in_atoms) continue;
-    std::string where = file + ":" + std::to_string(lineno);
+  }
+
+  void atom_line(const std::string& line, std::size_t lineno) {
+    const std::string where = file_ + ":" + std::to_string(lineno);
     auto w = words(line);
-    if (w.empty()) continue;
-    if (w.size() != cols.size()) throw_input_error(where, "row has " + std::to_string(w.size()) + " values for " + std::to_string(cols.size()) + " columns");
+    if (w.empty()) return;
+    if (w.size() != cols_.size())
+      throw_input_error(where, "row has " + std::to_string(w.size()) + " values for " + std::to_string(cols_.size()) + " columns");
     ParticleSpec p;
     long id = -1;
     bool has_x = false;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-      const std::string& n = cols[c];
+    for (std::size_t c = 0; c < cols_.size(); ++c) {
+      const std::string& n = cols_[c];
       if (n == "id") {
         id = atom_id(w[c], where);
         continue;
@@ -272,13 +282,27 @@ std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::
       else if (n == "mass") p.mass = v;
     }
     if (id < 0 || !has_x) throw_input_error(where, "a dump needs the columns id x y z");
-    insert_atom(current, id, p, lineno, where);
+    insert_atom(current_, id, p, lineno, where);
   }
+
+  std::string file_;
+  std::vector<std::string> cols_;
+  Atoms last_, current_;
+  bool in_atoms_ = false, count_next_ = false;
+  std::size_t declared_ = 0;  // ITEM: NUMBER OF ATOMS of the snapshot being read
+  bool has_declared_ = false;
+  bool atoms_seen_ = false;  // the snapshot being read has had its ITEM: ATOMS line
+  bool timestep_seen_ = false;
+  std::string declared_where_;
+};
+
+std::vector<ParticleSpec> parse_lammps_dump(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  DumpReader reader(file);
+  std::size_t lineno = 0;
+  for (std::string line; std::getline(in, line);) reader.line(line, ++lineno);
   check_complete_last_line(text, file, lineno);
-  close_snapshot();
-  if (!current.empty()) last.swap(current);
-  if (last.empty()) throw_input_error(file, "no ITEM: ATOMS snapshot found");
-  return in_id_order(last);
+  return reader.finish();
 }
 
 }  // namespace
