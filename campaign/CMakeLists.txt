@@ -7,6 +7,7 @@ add_library(hscell_campaign
   figures.cpp
   run_folder_view.cpp
   field_view.cpp
+  side_view.cpp
   mpi_runner.cpp
   driver.cpp
 )

@@ -167,7 +167,13 @@ const std::vector<FigureDef>& figure_defs() {
        {"models/slab.csv"}},
       {"fields", "base", {"fields.dat", "fields.json"}, "",
        "maps over x-z of the last batch's coarse-grained sigma_zz, sigma_xx/sigma_zz, sigma_yy/sigma_zz (one run's fields/)",
-       {}, true},
+       {}, true, "fields/: set output.field_every"},
+      {"side", "base", {"side/frames.gp"}, "",
+       "side view of the pile at each snapshot batch: grains coloured by pressure, the strong force network (side_NNNNN.png; "
+       "the PDF has a page per batch)",
+       {}, true, "snapshots/: set output.snapshot_every"},
+      {"movie", "base", {"side/frames.gp"}, "", "the side views of every snapshot batch as one animated GIF",
+       {}, true, "snapshots/: set output.snapshot_every", true},
   };
   return defs;
 }
@@ -250,6 +256,7 @@ std::vector<std::string> resolve_names(const std::vector<std::string>& names_in,
 struct Formats {
   bool gnuplot_found = true;
   std::vector<std::pair<std::string, std::string>> list;
+  bool gif = false;  // the animated figures' terminal
 };
 
 Formats find_formats(const PlotOptions& opts, const fs::path& out, PlotReport& rep) {
@@ -271,6 +278,7 @@ Formats find_formats(const PlotOptions& opts, const fs::path& out, PlotReport& r
   else if (opts.pdf)
     f.list.push_back({"pdfcairo", "pdf"});
   if (opts.svg) f.list.push_back({"svg", "svg"});
+  f.gif = terms.find(" gif ") != std::string::npos;
   return f;
 }
 
@@ -292,7 +300,7 @@ std::string missing_data(const FigureDef& f, const fs::path& gdir, const fs::pat
   if (one_run && f.group != "base")
     return "no data (one run's folder has the base figures only; " + f.name + " needs the " + f.group + " campaign's tables)";
   if (f.one_run)
-    return "no data (" + (one_run ? "the run in " + data.string() + " wrote no fields/: set output.field_every"
+    return "no data (" + (one_run ? "the run in " + data.string() + " wrote no " + f.one_run_source
                                   : std::string("it is drawn from one run's folder, --data runs/x")) + ")";
   if (run_incomplete)
     return "no data (the run in " + data.string() + " is not complete: its summary.json does not say \"complete\": true)";
@@ -340,7 +348,8 @@ std::string draw_figure(const std::string& name, const std::vector<std::string>&
   std::error_code ec;
   fs::remove(log, ec);
   std::string why;
-  for (const auto& [term, ext] : formats.list) {
+  const auto list = find_figure(name)->animated ? std::vector<std::pair<std::string, std::string>>{{"gif", "gif"}} : formats.list;
+  for (const auto& [term, ext] : list) {
     const fs::path file = out / (name + "." + ext);
     fs::remove(file, ec);
     std::string e;
@@ -393,6 +402,10 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
     const fs::path gdir = group_dir(data, f.group);
     if (const std::string why = missing_data(f, gdir, opts.data, one_run, run_incomplete); !why.empty()) {
       rep.skipped.push_back(name + ": " + why);
+      continue;
+    }
+    if (f.animated && !formats.gif) {
+      rep.skipped.push_back(name + ": this gnuplot has no gif terminal");
       continue;
     }
     if (!fs::exists(scripts / (name + ".gp"))) {

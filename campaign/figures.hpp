@@ -22,6 +22,10 @@ struct FigureDef {
   // Drawn from one run's folder only (its fields/, not a campaign's tables): "all" takes it
   // for a run folder, never for a campaign's, whose cases keep no fields.
   bool one_run = false;
+  // What a run folder needs for it ("fields/: set output.field_every"), said when it is missing.
+  std::string one_run_source = {};
+  // One animated GIF (gnuplot's gif terminal), not PNG and PDF.
+  bool animated = false;
 };
 
 const std::vector<FigureDef>& figure_defs();

@@ -19,6 +19,7 @@
 #include "common/progress.hpp"
 #include "dem/io/batch_digest.hpp"
 #include "dem/io/checkpoint.hpp"
+#include "dem/io/contact_list.hpp"
 #include "dem/io/frame_series.hpp"
 #include "dem/io/free_run.hpp"
 #include "dem/io/pour_outputs.hpp"
@@ -256,6 +257,11 @@ void write_batch_files(const fs::path& dir, const Scene& s, const BatchRecord& r
     std::snprintf(name, sizeof name, "batch_%05d", r.batch);
     write_dump_snapshot(dir / "snapshots" / (std::string(name) + ".dump"), w);
     write_vtk_snapshot(dir / "snapshots" / (std::string(name) + ".vtk"), w);
+    // The contact network at the same rest: force chains and each grain's pressure (plot side).
+    const std::vector<ContactRow> rows = contact_list(w);
+    write_file_atomic(dir / "snapshots" / (std::string(name) + "_contacts.dump"), contacts_dump_frame(w, rows, particle_box(w)));
+    write_file_atomic(dir / "snapshots" / (std::string(name) + "_wall_contacts.dump"),
+                      wall_contacts_dump_frame(w, rows, particle_box(w)));
   }
 }
 
@@ -271,9 +277,9 @@ int run_pour_scene(World& world, const Scene& s, const fs::path& dir, const RunO
     pour.set_step_callback([&](const World& w) { frames->after_step(w); });
   }
   if (writes_frames(s) || s.output.snapshot_every > 0) write_walls_file(dir, s, world);
-  // The fields need each grain's wall forces, which the wall kernel keeps only when asked
+  // The fields and the snapshots' contact dumps need each grain's wall forces, which the wall kernel keeps only when asked
   // (after FrameSeries, which sets the record for its own contact frames).
-  if (s.output.field_every > 0) world.record_wall_contacts(true);
+  if (s.output.field_every > 0 || s.output.snapshot_every > 0) world.record_wall_contacts(true);
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   double last_checkpoint = 0.0;

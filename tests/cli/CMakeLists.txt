@@ -10,3 +10,5 @@ hscell_test(test_frames SOURCES test_frames.cpp LIBS hscell_common nlohmann_json
 add_dependencies(test_frames hscell)
 hscell_test(test_fields SOURCES test_fields.cpp LIBS hscell_common)
 add_dependencies(test_fields hscell)
+hscell_test(test_side_views SOURCES test_side_views.cpp LIBS hscell_common)
+add_dependencies(test_side_views hscell)
