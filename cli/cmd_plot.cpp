@@ -51,7 +51,7 @@ int plot(const PlotArgs& a) {
 void add_plot_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<PlotArgs>();
   auto* sub = app.add_subcommand("plot", "Draw a figure of the study (or all) from campaign tables (gnuplot)");
-  sub->add_option("figure", a->figure, "figure name (fig01 ... fig17, cmp_janssen, cmp_theta_w, cmp_kappa_w, cmp_profile; fields from one run folder) or all");
+  sub->add_option("figure", a->figure, "figure name (fig01 ... fig17, cmp_janssen, cmp_theta_w, cmp_kappa_w, cmp_profile; fields, side, movie from one run folder) or all");
   sub->add_option("--data", a->data, "campaign output folder (holding base/, mu_w/, mu_p/, w/ or one of them)");
   sub->add_option("--out", a->out, "where the PNG and PDF go (default DATA/figures)");
   sub->add_option("--scripts", a->scripts, "folder of the gnuplot scripts (default: figures/)");
