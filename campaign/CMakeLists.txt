@@ -8,6 +8,7 @@ add_library(hscell_campaign
   run_folder_view.cpp
   field_view.cpp
   side_view.cpp
+  report.cpp
   mpi_runner.cpp
   driver.cpp
 )

@@ -5,6 +5,7 @@ add_executable(hscell
   cmd_fit.cpp
   cmd_model.cpp
   cmd_plot.cpp
+  cmd_report.cpp
   cmd_export_lammps.cpp
   cmd_keys.cpp
   pour_continuation.cpp

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   hscell::cli::add_fit_command(app, exit_code);
   hscell::cli::add_model_command(app, exit_code);
   hscell::cli::add_plot_command(app, exit_code);
+  hscell::cli::add_report_command(app, exit_code);
   hscell::cli::add_export_lammps_command(app, exit_code);
   hscell::cli::add_keys_command(app, exit_code);
   try {

@@ -212,6 +212,50 @@ TEST_F(TinyStudy, EveryFigureIsAValidPng) {
   EXPECT_TRUE(campaign::is_png(kRoot / "replot" / "fig17.png"));
 }
 
+// hscell report: one HTML page of the whole study, rendered by a real headless browser
+// (Debian's chromium, installed by scripts/setup): every figure it shows loads, each group and
+// the study's claim are there, and every case link points at a folder that exists.
+TEST_F(TinyStudy, ReportRendersInAHeadlessBrowserWithEveryFigure) {
+  ASSERT_EQ(code_, 0);
+  const fs::path data = kRoot / "local";
+  fs::remove(data / "report.html");
+  ASSERT_EQ(sh(kBin + " report --data " + data.string(), kRoot / "report.log"), 0) << slurp(kRoot / "report.log");
+  EXPECT_NE(slurp(kRoot / "report.log").find("4 groups, 21 figures, 12 cases"), std::string::npos) << slurp(kRoot / "report.log");
+  const std::string html = slurp(data / "report.html");
+  for (const char* g : {"id=\"base\"", "id=\"mu_w\"", "id=\"mu_p\"", "id=\"w\"", "0.51 &plusmn; 0.01", "did not converge"})
+    EXPECT_NE(html.find(g), std::string::npos) << g;
+  // Every case link is a folder of this campaign.
+  std::size_t links = 0;
+  for (std::size_t at = html.find("<li><a href=\""); at != std::string::npos; at = html.find("<li><a href=\"", at + 1)) {
+    const std::size_t b = at + 13, e = html.find('"', b);
+    EXPECT_TRUE(fs::is_directory(data / html.substr(b, e - b))) << html.substr(b, e - b);
+    ++links;
+  }
+  EXPECT_EQ(links, 12u);
+  ASSERT_EQ(std::system("command -v chromium > /dev/null 2>&1"), 0) << "chromium is not installed (scripts/setup installs it)";
+  const fs::path dom = kRoot / "report.dom";
+  ASSERT_EQ(sh("chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --virtual-time-budget=10000 --dump-dom 'file://" +
+                   fs::absolute(data / "report.html").string() + "' 2> " + (kRoot / "chromium.err").string(),
+               dom),
+            0)
+      << slurp(kRoot / "chromium.err");
+  const std::string d = slurp(dom);
+  EXPECT_NE(d.find("data-images=\"21\" data-images-loaded=\"21\""), std::string::npos) << d.substr(0, 600);
+  EXPECT_NE(d.find("All 21 figures loaded."), std::string::npos);
+  // A figure that is not there shows as not loaded: the check can fail.
+  fs::rename(data / "figures" / "fig07.png", data / "figures" / "fig07.png.away");
+  ASSERT_EQ(sh("chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --virtual-time-budget=10000 --dump-dom 'file://" +
+                   fs::absolute(data / "report.html").string() + "' 2> " + (kRoot / "chromium.err").string(),
+               dom),
+            0);
+  fs::rename(data / "figures" / "fig07.png.away", data / "figures" / "fig07.png");
+  EXPECT_NE(slurp(dom).find("1 of 21 figures did not load."), std::string::npos) << slurp(dom).substr(0, 600);
+  // Not a campaign's folder: exit 2, naming it.
+  fs::create_directories(kRoot / "not_a_campaign");
+  EXPECT_EQ(sh(kBin + " report --data " + (kRoot / "not_a_campaign").string(), kRoot / "report_bad.log"), 2);
+  EXPECT_NE(slurp(kRoot / "report_bad.log").find("not a campaign's output folder"), std::string::npos) << slurp(kRoot / "report_bad.log");
+}
+
 TEST_F(TinyStudy, MissingDataIsSkippedWithAMessage) {
   ASSERT_EQ(code_, 0);
   // Only one group's folder: its figures are drawn, the others skipped, naming the file.

@@ -1,0 +1,262 @@
+#include "campaign/report.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "campaign/figures.hpp"
+#include "common/atomic_file.hpp"
+#include "common/csv_table.hpp"
+#include "common/input_error.hpp"
+
+namespace hscell::campaign {
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// A number as a table shows it: 4 significant digits, "-" for none.
+std::string num(double v) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+std::string with_err(double v, double e) { return e > 0 ? num(v) + " &plusmn; " + num(e) : num(v); }
+
+// A relative link, each segment percent-escaped where HTML or a URL would misread it.
+std::string href(const fs::path& rel) {
+  std::string out;
+  for (unsigned char c : rel.generic_string()) {
+    if (std::isalnum(c) || std::string("/._-~").find(static_cast<char>(c)) != std::string::npos) out += static_cast<char>(c);
+    else {
+      char b[4];
+      std::snprintf(b, sizeof b, "%%%02X", c);
+      out += b;
+    }
+  }
+  return out;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+// What the study says for each group, in its own words where it has numbers.
+std::string study_claim(const std::string& group) {
+  if (group == "base") return "&kappa; = 0.51 &plusmn; 0.01 for w = 6 d, &mu;<sub>p</sub> = &mu;<sub>w</sub> = 0.5 at N = 40 000; the stresses saturate with N (Janssen).";
+  if (group == "mu_w") return "&kappa; grows with the wall friction &mu;<sub>w</sub>; &sigma;<sub>b</sub> saturates lower for larger &mu;<sub>w</sub>.";
+  if (group == "mu_p") return "&kappa; rises with the grain friction &mu;<sub>p</sub> to a plateau.";
+  if (group == "w") return "&kappa; depends on w below about 8 d; the angle of repose &theta; decreases with w (Courrech du Pont's law).";
+  return "";
+}
+
+// This campaign's answer: kappa (and theta) at each end of its swept key.
+std::string found(const CsvTable& t, const std::vector<std::string>& keys) {
+  if (t.rows() == 0) return "no point finished";
+  auto at = [&](std::size_t r, const std::string& c) { return t.has_column(c) ? t.at(r, t.column_index(c)) : NAN; };
+  std::ostringstream s;
+  if (t.rows() == 1 || keys.empty()) {
+    s << "&kappa; = " << with_err(at(0, "kappa"), at(0, "kappa_err")) << " (&kappa;<sub>fit</sub> "
+      << with_err(at(0, "kappa_fit"), at(0, "kappa_fit_err")) << "), &theta; = " << with_err(at(0, "theta_deg"), at(0, "theta_deg_err"))
+      << "&deg; at N = " << num(at(0, "N"));
+    return s.str();
+  }
+  const std::string& k = keys.back();
+  const std::size_t last = t.rows() - 1;
+  s << "along " << esc(k) << " from " << num(at(0, k)) << " to " << num(at(last, k)) << ": &kappa; "
+    << with_err(at(0, "kappa"), at(0, "kappa_err")) << " &rarr; " << with_err(at(last, "kappa"), at(last, "kappa_err"))
+    << ", &theta; " << num(at(0, "theta_deg")) << "&deg; &rarr; " << num(at(last, "theta_deg")) << "&deg; (N = "
+    << num(at(last, "N")) << ")";
+  return s.str();
+}
+
+const char* kShown[] = {"seeds", "N", "kappa", "kappa_fit", "theta_deg", "sigma_b", "sigma_v", "sigma_s", "L", "H", "grains_lost"};
+
+std::string results_table(const CsvTable& t, const std::vector<std::string>& keys) {
+  std::ostringstream s;
+  s << "<table><tr>";
+  for (const auto& k : keys) s << "<th>" << esc(k) << "</th>";
+  for (const char* c : kShown)
+    if (t.has_column(c)) s << "<th>" << c << "</th>";
+  s << "</tr>\n";
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    s << "<tr>";
+    for (const auto& k : keys) s << "<td>" << (t.has_column(k) ? num(t.at(r, t.column_index(k))) : "-") << "</td>";
+    for (const char* c : kShown) {
+      if (!t.has_column(c)) continue;
+      const std::string e = std::string(c) + "_err";
+      s << "<td>" << with_err(t.at(r, t.column_index(c)), t.has_column(e) ? t.at(r, t.column_index(e)) : 0.0) << "</td>";
+    }
+    s << "</tr>\n";
+  }
+  s << "</table>\n";
+  return s.str();
+}
+
+std::string fits_section(const fs::path& gdir) {
+  std::ostringstream s;
+  std::error_code ec;
+  if (!fs::is_directory(gdir / "fits", ec)) return {};
+  std::vector<fs::path> logs;
+  for (const auto& e : fs::directory_iterator(gdir / "fits"))
+    if (e.path().extension() == ".log") logs.push_back(e.path());
+  std::sort(logs.begin(), logs.end());
+  if (logs.empty()) return {};
+  s << "<h3>Fits</h3>\n<table><tr><th>fit</th><th>law</th><th>parameters (&plusmn; 1 s.e.)</th><th>quality</th></tr>\n";
+  for (const auto& log : logs) {
+    const std::string stem = log.stem().string();
+    const fs::path json = log.parent_path() / (stem + ".json");
+    s << "<tr><td>" << esc(stem) << "</td>";
+    const nlohmann::json j = fs::exists(json) ? read_json(json) : nlohmann::json();
+    if (!j.is_object()) {
+      s << "<td colspan=\"3\">did not converge (<a href=\"" << href(fs::relative(log, gdir.parent_path())) << "\">log</a>)</td></tr>\n";
+      continue;
+    }
+    s << "<td>" << esc(j.value("formula", j.value("model", ""))) << "</td><td>";
+    const nlohmann::json params = j.value("params", nlohmann::json::object()), errs = j.value("stderr", nlohmann::json::object());
+    for (const auto& name : j.value("param_names", std::vector<std::string>{}))
+      s << esc(name) << " = " << with_err(params.value(name, NAN), errs.value(name, 0.0)) << "<br>";
+    const double dof = j.value("dof", 0.0);
+    s << "</td><td>";
+    if (j.value("errors_scaled", false)) s << "errors from the scatter (no &chi;&sup2; test)";
+    else if (dof > 0) s << "&chi;&sup2;/dof = " << num(j.value("chi2", NAN) / dof);
+    s << "; AIC = " << num(j.value("aic", NAN)) << "</td></tr>\n";
+  }
+  s << "</table>\n";
+  return s.str();
+}
+
+struct Group {
+  std::string name;
+  fs::path dir;
+};
+
+std::vector<Group> groups_of(const fs::path& data) {
+  std::vector<Group> out;
+  if (fs::exists(data / "campaign.json")) {
+    out.push_back({read_json(data / "campaign.json").value("name", std::string("campaign")), data});
+    return out;
+  }
+  for (const char* g : {"base", "mu_w", "mu_p", "w"})
+    if (fs::exists(data / g / "campaign.json")) out.push_back({g, data / g});
+  return out;
+}
+
+bool has_png(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".png") return true;
+  return false;
+}
+
+const char* kStyle =
+    "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}"
+    "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
+    "th{background:#f2f2f2}.claim{background:#f7f7e8;padding:0.5em 1em;border-left:4px solid #c9c060}"
+    "figure{display:inline-block;margin:0.5em;width:520px;vertical-align:top}figure img{width:100%}"
+    "figcaption{font-size:0.85em;color:#555}#image-check{font-weight:bold}";
+
+// Counts the figures that loaded; says so on the page and on <body> for a test.
+const char* kImageCheck =
+    "<script>window.addEventListener('load',function(){var im=document.images,ok=0;"
+    "for(var i=0;i<im.length;i++)if(im[i].complete&&im[i].naturalWidth>0)ok++;"
+    "document.body.setAttribute('data-images',im.length);document.body.setAttribute('data-images-loaded',ok);"
+    "var p=document.getElementById('image-check');p.textContent=ok==im.length?'All '+ok+' figures loaded.':"
+    "(im.length-ok)+' of '+im.length+' figures did not load.';});</script>";
+
+}  // namespace
+
+ReportResult write_report(const ReportOptions& opts) {
+  if (!fs::is_directory(opts.data)) throw_input_error("--data " + opts.data.string(), "not a folder");
+  const std::vector<Group> groups = groups_of(opts.data);
+  if (groups.empty())
+    throw_input_error("--data " + opts.data.string(),
+                      "not a campaign's output folder (no campaign.json in it or in base/, mu_w/, mu_p/, w/)");
+  ReportResult res;
+  res.file = opts.out.empty() ? opts.data / "report.html" : opts.out;
+  const fs::path figs = opts.data / "figures";
+  if (opts.draw && !has_png(figs)) {
+    PlotOptions po;
+    po.data = opts.data;
+    po.pdf = false;
+    po.scripts = opts.scripts;
+    const PlotReport pr = plot_figures({"all"}, po);
+    res.notes.push_back("drew " + std::to_string(pr.drawn.size()) + " figures into " + figs.string());
+    for (const auto& f : pr.failed) res.notes.push_back("figure failed: " + f);
+  }
+  const fs::path base = fs::absolute(res.file).parent_path();
+  auto rel = [&](const fs::path& p) { return href(fs::relative(fs::absolute(p), base)); };
+
+  std::ostringstream h;
+  const nlohmann::json first = read_json(groups.front().dir / "campaign.json");
+  h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>hscell report: " << esc(opts.data.string())
+    << "</title><style>" << kStyle << "</style></head>\n<body>\n";
+  h << "<h1>Campaign report: " << esc(opts.data.filename().string()) << "</h1>\n";
+  h << "<p>Folder <code>" << esc(fs::absolute(opts.data).string()) << "</code>; hscell " << esc(first.value("hscell_version", "?"))
+    << ", commit <code>" << esc(first.value("git_commit", "unknown")) << "</code>. Units: lengths in d, forces in m g, stresses "
+       "in m g/d&sup2;; &plusmn; is one standard error over seeds. The study: <i>Janssen effect and the stability of quasi 2-D "
+       "sandpiles</i>.</p>\n<p id=\"image-check\">(figures not checked: the page's script did not run)</p>\n";
+  for (const Group& g : groups) {
+    const nlohmann::json cj = read_json(g.dir / "campaign.json");
+    const CsvTable t = CsvTable::read(g.dir / "results.csv");
+    std::vector<std::string> keys;
+    const nlohmann::json cases = cj.value("cases", nlohmann::json::array());
+    for (const auto& c : cases) {
+      const nlohmann::json params = c.value("params", nlohmann::json::object());  // kept: items() refers to it
+      for (const auto& [k, v] : params.items())
+        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+    }
+    ++res.groups;
+    h << "<h2 id=\"" << esc(g.name) << "\">" << esc(g.name) << "</h2>\n<p>Campaign file <code>" << esc(cj.value("file", ""))
+      << "</code>, scale " << esc(cj.value("scale", "")) << ", " << cases.size()
+      << " cases, results in <a href=\"" << rel(g.dir / "results.csv") << "\">results.csv</a>.</p>\n";
+    if (const std::string claim = study_claim(g.name); !claim.empty())
+      h << "<p class=\"claim\"><b>The study:</b> " << claim << "<br><b>Here:</b> " << found(t, keys) << ".</p>\n";
+    h << results_table(t, keys) << fits_section(g.dir);
+    h << "<h3>Figures</h3>\n";
+    for (const auto& f : figure_defs()) {
+      if (f.group != g.name && groups.size() > 1) continue;
+      const fs::path png = figs / (f.name + ".png");
+      if (!fs::exists(png)) continue;
+      ++res.figures;
+      h << "<figure><a href=\"" << rel(png) << "\"><img src=\"" << rel(png) << "\" alt=\"" << esc(f.name) << "\"></a><figcaption>"
+        << esc(f.name) << ": " << esc(f.what) << "</figcaption></figure>\n";
+    }
+    h << "<h3>Cases</h3>\n<ul>\n";
+    for (const auto& c : cases) {
+      const fs::path dir = g.dir / c.value("folder", "");
+      ++res.cases;
+      h << "<li><a href=\"" << rel(dir) << "/\">" << esc(c.value("folder", "")) << "</a>"
+        << (fs::exists(dir / "summary.json") ? " (<a href=\"" + rel(dir / "summary.json") + "\">summary.json</a>, <a href=\"" +
+                                                   rel(dir / "batches.csv") + "\">batches.csv</a>)"
+                                             : std::string(" (not run)"))
+        << "</li>\n";
+    }
+    h << "</ul>\n";
+  }
+  h << kImageCheck << "\n</body></html>\n";
+  write_file_atomic(res.file, h.str());
+  return res;
+}
+
+}  // namespace hscell::campaign
