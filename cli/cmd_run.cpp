@@ -134,7 +134,7 @@ bool usable_checkpoint(const fs::path& dir, const Scene& s, const std::vector<Pa
   const fs::path ck = dir / kCheckpointFile;
   try {
     World scratch = make_world(s, particles);
-    if (s.protocol == "free") {
+    if (s.protocol == Protocol::free) {
       check_free_run_outputs(s, dir, read_checkpoint(ck, s, scratch));
     } else {
       PourProtocol pour(s);
@@ -346,7 +346,7 @@ int run_scene(const RunOptions& o) {
   if (resuming && o.or_restart) set_aside_unusable_checkpoint(dir, s, particles);
   Progress progress(Progress::detect(o.quiet));
   World world = make_world(s, particles);
-  if (s.protocol == "free") return run_free_scene(world, s, dir, o, resuming, progress);
+  if (s.protocol == Protocol::free) return run_free_scene(world, s, dir, o, resuming, progress);
   return run_pour_scene(world, s, dir, o, resuming, continuing, progress);
 }
 

@@ -16,7 +16,7 @@ bool asks_to_continue(const std::vector<std::string>& sets) {
 
 void check_continuation(const dem::Scene& was, const dem::Scene& to) {
   const auto N = was.pour.grains, M = to.pour.grains, batch = was.pour.batch;
-  if (was.protocol != "pour") throw_input_error("pour.grains", "continues a pour; this folder holds a free run");
+  if (was.protocol != dem::Protocol::pour) throw_input_error("pour.grains", "continues a pour; this folder holds a free run");
   if (M <= N)
     throw_input_error("pour.grains", "= " + std::to_string(M) + " would not continue the pour of " + std::to_string(N) +
                                          " grains in this folder: give more grains than it has");

@@ -30,7 +30,7 @@ double machine_memory_bytes() {
 
 RunCost estimate_run_cost(const Scene& s, std::size_t particles_from_file) {
   RunCost c;
-  if (s.protocol == "pour") {
+  if (s.protocol == Protocol::pour) {
     // One fixed grain per unit of bottom area (dem/pour/pour_protocol.cpp, lay_rough_bottom).
     const double bottom = s.pour.rough_bottom ? std::floor(s.cell.length) * std::floor(s.cell.w) : 0.0;
     c.particles = static_cast<double>(s.pour.grains) + bottom;
@@ -48,7 +48,7 @@ RunCost estimate_run_cost(const Scene& s, std::size_t particles_from_file) {
 
 void check_run_cost(const Scene& s, std::size_t particles_from_file, bool force, RunCostLimits limits) {
   const RunCost c = estimate_run_cost(s, particles_from_file);
-  const bool pour = s.protocol == "pour";
+  const bool pour = s.protocol == Protocol::pour;
   const double bottom = pour ? c.particles - static_cast<double>(s.pour.grains) : 0.0;
   const std::string counted = bottom > 0 ? " (pour.grains " + num(static_cast<double>(s.pour.grains)) + " and a rough bottom of " +
                                                num(bottom) + " grains, cell.length x cell.w)"

@@ -40,12 +40,17 @@ struct ParticleSpec {
 // Where and how a pour's batches start. follow: a gap above the pile, at the speed of a fall from
 // cell.height; rest: there, at rest; box: at rest in a box hanging from cell.height (the
 // study's); top: at rest from cell.height - 4 up.
+// What a run does: the study's pour, or explicit particles run for run.duration.
+enum class Protocol { pour, free };
+inline constexpr std::string_view kProtocolNames = "pour|free";
+std::string_view protocol_name(Protocol p);  // its name in kProtocolNames (dem/io/scene_keys.cpp)
+
 enum class ReleaseMode { follow, rest, box, top };
 inline constexpr std::string_view kReleaseModeNames = "follow|rest|box|top";
 std::string_view release_name(ReleaseMode m);  // its name in kReleaseModeNames (dem/io/scene_keys.cpp)
 
 struct Scene {
-  std::string protocol = "pour";  // pour | free
+  Protocol protocol = Protocol::pour;
   Vec3 gravity{0.0, 0.0, -1.0};
 
   struct Cell {

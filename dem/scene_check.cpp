@@ -49,7 +49,7 @@ struct MassRange {
 
 MassRange mass_range(const Scene& s) {
   MassRange r{1.0, 1.0, 1.0};
-  if (s.protocol == "free" && !s.particles.empty()) {
+  if (s.protocol == Protocol::free && !s.particles.empty()) {
     r = {s.particles[0].mass, s.particles[0].diameter, s.particles[0].diameter};
     for (const auto& p : s.particles) {
       r.min_mass = std::min(r.min_mass, p.mass);
@@ -206,12 +206,12 @@ std::vector<std::string> validate_scene(const Scene& s) {
       num(s.run.dt) + " is above " + num(dt_packing) + ", the stability bound of a grain with 12 neighbours and 3 walls";
   // A pour is always a dense pile: above this bound one heats up or chatters (README,
   // numerical stability), which no measurement at rest survives.
-  if (s.protocol == "pour" && s.run.dt > dt_packing)
+  if (s.protocol == Protocol::pour && s.run.dt > dt_packing)
     bad("run.dt", above_packing + " (a pour is a dense pile)");
   // Gear-3 pours of the default scene at dt 0.002 came to rest at theta 14 deg where Verlet
   // gives 25, and at 0.001 did not come to rest (weight balance off by 1-2%): both above this.
   const double dt_gear = gear_dashpot_limit_dt(s);
-  if (s.protocol == "pour" && s.run.integrator == IntegratorKind::gear3 && s.run.dt > dt_gear)
+  if (s.protocol == Protocol::pour && s.run.integrator == IntegratorKind::gear3 && s.run.dt > dt_gear)
     warnings.push_back("run.dt = " + num(s.run.dt) + " with run.integrator = gear3 is above " + num(dt_gear) +
                        ", where Gear-3's predictor-corrector becomes unstable on the tangential dashpots of a grain with "
                        "6 contacts: the pile chatters instead of coming to rest (README, numerical stability); use a smaller dt");
@@ -219,7 +219,7 @@ std::vector<std::string> validate_scene(const Scene& s) {
     warnings.push_back("run.dt = " + above_packing +
                        ": a dense pile may chatter or be stopped by the watchdog (README, numerical stability)");
 
-  if (s.protocol == "pour") {
+  if (s.protocol == Protocol::pour) {
     positive("cell.w", s.cell.w);
     positive("cell.length", s.cell.length);
     positive("cell.height", s.cell.height);

@@ -33,10 +33,10 @@ std::vector<Wall> plane_walls(const Scene& s) {
   return out;
 }
 
-bool has_cell_walls(const Scene& s) { return s.protocol == "pour" || s.cell.named; }
+bool has_cell_walls(const Scene& s) { return s.protocol == Protocol::pour || s.cell.named; }
 
 std::vector<Wall> scene_walls(const Scene& s) {
-  if (s.protocol == "pour") return cell_walls(s);
+  if (s.protocol == Protocol::pour) return cell_walls(s);
   std::vector<Wall> out = s.cell.named ? cell_walls(s) : std::vector<Wall>{};
   for (Wall& w : plane_walls(s)) out.push_back(std::move(w));
   return out;

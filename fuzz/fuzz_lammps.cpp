@@ -86,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   // As `hscell run` checks particles.from: a free scene with a floor at z = 0.
   dem::Scene scene;
-  scene.protocol = "free";
+  scene.protocol = dem::Protocol::free;
   scene.planes.push_back({"floor", {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}});
   try {
     dem::validate_particles(scene, particles, "particles.from fuzz.data: atom");

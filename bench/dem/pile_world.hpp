@@ -25,7 +25,7 @@ inline std::filesystem::path pile_path(int n, PileKind kind = PileKind::rough) {
 
 inline dem::Scene pile_scene(int n, double skin = 0.3, PileKind kind = PileKind::rough) {
   dem::Scene s;
-  s.protocol = "free";
+  s.protocol = dem::Protocol::free;
   s.run.skin = skin;
   s.particles_from = pile_path(n, kind).string();
   s.planes = {{"bottom", {0, 0, 0}, {0, 0, 1}}, {"front", {0, 0, 0}, {0, 1, 0}},

@@ -17,7 +17,7 @@ namespace {
 std::string f17(double v) { return lammps_number(v); }
 
 void check_exportable(const Scene& s) {
-  if (s.protocol != "pour") throw_input_error("protocol", "export-lammps --pour exports a pour, not protocol = \"" + s.protocol + "\"");
+  if (s.protocol != Protocol::pour) throw_input_error("protocol", "export-lammps --pour exports a pour, not protocol = \"" + std::string(protocol_name(s.protocol)) + "\"");
   if (s.pour.release != ReleaseMode::box && s.pour.release != ReleaseMode::top)
     throw_input_error("pour.release", "\"" + std::string(release_name(s.pour.release)) +
                                           "\" places each batch by the pile's top, which the LAMMPS input does not follow; use box "

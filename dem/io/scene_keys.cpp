@@ -23,7 +23,7 @@ namespace hscell::dem {
 
 const std::vector<SceneKey>& scene_keys() {
   static const std::vector<SceneKey> keys = {
-      HS_TEXT("protocol", protocol, "pour|free", "-", "pour: the study's protocol; free: explicit particles for run.duration"),
+      HS_CHOICE("protocol", protocol, Protocol, kProtocolNames, "-", "pour: the study's protocol; free: explicit particles for run.duration"),
       HS_VEC3("gravity", gravity, "g", "gravitational acceleration"),
       HS_REAL("cell.w", cell.w, "d", "thickness: front wall y = 0 to rear wall y = w (a free run naming a cell key gets the cell's walls)"),
       HS_REAL("cell.length", cell.length, "d", "length of the bottom plate from the spacer (x = 0); open beyond"),
@@ -146,6 +146,7 @@ std::vector<std::string> scene_key_names() {
   return out;
 }
 
+std::string_view protocol_name(Protocol p) { return choice_name(kProtocolNames, static_cast<int>(p)); }
 std::string_view release_name(ReleaseMode m) { return choice_name(kReleaseModeNames, static_cast<int>(m)); }
 
 }  // namespace hscell::dem

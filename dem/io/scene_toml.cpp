@@ -327,7 +327,7 @@ std::string scene_to_toml(const Scene& scene_in) {
     std::string leaf = dot == std::string::npos ? name : name.substr(dot + 1);
     if (sec.empty() && !section.empty()) continue;  // top-level keys come first in the list
     // A free run without the cell's walls says nothing of the cell, so it reads back the same.
-    if (sec == "cell" && s.protocol == "free" && !s.cell.named) continue;
+    if (sec == "cell" && s.protocol == Protocol::free && !s.cell.named) continue;
     if (sec != section) {
       out << "\n[" << sec << "]\n";
       section = sec;

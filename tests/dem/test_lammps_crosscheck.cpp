@@ -24,7 +24,7 @@ bool have_lmp() { return std::system("command -v lmp > /dev/null 2>&1") == 0; }
 
 Scene box_scene(const std::string& model, std::uint64_t seed) {
   Scene s;
-  s.protocol = "free";
+  s.protocol = Protocol::free;
   s.contact.model = model == "hertz" ? ContactModel::hertz : ContactModel::hooke;
   s.contact.kt = s.contact.kn * 2.0 / 7.0;
   s.wall.kt = s.wall.kn * 2.0 / 7.0;
@@ -105,7 +105,7 @@ TEST(LammpsCrossCheck, RollingSdsOnAWallIsEpsdWithoutDashpot) {
     GTEST_SKIP() << "LAMMPS (lmp) not found: cross-check NOT run; install the Debian package lammps";
   }
   Scene s;
-  s.protocol = "free";
+  s.protocol = Protocol::free;
   s.contact.kt = s.wall.kt = s.contact.kn * 2.0 / 7.0;
   s.contact.roll.mu = s.wall.roll.mu = 0.1;
   s.planes = {{"bottom", {0, 0, 0}, {0, 0, 1}}};

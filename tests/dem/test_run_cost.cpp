@@ -34,7 +34,7 @@ TEST(RunCost, TheDefaultPourCountsItsGrainsItsBottomAndItsLongestBatches) {
 
 TEST(RunCost, AFreeRunCountsItsParticlesAndItsDuration) {
   Scene s;
-  s.protocol = "free";
+  s.protocol = dem::Protocol::free;
   s.particles.resize(3);
   const RunCost c = estimate_run_cost(s, 7);
   EXPECT_EQ(c.particles, 10.0);

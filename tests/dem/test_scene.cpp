@@ -174,7 +174,7 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   EXPECT_NE(e.find("run.dt: 0.003 is above 0.00245"), std::string::npos) << e;
   // In a free run it is legal but under-resolved: warnings, not errors (fewer than 10 steps
   // per contact; above the bound for the stiffest corner of a packing).
-  s.protocol = "free";
+  s.protocol = Protocol::free;
   s.particles.push_back({{0, 0, 0}, {}, {}, 1.0, 1.0});
   apply_override(s, "run.dt=0.01");
   auto warnings = validate_scene(s);

@@ -66,7 +66,7 @@ TEST(Stability, DtSweepOnASettledColumn) {
       resolve_defaults(s);
       s.run.dt = dt;
       EXPECT_THROW(validate_scene(s), hscell::InputError) << "a pour at dt " << dt;
-      s.protocol = "free";
+      s.protocol = Protocol::free;
       s.particles.push_back({{0, 0, 0.5}, {}, {}, 1.0, 1.0});
       bool warned = false;
       for (const std::string& wmsg : validate_scene(s)) warned |= wmsg.find("12 neighbours and 3 walls") != std::string::npos;
