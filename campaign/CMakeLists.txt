@@ -13,7 +13,7 @@ add_library(hscell_campaign
   driver.cpp
 )
 target_include_directories(hscell_campaign PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hscell_campaign PUBLIC hscell_common hscell_dem hscell_fitting hscell_continuum)
+target_link_libraries(hscell_campaign PUBLIC hscell_common hscell_dem)
 target_compile_definitions(hscell_campaign PRIVATE HSCELL_FIGURES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/figures")
 if(MPI_CXX_FOUND)
   target_link_libraries(hscell_campaign PUBLIC MPI::MPI_CXX)
