@@ -14,6 +14,7 @@
 
 #include "campaign/run_folder_view.hpp"
 #include "campaign/runner.hpp"
+#include "campaign/side_view.hpp"
 #include "common/csv_table.hpp"
 #include "common/did_you_mean.hpp"
 #include "common/input_error.hpp"
@@ -277,7 +278,10 @@ Formats find_formats(const PlotOptions& opts, const fs::path& out, PlotReport& r
     rep.notes.push_back("gnuplot has no pdfcairo terminal; PDFs not drawn (PNG only)");
   else if (opts.pdf)
     f.list.push_back({"pdfcairo", "pdf"});
-  if (opts.svg) f.list.push_back({"svg", "svg"});
+  if (opts.svg && terms.find(" svg ") == std::string::npos)
+    rep.notes.push_back("gnuplot has no svg terminal; SVGs not drawn");
+  else if (opts.svg)
+    f.list.push_back({"svg", "svg"});
   f.gif = terms.find(" gif ") != std::string::npos;
   return f;
 }
@@ -387,8 +391,18 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
   fs::path data = opts.data;
   const bool one_run = is_run_folder(data);
   bool run_incomplete = false;
+  std::string side_problem;  // why the side views cannot be drawn from this run
   if (one_run) {
     data = run_folder_view(opts.data, out / "logs" / "run_tables");
+    // The side views read every snapshot: only when asked for, and a snapshot they cannot use
+    // skips them (with its reason), not the figures that do not need it.
+    if (std::find(names.begin(), names.end(), "side") != names.end() || std::find(names.begin(), names.end(), "movie") != names.end()) {
+      try {
+        write_side_view(opts.data, data);
+      } catch (const InputError& e) {
+        side_problem = e.what();
+      }
+    }
     run_incomplete = CsvTable::read(data / "results.csv").rows() == 0;
     rep.notes.push_back("one run's folder: the base figures from its batches.csv, summary.json and profile.csv");
   }
@@ -400,6 +414,10 @@ PlotReport plot_figures(const std::vector<std::string>& names_in, const PlotOpti
   for (const auto& name : names) {
     const FigureDef& f = *find_figure(name);
     const fs::path gdir = group_dir(data, f.group);
+    if (!side_problem.empty() && (name == "side" || name == "movie")) {
+      rep.skipped.push_back(name + ": " + side_problem);
+      continue;
+    }
     if (const std::string why = missing_data(f, gdir, opts.data, one_run, run_incomplete); !why.empty()) {
       rep.skipped.push_back(name + ": " + why);
       continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -39,7 +40,7 @@ std::string num(double v) {
   return b;
 }
 
-std::string with_err(double v, double e) { return e > 0 ? num(v) + " &plusmn; " + num(e) : num(v); }
+std::string with_err(double v, double e) { return std::isfinite(e) && e > 0 ? num(v) + " &plusmn; " + num(e) : num(v); }
 
 // A relative link, each segment percent-escaped where HTML or a URL would misread it.
 std::string href(const fs::path& rel) {
@@ -55,9 +56,24 @@ std::string href(const fs::path& rel) {
   return out;
 }
 
+// A JSON object of this campaign's, or InputError naming the file.
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
-  return nlohmann::json::parse(in, nullptr, false);
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object()) throw_input_error(p.string(), "is not a JSON object (damaged, or not written by hscell)");
+  return j;
+}
+
+// A number of a JSON object; NaN where it is absent or null (a NaN or infinity is written null).
+double number_of(const nlohmann::json& j, const std::string& key) {
+  if (!j.is_object()) return NAN;
+  auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : NAN;
+}
+
+std::string text_of(const nlohmann::json& j, const std::string& key, const std::string& otherwise = "") {
+  auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : otherwise;
 }
 
 // What the study says for each group, in its own words where it has numbers.
@@ -69,7 +85,8 @@ std::string study_claim(const std::string& group) {
   return "";
 }
 
-// This campaign's answer: kappa (and theta) at each end of its swept key.
+// This campaign's answer: kappa (and theta) at each end of its innermost swept key, for each
+// value of the outer ones (keys in the sweep's order, as results.csv has its columns).
 std::string found(const CsvTable& t, const std::vector<std::string>& keys) {
   if (t.rows() == 0) return "no point finished";
   auto at = [&](std::size_t r, const std::string& c) { return t.has_column(c) ? t.at(r, t.column_index(c)) : NAN; };
@@ -80,12 +97,23 @@ std::string found(const CsvTable& t, const std::vector<std::string>& keys) {
       << "&deg; at N = " << num(at(0, "N"));
     return s.str();
   }
-  const std::string& k = keys.back();
-  const std::size_t last = t.rows() - 1;
-  s << "along " << esc(k) << " from " << num(at(0, k)) << " to " << num(at(last, k)) << ": &kappa; "
-    << with_err(at(0, "kappa"), at(0, "kappa_err")) << " &rarr; " << with_err(at(last, "kappa"), at(last, "kappa_err"))
-    << ", &theta; " << num(at(0, "theta_deg")) << "&deg; &rarr; " << num(at(last, "theta_deg")) << "&deg; (N = "
-    << num(at(last, "N")) << ")";
+  const std::string& inner = keys.back();
+  std::vector<std::vector<std::size_t>> runs;  // rows of one outer combination, in table order
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    bool same = !runs.empty();
+    for (std::size_t k = 0; same && k + 1 < keys.size(); ++k) same = at(r, keys[k]) == at(runs.back().front(), keys[k]);
+    if (same) runs.back().push_back(r);
+    else runs.push_back({r});
+  }
+  for (std::size_t g = 0; g < runs.size(); ++g) {
+    const std::size_t a = runs[g].front(), b = runs[g].back();
+    if (g) s << "; ";
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) s << esc(keys[k]) << " = " << num(at(a, keys[k])) << ": ";
+    s << "along " << esc(inner) << " from " << num(at(a, inner)) << " to " << num(at(b, inner)) << ", &kappa; "
+      << with_err(at(a, "kappa"), at(a, "kappa_err")) << " &rarr; " << with_err(at(b, "kappa"), at(b, "kappa_err"))
+      << ", &theta; " << num(at(a, "theta_deg")) << "&deg; &rarr; " << num(at(b, "theta_deg")) << "&deg;";
+  }
+  s << " (N = " << num(at(t.rows() - 1, "N")) << ")";
   return s.str();
 }
 
@@ -112,7 +140,8 @@ std::string results_table(const CsvTable& t, const std::vector<std::string>& key
   return s.str();
 }
 
-std::string fits_section(const fs::path& gdir) {
+template <class Rel>
+std::string fits_section(const fs::path& gdir, const Rel& rel) {
   std::ostringstream s;
   std::error_code ec;
   if (!fs::is_directory(gdir / "fits", ec)) return {};
@@ -127,19 +156,24 @@ std::string fits_section(const fs::path& gdir) {
     const fs::path json = log.parent_path() / (stem + ".json");
     s << "<tr><td>" << esc(stem) << "</td>";
     const nlohmann::json j = fs::exists(json) ? read_json(json) : nlohmann::json();
-    if (!j.is_object()) {
-      s << "<td colspan=\"3\">did not converge (<a href=\"" << href(fs::relative(log, gdir.parent_path())) << "\">log</a>)</td></tr>\n";
+    const bool converged = j.is_object() && j.contains("converged") && j["converged"].is_boolean() && j["converged"].get<bool>();
+    if (!converged) {
+      s << "<td colspan=\"3\">did not converge (<a href=\"" << rel(log) << "\">log</a>)</td></tr>\n";
       continue;
     }
-    s << "<td>" << esc(j.value("formula", j.value("model", ""))) << "</td><td>";
-    const nlohmann::json params = j.value("params", nlohmann::json::object()), errs = j.value("stderr", nlohmann::json::object());
-    for (const auto& name : j.value("param_names", std::vector<std::string>{}))
-      s << esc(name) << " = " << with_err(params.value(name, NAN), errs.value(name, 0.0)) << "<br>";
-    const double dof = j.value("dof", 0.0);
+    s << "<td>" << esc(text_of(j, "formula", text_of(j, "model"))) << "</td><td>";
+    const nlohmann::json none = nlohmann::json::object();
+    const nlohmann::json& params = j.contains("params") && j["params"].is_object() ? j["params"] : none;
+    const nlohmann::json& errs = j.contains("stderr") && j["stderr"].is_object() ? j["stderr"] : none;
+    if (j.contains("param_names") && j["param_names"].is_array())
+      for (const auto& n : j["param_names"])
+        if (n.is_string()) s << esc(n.get<std::string>()) << " = " << with_err(number_of(params, n), number_of(errs, n)) << "<br>";
+    const double dof = number_of(j, "dof");
     s << "</td><td>";
-    if (j.value("errors_scaled", false)) s << "errors from the scatter (no &chi;&sup2; test)";
-    else if (dof > 0) s << "&chi;&sup2;/dof = " << num(j.value("chi2", NAN) / dof);
-    s << "; AIC = " << num(j.value("aic", NAN)) << "</td></tr>\n";
+    if (j.contains("errors_scaled") && j["errors_scaled"].is_boolean() && j["errors_scaled"].get<bool>())
+      s << "errors from the scatter (no &chi;&sup2; test)";
+    else if (dof > 0) s << "&chi;&sup2;/dof = " << num(number_of(j, "chi2") / dof);
+    s << "; AIC = " << num(number_of(j, "aic")) << "</td></tr>\n";
   }
   s << "</table>\n";
   return s.str();
@@ -153,7 +187,7 @@ struct Group {
 std::vector<Group> groups_of(const fs::path& data) {
   std::vector<Group> out;
   if (fs::exists(data / "campaign.json")) {
-    out.push_back({read_json(data / "campaign.json").value("name", std::string("campaign")), data});
+    out.push_back({text_of(read_json(data / "campaign.json"), "name", "campaign"), data});
     return out;
   }
   for (const char* g : {"base", "mu_w", "mu_p", "w"})
@@ -212,27 +246,30 @@ ReportResult write_report(const ReportOptions& opts) {
   h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>hscell report: " << esc(opts.data.string())
     << "</title><style>" << kStyle << "</style></head>\n<body>\n";
   h << "<h1>Campaign report: " << esc(opts.data.filename().string()) << "</h1>\n";
-  h << "<p>Folder <code>" << esc(fs::absolute(opts.data).string()) << "</code>; hscell " << esc(first.value("hscell_version", "?"))
-    << ", commit <code>" << esc(first.value("git_commit", "unknown")) << "</code>. Units: lengths in d, forces in m g, stresses "
+  h << "<p>Folder <code>" << esc(fs::absolute(opts.data).string()) << "</code>; hscell " << esc(text_of(first, "hscell_version", "?"))
+    << ", commit <code>" << esc(text_of(first, "git_commit", "unknown")) << "</code>. Units: lengths in d, forces in m g, stresses "
        "in m g/d&sup2;; &plusmn; is one standard error over seeds. The study: <i>Janssen effect and the stability of quasi 2-D "
        "sandpiles</i>.</p>\n<p id=\"image-check\">(figures not checked: the page's script did not run)</p>\n";
   for (const Group& g : groups) {
     const nlohmann::json cj = read_json(g.dir / "campaign.json");
-    const CsvTable t = CsvTable::read(g.dir / "results.csv");
+    // A group still running has no results.csv yet: its cases are listed all the same.
+    const CsvTable t = fs::exists(g.dir / "results.csv") ? CsvTable::read(g.dir / "results.csv") : CsvTable({"point"});
+    const nlohmann::json cases = cj.contains("cases") && cj["cases"].is_array() ? cj["cases"] : nlohmann::json::array();
+    // The swept keys in the sweep's order: results.csv's, which campaign.json's (sorted) params are not.
+    std::set<std::string> swept;
+    for (const auto& c : cases)
+      if (c.is_object() && c.contains("params") && c["params"].is_object())
+        for (const auto& [k, v] : c["params"].items()) swept.insert(k);
     std::vector<std::string> keys;
-    const nlohmann::json cases = cj.value("cases", nlohmann::json::array());
-    for (const auto& c : cases) {
-      const nlohmann::json params = c.value("params", nlohmann::json::object());  // kept: items() refers to it
-      for (const auto& [k, v] : params.items())
-        if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
-    }
+    for (const auto& c : t.columns())
+      if (swept.count(c)) keys.push_back(c);
     ++res.groups;
-    h << "<h2 id=\"" << esc(g.name) << "\">" << esc(g.name) << "</h2>\n<p>Campaign file <code>" << esc(cj.value("file", ""))
-      << "</code>, scale " << esc(cj.value("scale", "")) << ", " << cases.size()
+    h << "<h2 id=\"" << esc(g.name) << "\">" << esc(g.name) << "</h2>\n<p>Campaign file <code>" << esc(text_of(cj, "file"))
+      << "</code>, scale " << esc(text_of(cj, "scale")) << ", " << cases.size()
       << " cases, results in <a href=\"" << rel(g.dir / "results.csv") << "\">results.csv</a>.</p>\n";
     if (const std::string claim = study_claim(g.name); !claim.empty())
       h << "<p class=\"claim\"><b>The study:</b> " << claim << "<br><b>Here:</b> " << found(t, keys) << ".</p>\n";
-    h << results_table(t, keys) << fits_section(g.dir);
+    h << results_table(t, keys) << fits_section(g.dir, rel);
     h << "<h3>Figures</h3>\n";
     for (const auto& f : figure_defs()) {
       if (f.group != g.name && groups.size() > 1) continue;
@@ -244,9 +281,11 @@ ReportResult write_report(const ReportOptions& opts) {
     }
     h << "<h3>Cases</h3>\n<ul>\n";
     for (const auto& c : cases) {
-      const fs::path dir = g.dir / c.value("folder", "");
+      const std::string folder = c.is_object() ? text_of(c, "folder") : "";
+      if (folder.empty()) continue;
+      const fs::path dir = g.dir / folder;
       ++res.cases;
-      h << "<li><a href=\"" << rel(dir) << "/\">" << esc(c.value("folder", "")) << "</a>"
+      h << "<li><a href=\"" << rel(dir) << "/\">" << esc(folder) << "</a>"
         << (fs::exists(dir / "summary.json") ? " (<a href=\"" + rel(dir / "summary.json") + "\">summary.json</a>, <a href=\"" +
                                                    rel(dir / "batches.csv") + "\">batches.csv</a>)"
                                              : std::string(" (not run)"))

@@ -7,7 +7,6 @@
 
 #include "campaign/field_view.hpp"
 #include "campaign/results.hpp"
-#include "campaign/side_view.hpp"
 #include "campaign/runner.hpp"
 #include "common/atomic_file.hpp"
 
@@ -33,7 +32,6 @@ fs::path run_folder_view(const fs::path& run, const fs::path& view) {
   if (t.profiles.rows() > 0) t.profiles.write_atomic(view / "profiles.csv");
   else fs::remove(view / "profiles.csv", ec);
   write_field_view(run, view);
-  write_side_view(run, view);
   write_file_atomic(view / "campaign.json", nlohmann::json{{"name", "base"}, {"run_folder", run.string()}}.dump(2) + "\n");
   return view;
 }

@@ -14,6 +14,8 @@ bool is_run_folder(const fs::path& dir);
 // Writes results.csv, curves.csv, profiles.csv (when the run has a profile) and a
 // campaign.json naming the group "base" into `view`, and returns it. A run that is not complete
 // gives header-only tables, which the figure driver treats as no data.
+// The side views' files (side_view.hpp) are not made here: only the side and movie figures
+// read them, and the figure driver makes them when those are asked for.
 fs::path run_folder_view(const fs::path& run, const fs::path& view);
 
 }  // namespace hscell::campaign

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 #include <regex>
@@ -29,6 +30,10 @@ struct DumpRows {
   std::map<std::string, std::size_t> col;
   std::vector<std::vector<double>> rows;
   double at(std::size_t row, const std::string& name) const { return rows[row][col.at(name)]; }
+  void require(const fs::path& file, std::initializer_list<const char*> names) const {
+    for (const char* n : names)
+      if (!col.count(n)) throw_input_error(file.string(), std::string("has no column '") + n + "' (written by another program?)");
+  }
 };
 
 DumpRows read_dump_rows(const fs::path& file) {
@@ -40,6 +45,7 @@ DumpRows read_dump_rows(const fs::path& file) {
   for (std::string line; std::getline(in, line);) {
     ++lineno;
     if (line.rfind("ITEM: ATOMS", 0) == 0 || line.rfind("ITEM: ENTRIES", 0) == 0) {
+      if (body) throw_input_error(file.string() + ":" + std::to_string(lineno), "a second frame: a snapshot holds one");
       std::istringstream h(line.substr(line.find(':') + 1));
       std::string w;
       h >> w;  // ATOMS | ENTRIES
@@ -71,6 +77,7 @@ struct Frame {
 Frame side_frame(const fs::path& dump, int batch) {
   const std::string stem = dump.stem().string();
   const DumpRows atoms = read_dump_rows(dump);
+  atoms.require(dump, {"id", "x", "y", "z", "radius", "fixed"});
   std::map<long, Grain> grains;
   for (std::size_t k = 0; k < atoms.rows.size(); ++k)
     grains[std::lround(atoms.at(k, "id"))] = {atoms.at(k, "x"), atoms.at(k, "y"), atoms.at(k, "z"), atoms.at(k, "radius"),
@@ -86,8 +93,17 @@ Frame side_frame(const fs::path& dump, int batch) {
   auto add = [](Grain& gr, double px, double py, double pz, const std::array<double, 3>& fc, double sign) {
     gr.virial += sign * ((gr.x - px) * fc[0] + (gr.y - py) * fc[1] + (gr.z - pz) * fc[2]);
   };
-  if (fs::exists(pairs)) {
+  for (const fs::path& need : {pairs, walls})
+    if (!fs::exists(need))
+      throw_input_error(need.string(), "is missing: the side view needs each snapshot's contacts (hscell writes them with "
+                                       "output.snapshot_every since 2026-12-17; run the pour again)");
+  auto require_forces = [](const DumpRows& d, const fs::path& f) {
+    d.require(f, {"x", "y", "z", "fn", "fnx", "fny", "fnz", "ftx", "fty", "ftz"});
+  };
+  {
     const DumpRows c = read_dump_rows(pairs);
+    c.require(pairs, {"id1", "id2"});
+    require_forces(c, pairs);
     double sum = 0;
     for (std::size_t k = 0; k < c.rows.size(); ++k) sum += std::abs(c.at(k, "fn"));
     const double mean = c.rows.empty() ? 1.0 : sum / static_cast<double>(c.rows.size());
@@ -102,8 +118,10 @@ Frame side_frame(const fs::path& dump, int batch) {
       if (rel > 1.0) strong.push_back({a->second.x, a->second.z, b->second.x, b->second.z, rel});
     }
   }
-  if (fs::exists(walls)) {
+  {
     const DumpRows c = read_dump_rows(walls);
+    c.require(walls, {"id"});
+    require_forces(c, walls);
     for (std::size_t k = 0; k < c.rows.size(); ++k) {
       auto a = grains.find(std::lround(c.at(k, "id")));
       if (a == grains.end()) throw_input_error(walls.string(), "names a grain that " + dump.string() + " does not hold");
@@ -129,7 +147,8 @@ Frame side_frame(const fs::path& dump, int batch) {
   std::ostringstream ch;
   ch << "# x1 z1 x2 z2 f   (f = |fn| / mean |fn|, the pairs above the mean)\n";
   for (const auto& s : strong) ch << g(s[0]) << ' ' << g(s[1]) << ' ' << g(s[2]) << ' ' << g(s[3]) << ' ' << g(s[4]) << '\n';
-  f.chains = strong.empty() ? ch.str() + "nan nan nan nan nan\n" : ch.str();  // gnuplot needs a point to plot
+  // gnuplot wants a row to read: one that no class of side_frame.gp draws (f = 0).
+  f.chains = strong.empty() ? ch.str() + "0 0 0 0 0\n" : ch.str();
   if (!ps.empty()) {
     std::sort(ps.begin(), ps.end());
     f.p95 = ps[static_cast<std::size_t>(0.95 * static_cast<double>(ps.size() - 1))];
@@ -169,7 +188,8 @@ bool write_side_view(const fs::path& run, const fs::path& view) {
   // The colour scale of the largest pile, for every frame: colours compare across the movie.
   const double pmax = frames.back().p95 > 0 ? frames.back().p95 : 1.0;
   std::string dir;  // inside gnuplot's single quotes, where ' is written ''
-  for (char c : fs::absolute(view / "side").string()) dir += c == '\'' ? std::string("''") : std::string(1, c);
+  // ... and as a sprintf format, where % is written %%.
+  for (char c : fs::absolute(view / "side").string()) dir += c == '\'' ? std::string("''") : c == '%' ? std::string("%%") : std::string(1, c);
   std::string gp = "# written by hscell plot from " + run.string() + "/snapshots\n";
   gp += "frames = " + std::to_string(frames.size()) + "\n";
   gp += "side_batches = '" + batches + "'\nside_counts = '" + counts + "'\n";

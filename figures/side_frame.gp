@@ -6,6 +6,6 @@
 set title sprintf("batch %d: N = %d, seen through the front wall; lines: contacts with f_n above the mean", batch(k), N(k))
 plot grains(k) using 1:($5 > 0.5 ? $3 : NaN):4 with circles fs solid 1.0 noborder lc rgb '#bbbbbb' notitle, \
      grains(k) using 1:($5 > 0.5 ? NaN : $3):4:6 with circles fs solid 1.0 noborder lc palette notitle, \
-     chains(k) using 1:($5 <= 2 ? $2 : NaN):($3 - $1):($4 - $2) with vectors nohead lw 0.6 lc rgb '#60000000' notitle, \
+     chains(k) using 1:($5 > 1 && $5 <= 2 ? $2 : NaN):($3 - $1):($4 - $2) with vectors nohead lw 0.6 lc rgb '#60000000' notitle, \
      chains(k) using 1:($5 > 2 && $5 <= 3 ? $2 : NaN):($3 - $1):($4 - $2) with vectors nohead lw 1.5 lc rgb '#a0000000' notitle, \
      chains(k) using 1:($5 > 3 ? $2 : NaN):($3 - $1):($4 - $2) with vectors nohead lw 2.5 lc rgb '#000000' notitle

@@ -250,6 +250,24 @@ TEST_F(TinyStudy, ReportRendersInAHeadlessBrowserWithEveryFigure) {
             0);
   fs::rename(data / "figures" / "fig07.png.away", data / "figures" / "fig07.png");
   EXPECT_NE(slurp(dom).find("1 of 21 figures did not load."), std::string::npos) << slurp(dom).substr(0, 600);
+  // One group's folder: its own page, whose links resolve from where it is; a two-key sweep is
+  // summed up along its inner key (contact.mu) for each outer value (wall.mu).
+  ASSERT_EQ(sh(kBin + " report --no-plot --data " + (data / "mu_p").string(), kRoot / "report_mu_p.log"), 0)
+      << slurp(kRoot / "report_mu_p.log");
+  const std::string mu_p = slurp(data / "mu_p" / "report.html");
+  EXPECT_NE(mu_p.find("wall.mu = 0.5: along contact.mu from 0.1 to 0.5"), std::string::npos) << mu_p;
+  ASSERT_EQ(sh(kBin + " report --no-plot --data " + (data / "base").string(), kRoot / "report_base.log"), 0);
+  const std::string base = slurp(data / "base" / "report.html");
+  const std::size_t log_at = base.find("did not converge (<a href=\"");
+  ASSERT_NE(log_at, std::string::npos);
+  const std::size_t b = log_at + 27;
+  EXPECT_TRUE(fs::exists(data / "base" / base.substr(b, base.find('"', b) - b))) << base.substr(b, 80);
+  // A damaged campaign.json: exit 2, naming the file.
+  fs::create_directories(kRoot / "damaged");
+  std::ofstream(kRoot / "damaged" / "campaign.json") << "{\"name\": ";
+  EXPECT_EQ(sh(kBin + " report --no-plot --data " + (kRoot / "damaged").string(), kRoot / "report_damaged.log"), 2);
+  EXPECT_NE(slurp(kRoot / "report_damaged.log").find("campaign.json: is not a JSON object"), std::string::npos)
+      << slurp(kRoot / "report_damaged.log");
   // Not a campaign's folder: exit 2, naming it.
   fs::create_directories(kRoot / "not_a_campaign");
   EXPECT_EQ(sh(kBin + " report --data " + (kRoot / "not_a_campaign").string(), kRoot / "report_bad.log"), 2);

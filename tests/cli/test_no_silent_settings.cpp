@@ -324,7 +324,7 @@ TEST(NoSilentSettings, FiguresSayWhatTheirErrorBarsAndFitsAre) {
 // Keys go below the plot, never over a point (issue 17: cmp_janssen's key hid the N = 100 point
 // and fig14's a point): no figure script moves its key back inside the frame.
 TEST(NoSilentSettings, NoFigureScriptPutsItsKeyOverTheData) {
-  const std::regex key_line(R"(^\s*set\s+key\b(.*)$)");
+  const std::regex key_line(R"((^|[{;]\s*)set\s+key\b(.*)$)");
   int scripts = 0;
   for (const auto& e : fs::directory_iterator(fs::path(HSCELL_SOURCE_DIR) / "figures")) {
     if (e.path().extension() != ".gp") continue;
@@ -334,8 +334,8 @@ TEST(NoSilentSettings, NoFigureScriptPutsItsKeyOverTheData) {
     for (std::string line; std::getline(in, line);) {
       ++lineno;
       std::smatch m;
-      if (!std::regex_match(line, m, key_line)) continue;
-      const std::string rest = m[1];
+      if (!std::regex_search(line, m, key_line)) continue;
+      const std::string rest = m[2];
       EXPECT_TRUE(rest.find("below") != std::string::npos || rest.find("off") != std::string::npos)
           << e.path().filename().string() << ":" << lineno << ": '" << line << "' puts the key inside the plot";
     }

@@ -89,6 +89,14 @@ TEST(SideViews, SnapshotsCarryTheirContactsAndTheViewsAddUpToTheFieldsVirial) {
   // A graphic control block per frame: the three batches, then the last held four times more.
   EXPECT_EQ(count(gif, std::string("\x21\xf9\x04", 3)), 7u);
 
+  // A snapshot without its contacts (written before they were): the side views say which file is
+  // missing and are skipped; the figures that do not need it are drawn as before.
+  fs::remove(dir / "with" / "snapshots" / "batch_00002_contacts.dump");
+  auto old = run_hscell("plot all --no-pdf --data '" + (dir / "with").string() + "' --out '" + (dir / "old").string() + "'");
+  EXPECT_EQ(old.exit_code, 0) << old.output;
+  EXPECT_NE(old.output.find("skipped side: "), std::string::npos) << old.output;
+  EXPECT_NE(old.output.find("batch_00002_contacts.dump: is missing"), std::string::npos) << old.output;
+  EXPECT_TRUE(fs::exists(dir / "old" / "fig01.png"));
   // A run without snapshots has nothing to draw, and says which key writes them.
   auto none = run_hscell("plot side --no-pdf --data '" + (dir / "without").string() + "'");
   EXPECT_EQ(none.exit_code, 1);
