@@ -9,18 +9,7 @@ h = h < 400 ? 400 : (h > 1200 ? 1200 : h)
 set terminal gif animate delay 60 loop 0 size 1000,h font 'Sans,11'
 set output outfile
 unset label 99
-set datafile separator whitespace
-unset grid
-unset key
-set offsets 0, 0, 0, 0
-set size ratio -1
-set xrange [0:xmax]
-set yrange [0:zmax * 1.05]
-set xlabel "x / d (from the spacer)"
-set ylabel "z / d"
-set cblabel "p / (m g d^{-2})"
-set cbrange [0:pmax]
-set palette defined (0 '#fde725', 1 '#35b779', 2 '#31688e', 3 '#440154')
+load figdir.'/side_axes.gp'
 do for [k = 1:frames] { load figdir.'/side_frame.gp' }
 k = frames
 do for [r = 1:4] { load figdir.'/side_frame.gp' }

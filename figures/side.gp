@@ -13,18 +13,7 @@ if (term eq 'pdfcairo') { set terminal pdfcairo enhanced color size 7,(7.0 * h /
 if (term eq 'svg') { set terminal svg enhanced size 1100,h font 'Sans,12' linewidth 1.5 }
 set output outfile
 unset label 99
-set datafile separator whitespace
-unset grid
-unset key
-set offsets 0, 0, 0, 0
-set size ratio -1
-set xrange [0:xmax]
-set yrange [0:zmax * 1.05]
-set xlabel "x / d (from the spacer)"
-set ylabel "z / d"
-set cblabel "p / (m g d^{-2})"
-set cbrange [0:pmax]
-set palette defined (0 '#fde725', 1 '#35b779', 2 '#31688e', 3 '#440154')
+load figdir.'/side_axes.gp'
 if (term eq 'pdfcairo') {
   do for [k = 1:frames] { load figdir.'/side_frame.gp' }
 } else {
