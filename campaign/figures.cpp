@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign/gnuplot_text.hpp"
 #include "campaign/run_folder_view.hpp"
 #include "campaign/runner.hpp"
 #include "campaign/side_view.hpp"
@@ -38,12 +39,6 @@ std::string read_all(const fs::path& p) {
   return ss.str();
 }
 
-// gnuplot -e text: single-quoted strings, with ' doubled.
-std::string gp_string(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
 std::string gp_ident(const std::string& s) {
   std::string out;

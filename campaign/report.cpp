@@ -14,23 +14,10 @@
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/input_error.hpp"
+#include "common/xml_escape.hpp"
 
 namespace hscell::campaign {
 namespace {
-
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // A number as a table shows it: 4 significant digits, "-" for none.
 std::string num(double v) {
@@ -108,8 +95,8 @@ std::string found(const CsvTable& t, const std::vector<std::string>& keys) {
   for (std::size_t g = 0; g < runs.size(); ++g) {
     const std::size_t a = runs[g].front(), b = runs[g].back();
     if (g) s << "; ";
-    for (std::size_t k = 0; k + 1 < keys.size(); ++k) s << esc(keys[k]) << " = " << num(at(a, keys[k])) << ": ";
-    s << "along " << esc(inner) << " from " << num(at(a, inner)) << " to " << num(at(b, inner)) << ", &kappa; "
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) s << xml_escape(keys[k]) << " = " << num(at(a, keys[k])) << ": ";
+    s << "along " << xml_escape(inner) << " from " << num(at(a, inner)) << " to " << num(at(b, inner)) << ", &kappa; "
       << with_err(at(a, "kappa"), at(a, "kappa_err")) << " &rarr; " << with_err(at(b, "kappa"), at(b, "kappa_err"))
       << ", &theta; " << num(at(a, "theta_deg")) << "&deg; &rarr; " << num(at(b, "theta_deg")) << "&deg;";
   }
@@ -122,7 +109,7 @@ const char* kShown[] = {"seeds", "N", "kappa", "kappa_fit", "theta_deg", "sigma_
 std::string results_table(const CsvTable& t, const std::vector<std::string>& keys) {
   std::ostringstream s;
   s << "<table><tr>";
-  for (const auto& k : keys) s << "<th>" << esc(k) << "</th>";
+  for (const auto& k : keys) s << "<th>" << xml_escape(k) << "</th>";
   for (const char* c : kShown)
     if (t.has_column(c)) s << "<th>" << c << "</th>";
   s << "</tr>\n";
@@ -154,20 +141,20 @@ std::string fits_section(const fs::path& gdir, const Rel& rel) {
   for (const auto& log : logs) {
     const std::string stem = log.stem().string();
     const fs::path json = log.parent_path() / (stem + ".json");
-    s << "<tr><td>" << esc(stem) << "</td>";
+    s << "<tr><td>" << xml_escape(stem) << "</td>";
     const nlohmann::json j = fs::exists(json) ? read_json(json) : nlohmann::json();
     const bool converged = j.is_object() && j.contains("converged") && j["converged"].is_boolean() && j["converged"].get<bool>();
     if (!converged) {
       s << "<td colspan=\"3\">did not converge (<a href=\"" << rel(log) << "\">log</a>)</td></tr>\n";
       continue;
     }
-    s << "<td>" << esc(text_of(j, "formula", text_of(j, "model"))) << "</td><td>";
+    s << "<td>" << xml_escape(text_of(j, "formula", text_of(j, "model"))) << "</td><td>";
     const nlohmann::json none = nlohmann::json::object();
     const nlohmann::json& params = j.contains("params") && j["params"].is_object() ? j["params"] : none;
     const nlohmann::json& errs = j.contains("stderr") && j["stderr"].is_object() ? j["stderr"] : none;
     if (j.contains("param_names") && j["param_names"].is_array())
       for (const auto& n : j["param_names"])
-        if (n.is_string()) s << esc(n.get<std::string>()) << " = " << with_err(number_of(params, n), number_of(errs, n)) << "<br>";
+        if (n.is_string()) s << xml_escape(n.get<std::string>()) << " = " << with_err(number_of(params, n), number_of(errs, n)) << "<br>";
     const double dof = number_of(j, "dof");
     s << "</td><td>";
     if (j.contains("errors_scaled") && j["errors_scaled"].is_boolean() && j["errors_scaled"].get<bool>())
@@ -243,11 +230,11 @@ ReportResult write_report(const ReportOptions& opts) {
 
   std::ostringstream h;
   const nlohmann::json first = read_json(groups.front().dir / "campaign.json");
-  h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>hscell report: " << esc(opts.data.string())
+  h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>hscell report: " << xml_escape(opts.data.string())
     << "</title><style>" << kStyle << "</style></head>\n<body>\n";
-  h << "<h1>Campaign report: " << esc(opts.data.filename().string()) << "</h1>\n";
-  h << "<p>Folder <code>" << esc(fs::absolute(opts.data).string()) << "</code>; hscell " << esc(text_of(first, "hscell_version", "?"))
-    << ", commit <code>" << esc(text_of(first, "git_commit", "unknown")) << "</code>. Units: lengths in d, forces in m g, stresses "
+  h << "<h1>Campaign report: " << xml_escape(opts.data.filename().string()) << "</h1>\n";
+  h << "<p>Folder <code>" << xml_escape(fs::absolute(opts.data).string()) << "</code>; hscell " << xml_escape(text_of(first, "hscell_version", "?"))
+    << ", commit <code>" << xml_escape(text_of(first, "git_commit", "unknown")) << "</code>. Units: lengths in d, forces in m g, stresses "
        "in m g/d&sup2;; &plusmn; is one standard error over seeds. The study: <i>Janssen effect and the stability of quasi 2-D "
        "sandpiles</i>.</p>\n<p id=\"image-check\">(figures not checked: the page's script did not run)</p>\n";
   for (const Group& g : groups) {
@@ -264,8 +251,8 @@ ReportResult write_report(const ReportOptions& opts) {
     for (const auto& c : t.columns())
       if (swept.count(c)) keys.push_back(c);
     ++res.groups;
-    h << "<h2 id=\"" << esc(g.name) << "\">" << esc(g.name) << "</h2>\n<p>Campaign file <code>" << esc(text_of(cj, "file"))
-      << "</code>, scale " << esc(text_of(cj, "scale")) << ", " << cases.size()
+    h << "<h2 id=\"" << xml_escape(g.name) << "\">" << xml_escape(g.name) << "</h2>\n<p>Campaign file <code>" << xml_escape(text_of(cj, "file"))
+      << "</code>, scale " << xml_escape(text_of(cj, "scale")) << ", " << cases.size()
       << " cases, results in <a href=\"" << rel(g.dir / "results.csv") << "\">results.csv</a>.</p>\n";
     if (const std::string claim = study_claim(g.name); !claim.empty())
       h << "<p class=\"claim\"><b>The study:</b> " << claim << "<br><b>Here:</b> " << found(t, keys) << ".</p>\n";
@@ -276,8 +263,8 @@ ReportResult write_report(const ReportOptions& opts) {
       const fs::path png = figs / (f.name + ".png");
       if (!fs::exists(png)) continue;
       ++res.figures;
-      h << "<figure><a href=\"" << rel(png) << "\"><img src=\"" << rel(png) << "\" alt=\"" << esc(f.name) << "\"></a><figcaption>"
-        << esc(f.name) << ": " << esc(f.what) << "</figcaption></figure>\n";
+      h << "<figure><a href=\"" << rel(png) << "\"><img src=\"" << rel(png) << "\" alt=\"" << xml_escape(f.name) << "\"></a><figcaption>"
+        << xml_escape(f.name) << ": " << xml_escape(f.what) << "</figcaption></figure>\n";
     }
     h << "<h3>Cases</h3>\n<ul>\n";
     for (const auto& c : cases) {
@@ -285,7 +272,7 @@ ReportResult write_report(const ReportOptions& opts) {
       if (folder.empty()) continue;
       const fs::path dir = g.dir / folder;
       ++res.cases;
-      h << "<li><a href=\"" << rel(dir) << "/\">" << esc(folder) << "</a>"
+      h << "<li><a href=\"" << rel(dir) << "/\">" << xml_escape(folder) << "</a>"
         << (fs::exists(dir / "summary.json") ? " (<a href=\"" + rel(dir / "summary.json") + "\">summary.json</a>, <a href=\"" +
                                                    rel(dir / "batches.csv") + "\">batches.csv</a>)"
                                              : std::string(" (not run)"))

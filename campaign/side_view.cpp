@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/gnuplot_text.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/input_error.hpp"
@@ -187,14 +188,14 @@ bool write_side_view(const fs::path& run, const fs::path& view) {
   }
   // The colour scale of the largest pile, for every frame: colours compare across the movie.
   const double pmax = frames.back().p95 > 0 ? frames.back().p95 : 1.0;
-  std::string dir;  // inside gnuplot's single quotes, where ' is written ''
-  // ... and as a sprintf format, where % is written %%.
-  for (char c : fs::absolute(view / "side").string()) dir += c == '\'' ? std::string("''") : c == '%' ? std::string("%%") : std::string(1, c);
+  std::string dir;  // in a sprintf format, where % is written %%
+  for (char c : fs::absolute(view / "side").string()) dir += c == '%' ? std::string("%%") : std::string(1, c);
   std::string gp = "# written by hscell plot from " + run.string() + "/snapshots\n";
   gp += "frames = " + std::to_string(frames.size()) + "\n";
   gp += "side_batches = '" + batches + "'\nside_counts = '" + counts + "'\n";
   gp += "batch(k) = word(side_batches, k) + 0\nN(k) = word(side_counts, k) + 0\n";
-  gp += "grains(k) = sprintf('" + dir + "/frame_%03d.grains', k)\nchains(k) = sprintf('" + dir + "/frame_%03d.chains', k)\n";
+  gp += "grains(k) = sprintf(" + gp_string(dir + "/frame_%03d.grains") + ", k)\nchains(k) = sprintf(" +
+        gp_string(dir + "/frame_%03d.chains") + ", k)\n";
   gp += "xmax = " + g(xmax) + "\nzmax = " + g(zmax) + "\npmax = " + g(pmax) + "\n";
   write_file_atomic(view / "side" / "frames.gp", gp);
   return true;

@@ -259,9 +259,9 @@ void write_batch_files(const fs::path& dir, const Scene& s, const BatchRecord& r
     write_vtk_snapshot(dir / "snapshots" / (std::string(name) + ".vtk"), w);
     // The contact network at the same rest: force chains and each grain's pressure (plot side).
     const std::vector<ContactRow> rows = contact_list(w);
-    write_file_atomic(dir / "snapshots" / (std::string(name) + "_contacts.dump"), contacts_dump_frame(w, rows, particle_box(w)));
-    write_file_atomic(dir / "snapshots" / (std::string(name) + "_wall_contacts.dump"),
-                      wall_contacts_dump_frame(w, rows, particle_box(w)));
+    const Box box = particle_box(w);
+    write_file_atomic(dir / "snapshots" / (std::string(name) + "_contacts.dump"), contacts_dump_frame(w, rows, box));
+    write_file_atomic(dir / "snapshots" / (std::string(name) + "_wall_contacts.dump"), wall_contacts_dump_frame(w, rows, box));
   }
 }
 

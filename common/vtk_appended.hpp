@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "common/xml_escape.hpp"
+
 namespace hscell {
 
 static_assert(std::endian::native == std::endian::little, "the VTK writers declare byte_order=\"LittleEndian\"");
@@ -18,16 +20,5 @@ void append_vtk_block(std::string& data, const std::vector<T>& v) {
   if (bytes) data.append(reinterpret_cast<const char*>(v.data()), bytes);
 }
 
-inline std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 }  // namespace hscell
