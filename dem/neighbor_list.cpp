@@ -43,7 +43,7 @@ void NeighborList::save_history_from(const Particles& p) {
             [](const SavedContact& u, const SavedContact& v) { return u.lo != v.lo ? u.lo < v.lo : u.hi < v.hi; });
 }
 
-void NeighborList::build(const Particles& p) {
+void NeighborList::build(const Particles& p, bool partial) {
   // With the same indices as at the last build (particles only appended since), a pair is under
   // the same owner before and after, so its history is found in the owner's old list; after a
   // permutation, by ids.
@@ -60,7 +60,18 @@ void NeighborList::build(const Particles& p) {
   saved_valid_ = false;
   ++builds_;
 
-  find_pairs(p);
+  double rmax = 0.0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  CellGrid grid;
+  grid.fill(p.x, 2.0 * rmax + skin_);
+  if (partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old))
+    ++partial_builds_;
+  else
+    find_pairs(p, grid);
+  i_.resize(j_.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
+
   hist_.assign(j_.size() * width_, Vec3{});
   touch_.assign(j_.size(), 0);
   carried_from_.clear();
@@ -72,45 +83,114 @@ void NeighborList::build(const Particles& p) {
   x_at_build_ = p.x;
 }
 
-// Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
-void NeighborList::find_pairs(const Particles& p) {
-  const std::size_t n = p.size();
-  double rmax = 0.0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
-  CellGrid grid;
-  grid.fill(p.x, 2.0 * rmax + skin_);
+namespace {
 
+struct CellCoords {
+  int x, y, z;
+};
+
+// Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
+// with the members of a cell in index order, (rank, j) is the order of i's pairs.
+int walk_rank(CellCoords a, CellCoords b) { return ((b.z - a.z + 1) * 3 + (b.y - a.y + 1)) * 3 + (b.x - a.x + 1); }
+
+// Calls visit(j) for every particle in the 27 cells around x, in find_pairs' order.
+template <class Visit>
+void for_each_near(const CellGrid& grid, Vec3 x, Visit&& visit) {
+  int c[3];
+  grid.coords(x, c);
+  for (int dz = -1; dz <= 1; ++dz) {
+    const int cz = c[2] + dz;
+    if (cz < 0 || cz >= grid.nz()) continue;
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int cy = c[1] + dy;
+      if (cy < 0 || cy >= grid.ny()) continue;
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int cx = c[0] + dx;
+        if (cx < 0 || cx >= grid.nx()) continue;
+        const std::size_t cell = grid.index(cx, cy, cz);
+        for (std::uint32_t m = grid.start(cell); m < grid.start(cell + 1); ++m) visit(grid.members()[m]);
+      }
+    }
+  }
+}
+
+// A partial build pays when at most this share of the particles has moved.
+constexpr double kPartialShare = 0.5;
+
+}  // namespace
+
+// Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
+void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
+  const std::size_t n = p.size();
   start_.assign(n + 1, 0);
   j_.clear();
   for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 xi = p.x[i];
+    for_each_near(grid, xi, [&](std::uint32_t j) {
+      if (j <= i || (p.fixed[i] && p.fixed[j])) return;
+      const double cut = p.radius[i] + p.radius[j] + skin_;
+      if (norm2(xi - p.x[j]) < cut * cut) j_.push_back(j);
+    });
+    start_[i + 1] = static_cast<std::uint32_t>(j_.size());
+  }
+}
+
+// The same list from the last one: a pair of two particles that have not moved since (bit for
+// bit: asleep, or fixed) is there as it was; only the moved ones are searched for partners. The
+// order within each row is then find_pairs' walk in this grid (it may have shifted since: the
+// box of the particles did). False, and nothing done, when too many have moved for this to pay.
+bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old) {
+  const std::size_t n = p.size(), n_old = old.start.size() - 1;
+  moved_.assign(n, 1);
+  std::size_t count = n - n_old;
+  for (std::size_t i = 0; i < n_old; ++i) {
+    const Vec3 a = p.x[i], b = x_at_build_[i];
+    moved_[i] = !(a.x == b.x && a.y == b.y && a.z == b.z);
+    count += moved_[i];
+  }
+  if (static_cast<double>(count) > kPartialShare * static_cast<double>(n)) return false;
+
+  // The pairs with a moved member, once each (a pair of two moved ones from the lower's search).
+  found_.clear();
+  for (std::uint32_t m = 0; m < n; ++m) {
+    if (!moved_[m]) continue;
+    const Vec3 xm = p.x[m];
+    for_each_near(grid, xm, [&](std::uint32_t q) {
+      if (q == m || (moved_[q] && q < m) || (p.fixed[m] && p.fixed[q])) return;
+      const double cut = p.radius[m] + p.radius[q] + skin_;
+      if (norm2(xm - p.x[q]) < cut * cut) found_.push_back(m < q ? std::pair{m, q} : std::pair{q, m});
+    });
+  }
+  std::sort(found_.begin(), found_.end());
+
+  std::vector<CellCoords> cell(n);
+  for (std::size_t i = 0; i < n; ++i) {
     int c[3];
     grid.coords(p.x[i], c);
-    const Vec3 xi = p.x[i];
-    for (int dz = -1; dz <= 1; ++dz) {
-      int cz = c[2] + dz;
-      if (cz < 0 || cz >= grid.nz()) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        int cy = c[1] + dy;
-        if (cy < 0 || cy >= grid.ny()) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          int cx = c[0] + dx;
-          if (cx < 0 || cx >= grid.nx()) continue;
-          std::size_t cell = grid.index(cx, cy, cz);
-          for (std::uint32_t m = grid.start(cell); m < grid.start(cell + 1); ++m) {
-            std::uint32_t j = grid.members()[m];
-            if (j <= i) continue;
-            if (p.fixed[i] && p.fixed[j]) continue;
-            double cut = p.radius[i] + p.radius[j] + skin_;
-            if (norm2(xi - p.x[j]) < cut * cut) j_.push_back(j);
-          }
-        }
-      }
+    cell[i] = {c[0], c[1], c[2]};
+  }
+  start_.assign(n + 1, 0);
+  j_.clear();
+  std::vector<std::pair<int, std::uint32_t>> row;
+  for (std::size_t i = 0, f = 0; i < n; ++i) {
+    const std::size_t row_begin = j_.size();
+    if (!moved_[i])
+      for (std::uint32_t o = old.start[i]; o < old.start[i + 1]; ++o)
+        if (!moved_[old.j[o]]) j_.push_back(old.j[o]);
+    while (f < found_.size() && found_[f].first == i) j_.push_back(found_[f++].second);
+    row.clear();
+    bool in_order = true;
+    for (std::size_t k = row_begin; k < j_.size(); ++k) {
+      row.push_back({walk_rank(cell[i], cell[j_[k]]), j_[k]});
+      in_order = in_order && (row.size() < 2 || row[row.size() - 2] < row.back());
+    }
+    if (!in_order) {
+      std::sort(row.begin(), row.end());
+      for (std::size_t k = 0; k < row.size(); ++k) j_[row_begin + k] = row[k].second;
     }
     start_[i + 1] = static_cast<std::uint32_t>(j_.size());
   }
-  i_.resize(j_.size());
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
+  return true;
 }
 
 // Same indices as the last build: a pair's history is in its owner's old list.

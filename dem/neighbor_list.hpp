@@ -4,8 +4,10 @@
 // many as the contact evaluator's kHistoryWidth. The history is keyed by the pair's stable
 // ids, so it survives rebuilds, sorting and removal of particles.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
+#include "dem/cell_grid.hpp"
 #include "dem/particles.hpp"
 
 namespace hscell::dem {
@@ -22,11 +24,15 @@ class NeighborList {
   bool needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving = nullptr) const;
 
   // Rebuilds the list for the current positions. Histories of pairs that were touching are
-  // carried over by id.
-  void build(const Particles& p);
+  // carried over by id. With `partial`, when few particles have moved since the last build
+  // (sleeping grains) and the indices are the same, only the moved ones are searched for
+  // partners: the pairs of two unmoved particles are those they had. The list is the one a full
+  // build makes, pair for pair and in the same order (so the forces are summed alike).
+  void build(const Particles& p, bool partial = false);
 
   std::size_t pairs() const { return j_.size(); }
   std::size_t builds() const { return builds_; }
+  std::size_t partial_builds() const { return partial_builds_; }
 
   // Pairs of particle i are k in [begin(i), end(i)), partner j_[k].
   std::uint32_t begin(std::size_t i) const { return start_[i]; }
@@ -79,7 +85,8 @@ class NeighborList {
     std::vector<Vec3> hist;
     std::vector<std::uint8_t> touch;
   };
-  void find_pairs(const Particles& p);
+  void find_pairs(const Particles& p, const CellGrid& grid);
+  bool find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old);
   void carry_by_index(const OldLists& old);
   void carry_by_id(const Particles& p);
   void build_reverse_index(std::size_t n);
@@ -95,6 +102,9 @@ class NeighborList {
   std::vector<Vec3> saved_hist_;
   bool saved_valid_ = false;
   std::size_t builds_ = 0;
+  std::size_t partial_builds_ = 0;
+  std::vector<std::uint8_t> moved_;                            // scratch of a partial build
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
 };
 
 }  // namespace hscell::dem

@@ -68,7 +68,7 @@ void World::sort_for_locality() {
 
 void World::rebuild_neighbors() {
   StageScope s(timers_, Stage::neighbors);
-  nl_.build(p_);
+  nl_.build(p_, sleep_.enabled());
   // With the same indices as before, frozen grains stay frozen across the rebuild: their pair
   // and wall forces follow them into the new lists. After a permutation everything is computed
   // once more.

@@ -147,6 +147,36 @@ TEST(Sleep, FrozenForcesAreThoseOfAFullComputationThroughAnImpact) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// A rebuild that searches only the grains that moved gives the list a full build gives, pair
+// for pair, in the same order and with the same histories: every third step of grains falling
+// onto a sleeping bed, through their impact, which wakes it all.
+TEST(Sleep, APartialRebuildListsWhatAFullOneLists) {
+  World w = bed(560, loose_sleep(), false);
+  for (int s = 0; s < 12000; ++s) w.step();
+  ASSERT_GT(w.sleep().frozen_count(), 400u);
+  RandomStream rng(14);
+  drop_grains(w, 6, 22.0, rng);
+  std::size_t partial = 0, compared = 0;
+  for (int s = 0; s < 1800; ++s) {
+    w.step();
+    if (s % 3) continue;
+    NeighborList full = w.neighbors(), part = w.neighbors();
+    full.build(w.particles(), false);
+    part.build(w.particles(), true);
+    ASSERT_EQ(full.offsets(), part.offsets()) << "step " << s;
+    ASSERT_EQ(full.partner(), part.partner()) << "step " << s;
+    ASSERT_EQ(full.touching(), part.touching()) << "step " << s;
+    ASSERT_EQ(full.carried_from(), part.carried_from()) << "step " << s;
+    for (std::size_t k = 0; k < full.history().size(); ++k) ASSERT_EQ(full.history()[k].x, part.history()[k].x) << k;
+    partial += part.partial_builds() - w.neighbors().partial_builds();
+    ++compared;
+  }
+  // The fall went through the partial search, the woken bed through the full one.
+  EXPECT_GT(partial, compared / 3) << partial << " of " << compared;
+  EXPECT_LT(partial, compared) << partial << " of " << compared;
+  EXPECT_GT(w.neighbors().partial_builds(), 5u);
+}
+
 TEST(Sleep, LoadPutOnASleepingBedReachesTheFloor) {
   // Frictionless walls: at rest the floor carries the weight of every grain, however many of
   // them sleep. A sleeper left out of the load's path would leave the added weight hanging.
