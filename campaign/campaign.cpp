@@ -205,60 +205,66 @@ void merge_set(std::vector<Assignment>& into, const std::vector<Assignment>& mor
   }
 }
 
-}  // namespace
-
-CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const std::string& scale,
-                            std::size_t max_cases) {
-  const std::string source = file.string();
-  toml::table root;
+toml::table parse_toml(const std::string& text, const std::string& source) {
   check_toml_limits(text, source);
   try {
-    root = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     throw_input_error(source + ":" + std::to_string(e.source().begin.line), std::string(e.description()));
   }
-  check_fields(root, {"name", "title", "base", "seeds", "figures", "set", "sweep", "scale", "fit", "model", "include"},
-               source, "campaign");
-  CampaignSpec spec;
-  spec.file = file;
-  spec.scale = scale;
-  const fs::path dir = file.parent_path();
-  spec.name = file.stem().string();
-  if (auto n = root["name"].value<std::string>()) spec.name = *n;
-  if (spec.name.empty() || spec.name.find_first_of("/\\ ") != std::string::npos)
+}
+
+std::string campaign_name(const toml::table& root, const fs::path& file, const std::string& source) {
+  std::string name = file.stem().string();
+  if (auto n = root["name"].value<std::string>()) name = *n;
+  if (name.empty() || name.find_first_of("/\\ ") != std::string::npos)
     throw_input_error(source, "'name' must be a non-empty word (it names the output folder)");
+  return name;
+}
 
-  if (const toml::node* inc = root.get("include")) {
-    const toml::array* a = inc->as_array();
-    if (!a || a->empty()) throw_input_error(place(source, *inc), "'include' must be a non-empty list of campaign files");
-    std::set<std::string> names;
-    for (const auto& e : *a) {
-      auto p = e.value<std::string>();
-      if (!p) throw_input_error(place(source, e), "'include' entries must be file names");
-      // One level only: a part that includes is refused before it is loaded (a file that
-      // includes itself would otherwise recurse for ever).
-      std::string part_text;
-      try {
-        part_text = read_input_file(dir / *p, "campaign file");
-      } catch (const InputError& err) {
-        throw_input_error(place(source, e), err.what());
-      }
-      check_toml_limits(part_text, (dir / *p).string());
-      try {
-        if (toml::parse(part_text, (dir / *p).string()).contains("include"))
-          throw_input_error(place(source, e), "'" + *p + "' includes campaigns itself (one level only)");
-      } catch (const toml::parse_error&) {
-        // load_campaign below reports the syntax error with its place.
-      }
-      CampaignSpec part = load_campaign(dir / *p, scale, max_cases);
-      if (!names.insert(part.name).second)
-        throw_input_error(place(source, e), "two included campaigns are named '" + part.name + "'");
-      spec.parts.push_back(std::move(part));
-    }
-    for (const char* k : {"base", "set", "sweep", "scale", "seeds", "fit", "model"})
-      if (root.contains(k)) throw_input_error(source, std::string("a campaign with 'include' has no '") + k + "' of its own");
+// One level only: a part that includes is refused before it is loaded (a file that includes
+// itself would otherwise recurse for ever).
+void refuse_nested_include(const fs::path& part, const std::string& name, const std::string& where) {
+  std::string part_text;
+  try {
+    part_text = read_input_file(part, "campaign file");
+  } catch (const InputError& err) {
+    throw_input_error(where, err.what());
   }
+  check_toml_limits(part_text, part.string());
+  try {
+    if (toml::parse(part_text, part.string()).contains("include"))
+      throw_input_error(where, "'" + name + "' includes campaigns itself (one level only)");
+  } catch (const toml::parse_error&) {
+    // load_campaign reports the syntax error with its place.
+  }
+}
 
+std::vector<CampaignSpec> read_parts(const toml::node& inc, const fs::path& dir, const std::string& source,
+                                     const std::string& scale, std::size_t max_cases) {
+  const toml::array* a = inc.as_array();
+  if (!a || a->empty()) throw_input_error(place(source, inc), "'include' must be a non-empty list of campaign files");
+  std::vector<CampaignSpec> parts;
+  std::set<std::string> names;
+  for (const auto& e : *a) {
+    auto p = e.value<std::string>();
+    if (!p) throw_input_error(place(source, e), "'include' entries must be file names");
+    refuse_nested_include(dir / *p, *p, place(source, e));
+    CampaignSpec part = load_campaign(dir / *p, scale, max_cases);
+    if (!names.insert(part.name).second)
+      throw_input_error(place(source, e), "two included campaigns are named '" + part.name + "'");
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
+void refuse_cases_beside_include(const toml::table& root, const std::string& source) {
+  for (const char* k : {"base", "set", "sweep", "scale", "seeds", "fit", "model"})
+    if (root.contains(k)) throw_input_error(source, std::string("a campaign with 'include' has no '") + k + "' of its own");
+}
+
+// base, seeds, [set] and [[sweep]]: what the cases are made of before a scale adjusts them.
+void read_cases_tables(const toml::table& root, const fs::path& dir, const std::string& source, CampaignSpec& spec) {
   if (auto b = root["base"].value<std::string>()) {
     spec.base = dir / *b;
     if (!fs::exists(spec.base)) throw_input_error(place(source, *root.get("base")), "base scene " + spec.base.string() + " does not exist");
@@ -269,116 +275,152 @@ CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const
     flatten_set(*s->as_table(), "", source, spec.set);
   }
   if (const toml::node* s = root.get("sweep")) spec.sweep = read_sweep(*s, source);
-  if (const toml::node* f = root.get("figures")) {
-    if (auto all = f->value<std::string>()) {
-      spec.figures = {*all};
-    } else if (const toml::array* a = f->as_array()) {
-      for (const auto& e : *a) {
-        auto v = e.value<std::string>();
-        if (!v) throw_input_error(place(source, e), "'figures' entries must be figure names");
-        spec.figures.push_back(*v);
-      }
-    } else {
-      throw_input_error(place(source, *f), "'figures' must be \"all\" or a list of figure names");
-    }
-  }
+}
 
-  if (const toml::node* sc = root.get("scale")) {
-    const toml::table* t = sc->as_table();
-    if (!t) throw_input_error(place(source, *sc), "'scale' must be a table of scales ([scale.quick], ...)");
-    for (const auto& [k, _] : *t) spec.scales.emplace_back(k.str());
-    if (!scale.empty()) {
-      const toml::node* chosen = t->get(scale);
-      if (!chosen) {
-        std::string list;
-        for (const auto& s : spec.scales) list += (list.empty() ? "" : ", ") + s;
-        throw_input_error(source, "no scale '" + scale + "' (this campaign has: " + list + ")" + did_you_mean(scale, spec.scales));
-      }
-      const toml::table* ct = chosen->as_table();
-      if (!ct) throw_input_error(place(source, *chosen), "scale '" + scale + "' must be a table");
-      check_fields(*ct, {"seeds", "set", "sweep", "note"}, source, "scale");
-      if (const toml::node* s = ct->get("seeds")) spec.seeds = read_seeds(*s, source);
-      if (const toml::node* s = ct->get("set")) {
-        if (!s->as_table()) throw_input_error(place(source, *s), "scale 'set' must be a table of scene keys");
-        std::vector<Assignment> more;
-        flatten_set(*s->as_table(), "", source, more);
-        merge_set(spec.set, more);
-      }
-      if (const toml::node* s = ct->get("sweep")) spec.sweep = read_sweep(*s, source);
-    }
+std::vector<std::string> read_figures(const toml::node& f, const std::string& source) {
+  if (auto all = f.value<std::string>()) return {*all};
+  const toml::array* a = f.as_array();
+  if (!a) throw_input_error(place(source, f), "'figures' must be \"all\" or a list of figure names");
+  std::vector<std::string> out;
+  for (const auto& e : *a) {
+    auto v = e.value<std::string>();
+    if (!v) throw_input_error(place(source, e), "'figures' entries must be figure names");
+    out.push_back(*v);
   }
+  return out;
+}
 
-  auto tables = [&](const char* key) {
-    std::vector<const toml::table*> out;
-    if (const toml::node* n = root.get(key)) {
-      const toml::array* a = n->as_array();
-      if (!a) throw_input_error(place(source, *n), std::string("'") + key + "' must be an array of tables ([[" + key + "]])");
-      for (const auto& e : *a) {
-        if (!e.as_table()) throw_input_error(place(source, e), std::string("each [[") + key + "]] must be a table");
-        out.push_back(e.as_table());
-      }
-    }
-    return out;
-  };
-  for (const toml::table* t : tables("fit")) {
-    check_fields(*t, {"name", "model", "table", "x", "y", "yerr"}, source, "fit");
-    const std::string where = place(source, *t);
-    FitSpec f;
-    f.name = req_string(*t, "name", where, "[[fit]]");
-    f.model = req_string(*t, "model", where, "[[fit]]");
-    f.x = req_string(*t, "x", where, "[[fit]]");
-    f.y = req_string(*t, "y", where, "[[fit]]");
-    f.table = t->get("table") ? req_string(*t, "table", where, "[[fit]]") : "results";
-    if (f.table != "results" && f.table != "curves")
-      throw_input_error(where, "[[fit]] table must be 'results' or 'curves', not '" + f.table + "'");
-    f.yerr = (*t)["yerr"].value_or(std::string());
-    spec.fits.push_back(f);
+// The chosen scale's seeds replace the file's, its set is merged over [set], its sweep replaces.
+void apply_scale_table(const toml::table& ct, const std::string& source, CampaignSpec& spec) {
+  check_fields(ct, {"seeds", "set", "sweep", "note"}, source, "scale");
+  if (const toml::node* s = ct.get("seeds")) spec.seeds = read_seeds(*s, source);
+  if (const toml::node* s = ct.get("set")) {
+    if (!s->as_table()) throw_input_error(place(source, *s), "scale 'set' must be a table of scene keys");
+    std::vector<Assignment> more;
+    flatten_set(*s->as_table(), "", source, more);
+    merge_set(spec.set, more);
   }
-  for (const toml::table* t : tables("model")) {
-    check_fields(*t, {"name", "model", "case", "args"}, source, "model");
-    const std::string where = place(source, *t);
-    ModelSpec m;
-    m.name = req_string(*t, "name", where, "[[model]]");
-    if (t->get("model")) m.model = req_string(*t, "model", where, "[[model]]");
-    if (m.model != "heap" && m.model != "slab" && m.model != "hydrostatic")
-      throw_input_error(where, "[[model]] model must be 'heap', 'slab' or 'hydrostatic' (those that read a run folder), not '" +
-                                   m.model + "'");
-    if (auto c = (*t)["case"].value<std::int64_t>()) {
-      if (*c < 0) throw_input_error(where, "[[model]] case must be >= 0");
-      m.case_index = static_cast<std::size_t>(*c);
-    }
-    if (const toml::array* a = (*t)["args"].as_array())
-      for (const auto& e : *a) m.args.push_back(e.value_or(std::string()));
-    spec.models.push_back(m);
-  }
+  if (const toml::node* s = ct.get("sweep")) spec.sweep = read_sweep(*s, source);
+}
 
-  // Every case must build a valid scene: catch a bad value now, naming the file.
-  if (spec.parts.empty()) {
-    std::set<std::string> swept;
-    for (const auto& g : spec.sweep)
-      for (const auto& k : g.keys)
-        if (!swept.insert(k).second) throw_input_error(source, "scene key '" + k + "' is swept twice");
-    // Refuse a campaign too large to hold before building its list (and before size_t wraps).
-    std::size_t total = std::max<std::size_t>(1, spec.seeds.size());
-    if (total > max_cases) throw_input_error(source, "campaign has more than " + std::to_string(max_cases) + " cases");
-    for (const auto& g : spec.sweep) {
-      if (g.size() != 0 && total > max_cases / g.size())
-        throw_input_error(source, "campaign has more than " + std::to_string(max_cases) + " cases");
-      total *= g.size();
-    }
-    auto cases = expand(spec);
-    for (const auto& m : spec.models)
-      if (m.case_index >= cases.size())
-        throw_input_error(source, "[[model]] '" + m.name + "' asks for case " + std::to_string(m.case_index) + " of " +
-                                      std::to_string(cases.size()));
-    for (const CaseSpec& c : cases) {
-      try {
-        case_scene_text(spec, c);
-      } catch (const InputError& e) {
-        throw_input_error(source, "case " + c.folder + ": " + e.what());
-      }
+void apply_scale(const toml::node& sc, const std::string& scale, const std::string& source, CampaignSpec& spec) {
+  const toml::table* t = sc.as_table();
+  if (!t) throw_input_error(place(source, sc), "'scale' must be a table of scales ([scale.quick], ...)");
+  for (const auto& [k, _] : *t) spec.scales.emplace_back(k.str());
+  if (scale.empty()) return;
+  const toml::node* chosen = t->get(scale);
+  if (!chosen) {
+    std::string list;
+    for (const auto& s : spec.scales) list += (list.empty() ? "" : ", ") + s;
+    throw_input_error(source, "no scale '" + scale + "' (this campaign has: " + list + ")" + did_you_mean(scale, spec.scales));
+  }
+  const toml::table* ct = chosen->as_table();
+  if (!ct) throw_input_error(place(source, *chosen), "scale '" + scale + "' must be a table");
+  apply_scale_table(*ct, source, spec);
+}
+
+// The tables of [[key]]; none when the file has no `key`.
+std::vector<const toml::table*> array_of_tables(const toml::table& root, const char* key, const std::string& source) {
+  std::vector<const toml::table*> out;
+  if (const toml::node* n = root.get(key)) {
+    const toml::array* a = n->as_array();
+    if (!a) throw_input_error(place(source, *n), std::string("'") + key + "' must be an array of tables ([[" + key + "]])");
+    for (const auto& e : *a) {
+      if (!e.as_table()) throw_input_error(place(source, e), std::string("each [[") + key + "]] must be a table");
+      out.push_back(e.as_table());
     }
   }
+  return out;
+}
+
+FitSpec read_fit(const toml::table& t, const std::string& source) {
+  check_fields(t, {"name", "model", "table", "x", "y", "yerr"}, source, "fit");
+  const std::string where = place(source, t);
+  FitSpec f;
+  f.name = req_string(t, "name", where, "[[fit]]");
+  f.model = req_string(t, "model", where, "[[fit]]");
+  f.x = req_string(t, "x", where, "[[fit]]");
+  f.y = req_string(t, "y", where, "[[fit]]");
+  f.table = t.get("table") ? req_string(t, "table", where, "[[fit]]") : "results";
+  if (f.table != "results" && f.table != "curves")
+    throw_input_error(where, "[[fit]] table must be 'results' or 'curves', not '" + f.table + "'");
+  f.yerr = t["yerr"].value_or(std::string());
+  return f;
+}
+
+ModelSpec read_model(const toml::table& t, const std::string& source) {
+  check_fields(t, {"name", "model", "case", "args"}, source, "model");
+  const std::string where = place(source, t);
+  ModelSpec m;
+  m.name = req_string(t, "name", where, "[[model]]");
+  if (t.get("model")) m.model = req_string(t, "model", where, "[[model]]");
+  if (m.model != "heap" && m.model != "slab" && m.model != "hydrostatic")
+    throw_input_error(where, "[[model]] model must be 'heap', 'slab' or 'hydrostatic' (those that read a run folder), not '" +
+                                 m.model + "'");
+  if (auto c = t["case"].value<std::int64_t>()) {
+    if (*c < 0) throw_input_error(where, "[[model]] case must be >= 0");
+    m.case_index = static_cast<std::size_t>(*c);
+  }
+  if (const toml::array* a = t["args"].as_array())
+    for (const auto& e : *a) m.args.push_back(e.value_or(std::string()));
+  return m;
+}
+
+// Refused before the list of cases is built (and before size_t wraps): a campaign too large to hold.
+void refuse_too_many_cases(const CampaignSpec& spec, const std::string& source, std::size_t max_cases) {
+  std::size_t total = std::max<std::size_t>(1, spec.seeds.size());
+  if (total > max_cases) throw_input_error(source, "campaign has more than " + std::to_string(max_cases) + " cases");
+  for (const auto& g : spec.sweep) {
+    if (g.size() != 0 && total > max_cases / g.size())
+      throw_input_error(source, "campaign has more than " + std::to_string(max_cases) + " cases");
+    total *= g.size();
+  }
+}
+
+// Every case must build a valid scene: a bad value is caught now, naming the file.
+void check_cases(const CampaignSpec& spec, const std::string& source, std::size_t max_cases) {
+  std::set<std::string> swept;
+  for (const auto& g : spec.sweep)
+    for (const auto& k : g.keys)
+      if (!swept.insert(k).second) throw_input_error(source, "scene key '" + k + "' is swept twice");
+  refuse_too_many_cases(spec, source, max_cases);
+  auto cases = expand(spec);
+  for (const auto& m : spec.models)
+    if (m.case_index >= cases.size())
+      throw_input_error(source, "[[model]] '" + m.name + "' asks for case " + std::to_string(m.case_index) + " of " +
+                                    std::to_string(cases.size()));
+  for (const CaseSpec& c : cases) {
+    try {
+      case_scene_text(spec, c);
+    } catch (const InputError& e) {
+      throw_input_error(source, "case " + c.folder + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+CampaignSpec parse_campaign(const std::string& text, const fs::path& file, const std::string& scale,
+                            std::size_t max_cases) {
+  const std::string source = file.string();
+  const toml::table root = parse_toml(text, source);
+  check_fields(root, {"name", "title", "base", "seeds", "figures", "set", "sweep", "scale", "fit", "model", "include"},
+               source, "campaign");
+  CampaignSpec spec;
+  spec.file = file;
+  spec.scale = scale;
+  const fs::path dir = file.parent_path();
+  spec.name = campaign_name(root, file, source);
+  if (const toml::node* inc = root.get("include")) {
+    spec.parts = read_parts(*inc, dir, source, scale, max_cases);
+    refuse_cases_beside_include(root, source);
+  }
+  read_cases_tables(root, dir, source, spec);
+  if (const toml::node* f = root.get("figures")) spec.figures = read_figures(*f, source);
+  if (const toml::node* sc = root.get("scale")) apply_scale(*sc, scale, source, spec);
+  for (const toml::table* t : array_of_tables(root, "fit", source)) spec.fits.push_back(read_fit(*t, source));
+  for (const toml::table* t : array_of_tables(root, "model", source)) spec.models.push_back(read_model(*t, source));
+  if (spec.parts.empty()) check_cases(spec, source, max_cases);
   return spec;
 }
 

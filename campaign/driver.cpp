@@ -202,6 +202,179 @@ void emit_slurm(const CampaignOptions& o, const fs::path& out, const std::vector
   fs::permissions(dir / "gather.sbatch", fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
 }
 
+fs::path output_folder(const CampaignSpec& spec, const CampaignOptions& o) {
+  return o.out.empty() ? fs::path("runs") / (spec.name + (o.scale.empty() ? "" : "-" + o.scale)) : o.out;
+}
+
+fs::path hscell_executable(const CampaignOptions& o) {
+  std::error_code ec;
+  fs::path exe = o.hscell_exe.empty() ? fs::read_symlink("/proc/self/exe", ec) : o.hscell_exe;
+  if (exe.empty()) throw std::runtime_error("cannot find the hscell executable (/proc/self/exe)");
+  return exe;
+}
+
+// The parts (a campaign of campaigns runs each in out/<name>) and the one list of jobs.
+struct CaseList {
+  std::vector<Part> parts;
+  std::vector<CaseJob> jobs;
+};
+
+CaseList list_cases(const CampaignSpec& spec, const fs::path& out) {
+  CaseList l;
+  if (spec.parts.empty()) l.parts.push_back({&spec, out, {}});
+  for (const auto& p : spec.parts) l.parts.push_back({&p, out / p.name, {}});
+  for (Part& p : l.parts)
+    for (const CaseSpec& c : expand(*p.spec)) {
+      p.jobs.push_back(l.jobs.size());
+      l.jobs.push_back({c, p.dir / "cases" / c.folder, case_scene_text(*p.spec, c)});
+    }
+  return l;
+}
+
+struct FolderState {
+  std::vector<std::size_t> todo;  // the jobs not done
+  std::map<CaseState, int> count;
+  int of(CaseState s) const {
+    auto it = count.find(s);
+    return it == count.end() ? 0 : it->second;
+  }
+};
+
+FolderState judge_cases(const std::vector<CaseJob>& jobs) {
+  FolderState f;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    CaseState st = case_state(jobs[i].dir, jobs[i].scene_text);
+    f.count[st]++;
+    if (st != CaseState::done) f.todo.push_back(i);
+  }
+  return f;
+}
+
+std::string state_summary(const CampaignSpec& spec, const CampaignOptions& o, const CaseList& cases,
+                          const FolderState& f, const fs::path& out) {
+  std::ostringstream m;
+  m << "campaign " << spec.name << (o.scale.empty() ? "" : " (scale " + o.scale + ")") << ": " << cases.jobs.size()
+    << " cases in " << cases.parts.size() << (cases.parts.size() == 1 ? " group" : " groups") << ", "
+    << f.of(CaseState::done) << " done";
+  if (f.of(CaseState::partial)) m << ", " << f.of(CaseState::partial) << " half-written (rerun)";
+  if (f.of(CaseState::stale)) m << ", " << f.of(CaseState::stale) << " with another scene (rerun)";
+  m << "; " << f.todo.size() << " to run -> " << out.string();
+  return m.str();
+}
+
+void print_case_states(const std::vector<CaseJob>& jobs) {
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    std::printf("%-8s %s\n", state_name(case_state(jobs[i].dir, jobs[i].scene_text)), jobs[i].dir.c_str());
+}
+
+// The cases to run as a list of their own; the report's indices are turned back into the campaign's.
+RunReport run_todo_locally(const CampaignOptions& o, const std::vector<CaseJob>& jobs,
+                           const std::vector<std::size_t>& todo, const CaseCommand& command,
+                           const CaseFinished& on_finished, std::atomic<bool>& stop) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<CaseJob> list;
+  for (std::size_t i : todo) list.push_back(jobs[i]);
+  LocalOptions lo;
+  lo.jobs = o.jobs > 0 ? o.jobs : cores;
+  lo.jobs = std::min<int>(lo.jobs, static_cast<int>(list.size()));
+  lo.threads = o.threads > 0 ? o.threads : (lo.jobs > 1 ? 1 : cores);
+  auto local_finished = [&](std::size_t j, int code, bool done) { on_finished(todo[j], code, done); };
+  RunReport report = run_local(list, lo, command, local_finished, stop);
+  for (auto& r : report.ran) r = todo[r];
+  for (auto& r : report.failed) r = todo[r];
+  return report;
+}
+
+// Every rank takes part over MPI, with cases to run or none; locally only when some are left.
+RunReport run_cases(const CampaignOptions& o, const MpiSession* mpi, const std::vector<CaseJob>& jobs,
+                    const std::vector<std::size_t>& todo, const fs::path& exe, bool quiet, std::atomic<bool>& stop) {
+  const CaseCommand command = o.command ? o.command : hscell_run_command(exe);
+  CampaignProgress progress(Progress::detect(quiet), jobs.size(), jobs.size() - todo.size());
+  std::map<std::size_t, clock_type::time_point> started;
+  auto on_finished = [&](std::size_t j, int code, bool done) {
+    if (code == -1) {
+      started[j] = clock_type::now();
+      progress.started(jobs[j]);
+      return;
+    }
+    double secs = started.count(j) ? std::chrono::duration<double>(clock_type::now() - started[j]).count() : 0.0;
+    progress.finished(jobs[j], code, done, secs);
+  };
+  if (mpi) {
+    const int threads = o.threads > 0 ? o.threads : 1;
+    RunReport report = run_mpi(*mpi, jobs, todo, threads, command, on_finished, stop);
+    mpi->barrier();
+    return report;
+  }
+  if (todo.empty()) return {};
+  return run_todo_locally(o, jobs, todo, command, on_finished, stop);
+}
+
+void say_run_time(const RunReport& report, clock_type::time_point t0, bool quiet) {
+  const double run_s = std::chrono::duration<double>(clock_type::now() - t0).count();
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "ran %zu cases in %.1f s (%zu failed)%s", report.ran.size(), run_s,
+                report.failed.size(), report.interrupted ? ", interrupted" : "");
+  say(quiet, buf);
+}
+
+void write_part_tables(const Part& p, const std::vector<CaseJob>& jobs, bool quiet) {
+  std::vector<CaseJob> list;
+  for (std::size_t i : p.jobs) list.push_back(jobs[i]);
+  Tables t = gather_tables(*p.spec, list);
+  write_traced_table(t.results, p.dir / "results.csv");
+  write_traced_table(t.curves, p.dir / "curves.csv");
+  if (t.profiles.rows() > 0) {
+    write_traced_table(t.profiles, p.dir / "profiles.csv");
+  } else {
+    std::error_code ec;
+    fs::remove(p.dir / "profiles.csv", ec);  // not an earlier gather's, for cases since rerun
+  }
+  say(quiet, p.spec->name + ": " + std::to_string(t.results.rows()) + " points in " + (p.dir / "results.csv").string() +
+                 ", " + std::to_string(t.curves.rows()) + " rows in curves.csv" +
+                 (t.points_without_data.empty() ? "" : " (" + std::to_string(t.points_without_data.size()) + " points without a complete case)"));
+}
+
+// An interrupted campaign still gathers what it has, but fits and models wait for the missing cases.
+std::vector<std::string> gather_and_post_process(const CaseList& cases, const fs::path& exe, bool quiet,
+                                                 bool interrupted) {
+  std::vector<std::string> problems;
+  for (const Part& p : cases.parts) {
+    write_part_tables(p, cases.jobs, quiet);
+    if (interrupted) continue;
+    auto pp = post_process(p, cases.jobs, exe, quiet);
+    problems.insert(problems.end(), pp.begin(), pp.end());
+  }
+  return problems;
+}
+
+// The figures the campaign and its parts ask for; the ones that failed are returned as problems.
+std::vector<std::string> plot_campaign(const CampaignSpec& spec, const fs::path& out, const fs::path& scripts,
+                                       bool quiet) {
+  std::vector<std::string> problems;
+  std::vector<std::string> figs = spec.figures;
+  for (const auto& p : spec.parts) figs.insert(figs.end(), p.figures.begin(), p.figures.end());
+  if (figs.empty()) return problems;
+  PlotOptions po;
+  po.data = out;
+  po.scripts = scripts;
+  PlotReport pr = plot_figures(figs, po);
+  for (const auto& n : pr.notes) say(quiet, "plot: " + n);
+  for (const auto& s : pr.skipped) say(quiet, "plot: skipped " + s);
+  for (const auto& f : pr.failed) problems.push_back("plot: " + f);
+  say(quiet, "plot: " + std::to_string(pr.drawn.size()) + " figures drawn in " + (out / "figures").string());
+  return problems;
+}
+
+int warn_and_exit_code(const std::vector<std::string>& problems, const RunReport& report) {
+  for (const auto& pr : problems) std::fprintf(stderr, "hscell campaign: warning: %s\n", pr.c_str());
+  if (report.interrupted) {
+    std::fprintf(stderr, "hscell campaign: interrupted; run the same command again to finish the missing cases\n");
+    return 130;
+  }
+  return report.failed.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
@@ -211,24 +384,12 @@ int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
   const bool quiet = o.quiet || !root;
 
   const CampaignSpec spec = load_campaign(o.file, o.scale);
-  const fs::path out = o.out.empty() ? fs::path("runs") / (spec.name + (o.scale.empty() ? "" : "-" + o.scale)) : o.out;
-  std::error_code ec;
-  fs::path exe = o.hscell_exe.empty() ? fs::read_symlink("/proc/self/exe", ec) : o.hscell_exe;
-  if (exe.empty()) throw std::runtime_error("cannot find the hscell executable (/proc/self/exe)");
+  const fs::path out = output_folder(spec, o);
+  const fs::path exe = hscell_executable(o);
+  const CaseList cases = list_cases(spec, out);
 
-  // Parts (a campaign of campaigns runs each in out/<name>) and the one list of jobs.
-  std::vector<Part> parts;
-  if (spec.parts.empty()) parts.push_back({&spec, out, {}});
-  for (const auto& p : spec.parts) parts.push_back({&p, out / p.name, {}});
-  std::vector<CaseJob> jobs;
-  for (Part& p : parts)
-    for (const CaseSpec& c : expand(*p.spec)) {
-      p.jobs.push_back(jobs.size());
-      jobs.push_back({c, p.dir / "cases" / c.folder, case_scene_text(*p.spec, c)});
-    }
-
+  // Rank 0 judges the folder; the other ranks get their cases from it (mpi_runner.hpp).
   std::vector<std::size_t> todo;
-  std::map<CaseState, int> count;
   // One campaign at a time in a folder (its cases have their own locks, common/folder_lock.hpp).
   std::optional<FolderLock> lock;
   if (root) {
@@ -236,121 +397,36 @@ int run_campaign(const CampaignOptions& o, std::atomic<bool>& stop) {
     if (!o.dry_run) {
       fs::create_directories(out);
       lock.emplace(out, "--out");
-      for (const Part& p : parts) write_campaign_json(p, jobs, o);
+      for (const Part& p : cases.parts) write_campaign_json(p, cases.jobs, o);
     }
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-      CaseState st = case_state(jobs[i].dir, jobs[i].scene_text);
-      count[st]++;
-      if (st != CaseState::done) todo.push_back(i);
-    }
-    std::ostringstream m;
-    m << "campaign " << spec.name << (o.scale.empty() ? "" : " (scale " + o.scale + ")") << ": " << jobs.size()
-      << " cases in " << parts.size() << (parts.size() == 1 ? " group" : " groups") << ", " << count[CaseState::done]
-      << " done";
-    if (count[CaseState::partial]) m << ", " << count[CaseState::partial] << " half-written (rerun)";
-    if (count[CaseState::stale]) m << ", " << count[CaseState::stale] << " with another scene (rerun)";
-    m << "; " << todo.size() << " to run -> " << out.string();
-    say(quiet, m.str());
+    FolderState f = judge_cases(cases.jobs);
+    say(quiet, state_summary(spec, o, cases, f, out));
+    todo = std::move(f.todo);
   }
 
   if (o.dry_run) {
-    if (root)
-      for (std::size_t i = 0; i < jobs.size(); ++i)
-        std::printf("%-8s %s\n", state_name(case_state(jobs[i].dir, jobs[i].scene_text)), jobs[i].dir.c_str());
+    if (root) print_case_states(cases.jobs);
     return 0;
   }
   if (o.emit_slurm) {
     if (!root) return 0;
-    emit_slurm(o, out, jobs, todo, exe);
+    emit_slurm(o, out, cases.jobs, todo, exe);
     std::printf("wrote %s/slurm/cases.sbatch (%zu array tasks) and gather.sbatch; submit with scripts/slurm-campaign.sh %s\n",
                 fs::absolute(out).c_str(), todo.size(), fs::absolute(out).c_str());
     return 0;
   }
 
-  // Run.
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  RunReport report;
   const auto t0 = clock_type::now();
-  if (o.run) {
-    const CaseCommand command = o.command ? o.command : hscell_run_command(exe);
-    CampaignProgress progress(Progress::detect(quiet), jobs.size(), jobs.size() - todo.size());
-    std::map<std::size_t, clock_type::time_point> started;
-    auto on_finished = [&](std::size_t j, int code, bool done) {
-      if (code == -1) {
-        started[j] = clock_type::now();
-        progress.started(jobs[j]);
-        return;
-      }
-      double secs = started.count(j) ? std::chrono::duration<double>(clock_type::now() - started[j]).count() : 0.0;
-      progress.finished(jobs[j], code, done, secs);
-    };
-    if (mpi) {
-      const int threads = o.threads > 0 ? o.threads : 1;
-      report = run_mpi(*mpi, jobs, todo, threads, command, on_finished, stop);
-      mpi->barrier();
-    } else if (!todo.empty()) {
-      std::vector<CaseJob> list;
-      for (std::size_t i : todo) list.push_back(jobs[i]);
-      LocalOptions lo;
-      lo.jobs = o.jobs > 0 ? o.jobs : cores;
-      lo.jobs = std::min<int>(lo.jobs, static_cast<int>(list.size()));
-      lo.threads = o.threads > 0 ? o.threads : (lo.jobs > 1 ? 1 : cores);
-      auto local_finished = [&](std::size_t j, int code, bool done) { on_finished(todo[j], code, done); };
-      report = run_local(list, lo, command, local_finished, stop);
-      for (auto& r : report.ran) r = todo[r];
-      for (auto& r : report.failed) r = todo[r];
-    }
-  }
+  const RunReport report = o.run ? run_cases(o, mpi.get(), cases.jobs, todo, exe, quiet, stop) : RunReport{};
   if (!root) return 0;
-  const double run_s = std::chrono::duration<double>(clock_type::now() - t0).count();
-  if (o.run && !todo.empty()) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "ran %zu cases in %.1f s (%zu failed)%s", report.ran.size(), run_s,
-                  report.failed.size(), report.interrupted ? ", interrupted" : "");
-    say(quiet, buf);
-  }
+  if (o.run && !todo.empty()) say_run_time(report, t0, quiet);
 
-  // Gather, post-process, plot.
-  std::vector<std::string> problems;
-  for (const Part& p : parts) {
-    std::vector<CaseJob> list;
-    for (std::size_t i : p.jobs) list.push_back(jobs[i]);
-    Tables t = gather_tables(*p.spec, list);
-    write_traced_table(t.results, p.dir / "results.csv");
-    write_traced_table(t.curves, p.dir / "curves.csv");
-    if (t.profiles.rows() > 0) {
-      write_traced_table(t.profiles, p.dir / "profiles.csv");
-    } else {
-      std::error_code ec;
-      fs::remove(p.dir / "profiles.csv", ec);  // not an earlier gather's, for cases since rerun
-    }
-    say(quiet, p.spec->name + ": " + std::to_string(t.results.rows()) + " points in " + (p.dir / "results.csv").string() +
-                   ", " + std::to_string(t.curves.rows()) + " rows in curves.csv" +
-                   (t.points_without_data.empty() ? "" : " (" + std::to_string(t.points_without_data.size()) + " points without a complete case)"));
-    if (report.interrupted) continue;
-    auto pp = post_process(p, jobs, exe, quiet);
-    problems.insert(problems.end(), pp.begin(), pp.end());
-  }
+  std::vector<std::string> problems = gather_and_post_process(cases, exe, quiet, report.interrupted);
   if (!report.interrupted && o.plot) {
-    std::vector<std::string> figs = spec.figures;
-    for (const auto& p : spec.parts) figs.insert(figs.end(), p.figures.begin(), p.figures.end());
-    if (!figs.empty()) {
-      PlotOptions po;
-      po.data = out;
-      po.scripts = o.figures;
-      PlotReport pr = plot_figures(figs, po);
-      for (const auto& n : pr.notes) say(quiet, "plot: " + n);
-      for (const auto& s : pr.skipped) say(quiet, "plot: skipped " + s);
-      for (const auto& f : pr.failed) problems.push_back("plot: " + f);
-      say(quiet, "plot: " + std::to_string(pr.drawn.size()) + " figures drawn in " + (out / "figures").string());
-    }
+    const std::vector<std::string> failed = plot_campaign(spec, out, o.figures, quiet);
+    problems.insert(problems.end(), failed.begin(), failed.end());
   }
-  for (const auto& pr : problems) std::fprintf(stderr, "hscell campaign: warning: %s\n", pr.c_str());
-  if (report.interrupted) {
-    std::fprintf(stderr, "hscell campaign: interrupted; run the same command again to finish the missing cases\n");
-    return 130;
-  }
-  return report.failed.empty() ? 0 : 1;
+  return warn_and_exit_code(problems, report);
 }
 
 }  // namespace hscell::campaign

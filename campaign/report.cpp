@@ -205,6 +205,103 @@ const char* kImageCheck =
     "var p=document.getElementById('image-check');p.textContent=ok==im.length?'All '+ok+' figures loaded.':"
     "(im.length-ok)+' of '+im.length+' figures did not load.';});</script>";
 
+// Links from the page to the files of the folder, relative to where the page is.
+struct PageLinks {
+  fs::path base;
+  std::string operator()(const fs::path& p) const { return href(fs::relative(fs::absolute(p), base)); }
+};
+
+// A folder without figures (a campaign run with --no-plot) gets them first: the page shows them.
+void draw_missing_figures(const ReportOptions& opts, const fs::path& figs, std::vector<std::string>& notes) {
+  if (!opts.draw || has_png(figs)) return;
+  PlotOptions po;
+  po.data = opts.data;
+  po.pdf = false;
+  po.scripts = opts.scripts;
+  const PlotReport pr = plot_figures({"all"}, po);
+  notes.push_back("drew " + std::to_string(pr.drawn.size()) + " figures into " + figs.string());
+  for (const auto& f : pr.failed) notes.push_back("figure failed: " + f);
+}
+
+// The page's head and opening paragraphs: the folder and the code its first group was run with.
+std::string page_head(const fs::path& data, const nlohmann::json& first) {
+  std::ostringstream h;
+  h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>hscell report: " << xml_escape(data.string())
+    << "</title><style>" << kStyle << "</style></head>\n<body>\n";
+  h << "<h1>Campaign report: " << xml_escape(data.filename().string()) << "</h1>\n";
+  h << "<p>Folder <code>" << xml_escape(fs::absolute(data).string()) << "</code>; hscell " << xml_escape(text_of(first, "hscell_version", "?"))
+    << ", commit <code>" << xml_escape(text_of(first, "git_commit", "unknown")) << "</code>. Units: lengths in d, forces in m g, stresses "
+       "in m g/d&sup2;; &plusmn; is one standard error over seeds. The study: <i>Janssen effect and the stability of quasi 2-D "
+       "sandpiles</i>.</p>\n<p id=\"image-check\">(figures not checked: the page's script did not run)</p>\n";
+  return h.str();
+}
+
+// The swept keys in the sweep's order: results.csv's, which campaign.json's (sorted) params are not.
+std::vector<std::string> swept_keys(const nlohmann::json& cases, const CsvTable& t) {
+  std::set<std::string> swept;
+  for (const auto& c : cases)
+    if (c.is_object() && c.contains("params") && c["params"].is_object())
+      for (const auto& [k, v] : c["params"].items()) swept.insert(k);
+  std::vector<std::string> keys;
+  for (const auto& c : t.columns())
+    if (swept.count(c)) keys.push_back(c);
+  return keys;
+}
+
+// A study's page shows each group's own figures under it; one group's page shows every figure.
+std::string figures_section(const Group& g, std::size_t n_groups, const fs::path& figs, const PageLinks& rel,
+                            std::size_t& shown) {
+  std::ostringstream h;
+  h << "<h3>Figures</h3>\n";
+  for (const auto& f : figure_defs()) {
+    if (f.group != g.name && n_groups > 1) continue;
+    const fs::path png = figs / (f.name + ".png");
+    if (!fs::exists(png)) continue;
+    ++shown;
+    h << "<figure><a href=\"" << rel(png) << "\"><img src=\"" << rel(png) << "\" alt=\"" << xml_escape(f.name) << "\"></a><figcaption>"
+      << xml_escape(f.name) << ": " << xml_escape(f.what) << "</figcaption></figure>\n";
+  }
+  return h.str();
+}
+
+std::string cases_section(const Group& g, const nlohmann::json& cases, const PageLinks& rel, std::size_t& listed) {
+  std::ostringstream h;
+  h << "<h3>Cases</h3>\n<ul>\n";
+  for (const auto& c : cases) {
+    const std::string folder = c.is_object() ? text_of(c, "folder") : "";
+    if (folder.empty()) continue;
+    const fs::path dir = g.dir / folder;
+    ++listed;
+    h << "<li><a href=\"" << rel(dir) << "/\">" << xml_escape(folder) << "</a>"
+      << (fs::exists(dir / "summary.json") ? " (<a href=\"" + rel(dir / "summary.json") + "\">summary.json</a>, <a href=\"" +
+                                                 rel(dir / "batches.csv") + "\">batches.csv</a>)"
+                                           : std::string(" (not run)"))
+      << "</li>\n";
+  }
+  h << "</ul>\n";
+  return h.str();
+}
+
+std::string group_section(const Group& g, std::size_t n_groups, const fs::path& figs, const PageLinks& rel,
+                          ReportResult& res) {
+  const nlohmann::json cj = read_json(g.dir / "campaign.json");
+  // A group still running has no results.csv yet: its cases are listed all the same.
+  const CsvTable t = fs::exists(g.dir / "results.csv") ? CsvTable::read(g.dir / "results.csv") : CsvTable({"point"});
+  const nlohmann::json cases = cj.contains("cases") && cj["cases"].is_array() ? cj["cases"] : nlohmann::json::array();
+  const std::vector<std::string> keys = swept_keys(cases, t);
+  ++res.groups;
+  std::ostringstream h;
+  h << "<h2 id=\"" << xml_escape(g.name) << "\">" << xml_escape(g.name) << "</h2>\n<p>Campaign file <code>" << xml_escape(text_of(cj, "file"))
+    << "</code>, scale " << xml_escape(text_of(cj, "scale")) << ", " << cases.size()
+    << " cases, results in <a href=\"" << rel(g.dir / "results.csv") << "\">results.csv</a>.</p>\n";
+  if (const std::string claim = study_claim(g.name); !claim.empty())
+    h << "<p class=\"claim\"><b>The study:</b> " << claim << "<br><b>Here:</b> " << found(t, keys) << ".</p>\n";
+  h << results_table(t, keys) << fits_section(g.dir, rel);
+  h << figures_section(g, n_groups, figs, rel, res.figures);
+  h << cases_section(g, cases, rel, res.cases);
+  return h.str();
+}
+
 }  // namespace
 
 ReportResult write_report(const ReportOptions& opts) {
@@ -216,72 +313,13 @@ ReportResult write_report(const ReportOptions& opts) {
   ReportResult res;
   res.file = opts.out.empty() ? opts.data / "report.html" : opts.out;
   const fs::path figs = opts.data / "figures";
-  if (opts.draw && !has_png(figs)) {
-    PlotOptions po;
-    po.data = opts.data;
-    po.pdf = false;
-    po.scripts = opts.scripts;
-    const PlotReport pr = plot_figures({"all"}, po);
-    res.notes.push_back("drew " + std::to_string(pr.drawn.size()) + " figures into " + figs.string());
-    for (const auto& f : pr.failed) res.notes.push_back("figure failed: " + f);
-  }
-  const fs::path base = fs::absolute(res.file).parent_path();
-  auto rel = [&](const fs::path& p) { return href(fs::relative(fs::absolute(p), base)); };
+  draw_missing_figures(opts, figs, res.notes);
+  const PageLinks rel{fs::absolute(res.file).parent_path()};
 
-  std::ostringstream h;
-  const nlohmann::json first = read_json(groups.front().dir / "campaign.json");
-  h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>hscell report: " << xml_escape(opts.data.string())
-    << "</title><style>" << kStyle << "</style></head>\n<body>\n";
-  h << "<h1>Campaign report: " << xml_escape(opts.data.filename().string()) << "</h1>\n";
-  h << "<p>Folder <code>" << xml_escape(fs::absolute(opts.data).string()) << "</code>; hscell " << xml_escape(text_of(first, "hscell_version", "?"))
-    << ", commit <code>" << xml_escape(text_of(first, "git_commit", "unknown")) << "</code>. Units: lengths in d, forces in m g, stresses "
-       "in m g/d&sup2;; &plusmn; is one standard error over seeds. The study: <i>Janssen effect and the stability of quasi 2-D "
-       "sandpiles</i>.</p>\n<p id=\"image-check\">(figures not checked: the page's script did not run)</p>\n";
-  for (const Group& g : groups) {
-    const nlohmann::json cj = read_json(g.dir / "campaign.json");
-    // A group still running has no results.csv yet: its cases are listed all the same.
-    const CsvTable t = fs::exists(g.dir / "results.csv") ? CsvTable::read(g.dir / "results.csv") : CsvTable({"point"});
-    const nlohmann::json cases = cj.contains("cases") && cj["cases"].is_array() ? cj["cases"] : nlohmann::json::array();
-    // The swept keys in the sweep's order: results.csv's, which campaign.json's (sorted) params are not.
-    std::set<std::string> swept;
-    for (const auto& c : cases)
-      if (c.is_object() && c.contains("params") && c["params"].is_object())
-        for (const auto& [k, v] : c["params"].items()) swept.insert(k);
-    std::vector<std::string> keys;
-    for (const auto& c : t.columns())
-      if (swept.count(c)) keys.push_back(c);
-    ++res.groups;
-    h << "<h2 id=\"" << xml_escape(g.name) << "\">" << xml_escape(g.name) << "</h2>\n<p>Campaign file <code>" << xml_escape(text_of(cj, "file"))
-      << "</code>, scale " << xml_escape(text_of(cj, "scale")) << ", " << cases.size()
-      << " cases, results in <a href=\"" << rel(g.dir / "results.csv") << "\">results.csv</a>.</p>\n";
-    if (const std::string claim = study_claim(g.name); !claim.empty())
-      h << "<p class=\"claim\"><b>The study:</b> " << claim << "<br><b>Here:</b> " << found(t, keys) << ".</p>\n";
-    h << results_table(t, keys) << fits_section(g.dir, rel);
-    h << "<h3>Figures</h3>\n";
-    for (const auto& f : figure_defs()) {
-      if (f.group != g.name && groups.size() > 1) continue;
-      const fs::path png = figs / (f.name + ".png");
-      if (!fs::exists(png)) continue;
-      ++res.figures;
-      h << "<figure><a href=\"" << rel(png) << "\"><img src=\"" << rel(png) << "\" alt=\"" << xml_escape(f.name) << "\"></a><figcaption>"
-        << xml_escape(f.name) << ": " << xml_escape(f.what) << "</figcaption></figure>\n";
-    }
-    h << "<h3>Cases</h3>\n<ul>\n";
-    for (const auto& c : cases) {
-      const std::string folder = c.is_object() ? text_of(c, "folder") : "";
-      if (folder.empty()) continue;
-      const fs::path dir = g.dir / folder;
-      ++res.cases;
-      h << "<li><a href=\"" << rel(dir) << "/\">" << xml_escape(folder) << "</a>"
-        << (fs::exists(dir / "summary.json") ? " (<a href=\"" + rel(dir / "summary.json") + "\">summary.json</a>, <a href=\"" +
-                                                   rel(dir / "batches.csv") + "\">batches.csv</a>)"
-                                             : std::string(" (not run)"))
-        << "</li>\n";
-    }
-    h << "</ul>\n";
-  }
-  h << kImageCheck << "\n</body></html>\n";
-  write_file_atomic(res.file, h.str());
+  std::string page = page_head(opts.data, read_json(groups.front().dir / "campaign.json"));
+  for (const Group& g : groups) page += group_section(g, groups.size(), figs, rel, res);
+  page += std::string(kImageCheck) + "\n</body></html>\n";
+  write_file_atomic(res.file, page);
   return res;
 }
 

@@ -45,6 +45,8 @@ CaseCommand hscell_run_command(const fs::path& hscell_exe);
 pid_t spawn(const std::vector<std::string>& argv, const fs::path& log);
 // Waits for the child; its exit code, 128 + signal when killed.
 int wait_child(pid_t pid);
+// The exit code of a child that waitpid reported ended (`status` as waitpid wrote it).
+int exit_code_of(int status);
 
 // What happened to the cases a run was given.
 struct RunReport {

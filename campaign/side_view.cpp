@@ -75,60 +75,74 @@ struct Frame {
   double p95 = 0, xmax = 0, zmax = 0;
 };
 
-Frame side_frame(const fs::path& dump, int batch) {
-  const std::string stem = dump.stem().string();
+using Grains = std::map<long, Grain>;  // by id
+using Chain = std::array<double, 5>;   // x1 z1 x2 z2 f
+
+Grains read_grains(const fs::path& dump) {
   const DumpRows atoms = read_dump_rows(dump);
   atoms.require(dump, {"id", "x", "y", "z", "radius", "fixed"});
-  std::map<long, Grain> grains;
+  Grains grains;
   for (std::size_t k = 0; k < atoms.rows.size(); ++k)
     grains[std::lround(atoms.at(k, "id"))] = {atoms.at(k, "x"), atoms.at(k, "y"), atoms.at(k, "z"), atoms.at(k, "radius"),
                                               atoms.at(k, "fixed") != 0.0};
-  Frame f;
-  f.batch = batch;
-  std::vector<std::array<double, 5>> strong;
-  const fs::path pairs = dump.parent_path() / (stem + "_contacts.dump");
-  const fs::path walls = dump.parent_path() / (stem + "_wall_contacts.dump");
-  auto force = [](const DumpRows& d, std::size_t k) {
-    return std::array<double, 3>{d.at(k, "fnx") + d.at(k, "ftx"), d.at(k, "fny") + d.at(k, "fty"), d.at(k, "fnz") + d.at(k, "ftz")};
-  };
-  auto add = [](Grain& gr, double px, double py, double pz, const std::array<double, 3>& fc, double sign) {
-    gr.virial += sign * ((gr.x - px) * fc[0] + (gr.y - py) * fc[1] + (gr.z - pz) * fc[2]);
-  };
+  return grains;
+}
+
+void require_contact_dumps(const fs::path& pairs, const fs::path& walls) {
   for (const fs::path& need : {pairs, walls})
     if (!fs::exists(need))
       throw_input_error(need.string(), "is missing: the side view needs each snapshot's contacts (hscell writes them with "
                                        "output.snapshot_every since 2026-12-17; run the pour again)");
-  auto require_forces = [](const DumpRows& d, const fs::path& f) {
-    d.require(f, {"x", "y", "z", "fn", "fnx", "fny", "fnz", "ftx", "fty", "ftz"});
-  };
-  {
-    const DumpRows c = read_dump_rows(pairs);
-    c.require(pairs, {"id1", "id2"});
-    require_forces(c, pairs);
-    double sum = 0;
-    for (std::size_t k = 0; k < c.rows.size(); ++k) sum += std::abs(c.at(k, "fn"));
-    const double mean = c.rows.empty() ? 1.0 : sum / static_cast<double>(c.rows.size());
-    for (std::size_t k = 0; k < c.rows.size(); ++k) {
-      auto a = grains.find(std::lround(c.at(k, "id1"))), b = grains.find(std::lround(c.at(k, "id2")));
-      if (a == grains.end() || b == grains.end()) throw_input_error(pairs.string(), "names a grain that " + dump.string() + " does not hold");
-      const auto fc = force(c, k);  // on id1; id2 feels -fc
-      const double px = c.at(k, "x"), py = c.at(k, "y"), pz = c.at(k, "z");
-      add(a->second, px, py, pz, fc, 1.0);
-      add(b->second, px, py, pz, fc, -1.0);
-      const double rel = std::abs(c.at(k, "fn")) / mean;
-      if (rel > 1.0) strong.push_back({a->second.x, a->second.z, b->second.x, b->second.z, rel});
-    }
+}
+
+void require_forces(const DumpRows& d, const fs::path& f) {
+  d.require(f, {"x", "y", "z", "fn", "fnx", "fny", "fnz", "ftx", "fty", "ftz"});
+}
+
+// The contact's whole force, normal and tangential.
+std::array<double, 3> contact_force(const DumpRows& d, std::size_t k) {
+  return {d.at(k, "fnx") + d.at(k, "ftx"), d.at(k, "fny") + d.at(k, "fty"), d.at(k, "fnz") + d.at(k, "ftz")};
+}
+
+void add_virial(Grain& gr, double px, double py, double pz, const std::array<double, 3>& fc, double sign) {
+  gr.virial += sign * ((gr.x - px) * fc[0] + (gr.y - py) * fc[1] + (gr.z - pz) * fc[2]);
+}
+
+// Adds the grain pairs' contacts to both grains' virials; the chains are the pairs above the mean |fn|.
+std::vector<Chain> add_pair_contacts(const fs::path& pairs, const fs::path& dump, Grains& grains) {
+  const DumpRows c = read_dump_rows(pairs);
+  c.require(pairs, {"id1", "id2"});
+  require_forces(c, pairs);
+  double sum = 0;
+  for (std::size_t k = 0; k < c.rows.size(); ++k) sum += std::abs(c.at(k, "fn"));
+  const double mean = c.rows.empty() ? 1.0 : sum / static_cast<double>(c.rows.size());
+  std::vector<Chain> strong;
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    auto a = grains.find(std::lround(c.at(k, "id1"))), b = grains.find(std::lround(c.at(k, "id2")));
+    if (a == grains.end() || b == grains.end()) throw_input_error(pairs.string(), "names a grain that " + dump.string() + " does not hold");
+    const auto fc = contact_force(c, k);  // on id1; id2 feels -fc
+    const double px = c.at(k, "x"), py = c.at(k, "y"), pz = c.at(k, "z");
+    add_virial(a->second, px, py, pz, fc, 1.0);
+    add_virial(b->second, px, py, pz, fc, -1.0);
+    const double rel = std::abs(c.at(k, "fn")) / mean;
+    if (rel > 1.0) strong.push_back({a->second.x, a->second.z, b->second.x, b->second.z, rel});
   }
-  {
-    const DumpRows c = read_dump_rows(walls);
-    c.require(walls, {"id"});
-    require_forces(c, walls);
-    for (std::size_t k = 0; k < c.rows.size(); ++k) {
-      auto a = grains.find(std::lround(c.at(k, "id")));
-      if (a == grains.end()) throw_input_error(walls.string(), "names a grain that " + dump.string() + " does not hold");
-      add(a->second, c.at(k, "x"), c.at(k, "y"), c.at(k, "z"), force(c, k), 1.0);
-    }
+  return strong;
+}
+
+void add_wall_contacts(const fs::path& walls, const fs::path& dump, Grains& grains) {
+  const DumpRows c = read_dump_rows(walls);
+  c.require(walls, {"id"});
+  require_forces(c, walls);
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    auto a = grains.find(std::lround(c.at(k, "id")));
+    if (a == grains.end()) throw_input_error(walls.string(), "names a grain that " + dump.string() + " does not hold");
+    add_virial(a->second, c.at(k, "x"), c.at(k, "y"), c.at(k, "z"), contact_force(c, k), 1.0);
   }
+}
+
+// The frame's grains text with their pressures, its moving grains' count, extent and 95th percentile pressure.
+void add_grains(const fs::path& dump, const Grains& grains, Frame& f) {
   std::vector<const Grain*> order;
   for (const auto& [id, gr] : grains) order.push_back(&gr);
   std::stable_sort(order.begin(), order.end(), [](const Grain* a, const Grain* b) { return a->y > b->y; });
@@ -145,15 +159,32 @@ Frame side_frame(const fs::path& dump, int batch) {
     f.zmax = std::max(f.zmax, gr->z + gr->r);
   }
   f.grains = out.str();
-  std::ostringstream ch;
-  ch << "# x1 z1 x2 z2 f   (f = |fn| / mean |fn|, the pairs above the mean)\n";
-  for (const auto& s : strong) ch << g(s[0]) << ' ' << g(s[1]) << ' ' << g(s[2]) << ' ' << g(s[3]) << ' ' << g(s[4]) << '\n';
-  // gnuplot wants a row to read: one that no class of side_frame.gp draws (f = 0).
-  f.chains = strong.empty() ? ch.str() + "0 0 0 0 0\n" : ch.str();
   if (!ps.empty()) {
     std::sort(ps.begin(), ps.end());
     f.p95 = ps[static_cast<std::size_t>(0.95 * static_cast<double>(ps.size() - 1))];
   }
+}
+
+std::string chains_text(const std::vector<Chain>& strong) {
+  std::ostringstream ch;
+  ch << "# x1 z1 x2 z2 f   (f = |fn| / mean |fn|, the pairs above the mean)\n";
+  for (const auto& s : strong) ch << g(s[0]) << ' ' << g(s[1]) << ' ' << g(s[2]) << ' ' << g(s[3]) << ' ' << g(s[4]) << '\n';
+  // gnuplot wants a row to read: one that no class of side_frame.gp draws (f = 0).
+  return strong.empty() ? ch.str() + "0 0 0 0 0\n" : ch.str();
+}
+
+Frame side_frame(const fs::path& dump, int batch) {
+  const std::string stem = dump.stem().string();
+  Grains grains = read_grains(dump);
+  Frame f;
+  f.batch = batch;
+  const fs::path pairs = dump.parent_path() / (stem + "_contacts.dump");
+  const fs::path walls = dump.parent_path() / (stem + "_wall_contacts.dump");
+  require_contact_dumps(pairs, walls);
+  const std::vector<Chain> strong = add_pair_contacts(pairs, dump, grains);
+  add_wall_contacts(walls, dump, grains);
+  add_grains(dump, grains, f);
+  f.chains = chains_text(strong);
   return f;
 }
 
