@@ -70,104 +70,143 @@ void pair_kernel_scalar(Particles& p, NeighborList& nl, const ContactParams& prm
   });
 }
 
-// A step with friction, in two passes per thread: find the pairs in contact (and clear the
-// others), then run the branch-free law over that compact list, a loop the compiler vectorises.
-// Part `me` of `team`; the arrays are this function's locals, which no store can alias (a
-// lambda's captures can be, by the byte stores to `touch`: 10% slower, measured).
-template <class E>
-void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
-                          PairForceBuffer& buf, std::size_t me, std::size_t team) {
-  const std::uint32_t* partner = nl.partner().data();
-  const std::uint32_t* owner = nl.owner().data();
-  static_assert(E::kHistoryWidth == 1, "the block loop stages one history vector per contact");
-  Vec3* shear = nl.history().data();
-  std::uint8_t* touch = nl.touching().data();
-  Vec3* force = buf.force.data();
-  Vec3* torque = buf.torque.data();
-  const Vec3* x = p.x.data();
-  const Vec3* v = p.v.data();
-  const Vec3* w = p.omega.data();
-  const double* rad = p.radius.data();
-  const double* mass = p.mass.data();
-  const std::uint8_t* fixed = p.fixed.data();
-  Vec3* f = p.f.data();
-  Vec3* t = p.torque.data();
-  const double dt = ctx.dt;
-  {
-    std::vector<std::uint32_t>& contacts = buf.contacts[me];
-    contacts.clear();
-    ContactBlock& blk = *buf.blocks[me];
-    // Each thread a run of owners with an equal share of the pairs (results do not depend on
-    // the split: every pair is computed alone and summed onto its owner in pair order).
-    const ParticleRange range = particle_range(nl.offsets(), ctx.active, me, team);
-    for (std::size_t a = range.lo; a < range.hi; ++a) {
-      const std::size_t i = range[a];
-      const Vec3 xi = x[i];
-      const double ri = rad[i];
-      f[i] = {};
-      t[i] = {};
-      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
-        const std::uint32_t j = partner[k];
-        const double dx = xi.x - x[j].x, dy = xi.y - x[j].y, dz = xi.z - x[j].z;
-        const double radsum = ri + rad[j];
-        if (dx * dx + dy * dy + dz * dz < radsum * radsum) {
-          touch[k] = 1;
-          contacts.push_back(k);
-        } else {
-          touch[k] = 0;
-          shear[k] = {};
-          force[k] = {};
-          torque[k] = {};
-        }
-      }
-    }
-    // The law runs over blocks of contacts staged as structure of arrays: gathering by index is
-    // slow (and not generated) on this CPU, contiguous lanes are not.
-    const std::size_t nc = contacts.size();
-    for (std::size_t b0 = 0; b0 < nc; b0 += ContactBlock::kSize) {
-      const std::size_t nb = std::min(ContactBlock::kSize, nc - b0);
-      for (std::size_t m = 0; m < nb; ++m) {
-        const std::uint32_t k = contacts[b0 + m];
-        const std::uint32_t i = owner[k], j = partner[k];
-        const double ri = rad[i], rj = rad[j];
-        blk.dx[m] = x[i].x - x[j].x;
-        blk.dy[m] = x[i].y - x[j].y;
-        blk.dz[m] = x[i].z - x[j].z;
-        blk.ri[m] = ri;
-        blk.rj[m] = rj;
-        blk.vx[m] = v[i].x - v[j].x;
-        blk.vy[m] = v[i].y - v[j].y;
-        blk.vz[m] = v[i].z - v[j].z;
-        blk.wx[m] = w[i].x * ri + w[j].x * rj;
-        blk.wy[m] = w[i].y * ri + w[j].y * rj;
-        blk.wz[m] = w[i].z * ri + w[j].z * rj;
-        const double mi = mass[i], mj = mass[j];
-        blk.meff[m] = fixed[i] ? mj : fixed[j] ? mi : mi * mj / (mi + mj);
-        blk.ux[m] = shear[k].x;
-        blk.uy[m] = shear[k].y;
-        blk.uz[m] = shear[k].z;
-      }
-#pragma omp simd
-      for (std::size_t m = 0; m < nb; ++m) {
-        const double rsq = blk.dx[m] * blk.dx[m] + blk.dy[m] * blk.dy[m] + blk.dz[m] * blk.dz[m];
-        const double radsum = blk.ri[m] + blk.rj[m];
-        E::advance_lane(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], rsq, radsum, blk.ri[m] * blk.rj[m] / radsum,
-                        blk.vx[m], blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], blk.meff[m], blk.ux[m],
-                        blk.uy[m], blk.uz[m], blk.fx[m], blk.fy[m], blk.fz[m], blk.tx[m], blk.ty[m], blk.tz[m]);
-      }
-      // Each pair's owner was handled by this thread, so its sums are this thread's to write;
-      // contacts come in pair order, the order of the owner's own list.
-      for (std::size_t m = 0; m < nb; ++m) {
-        const std::uint32_t k = contacts[b0 + m];
-        const std::uint32_t i = owner[k];
-        shear[k] = {blk.ux[m], blk.uy[m], blk.uz[m]};
-        force[k] = {blk.fx[m], blk.fy[m], blk.fz[m]};
-        torque[k] = {blk.tx[m], blk.ty[m], blk.tz[m]};
-        f[i] += force[k];
-        t[i] += torque[k];
+// The arrays of a frictional step, as raw pointers: each stage copies them into locals, which no
+// store can alias (a lambda's captures can be, by the byte stores to `touch`: 10% slower, measured).
+struct StepArrays {
+  const std::uint32_t* partner;
+  const std::uint32_t* owner;
+  Vec3* shear;
+  std::uint8_t* touch;
+  Vec3* force;
+  Vec3* torque;
+  const Vec3* x;
+  const Vec3* v;
+  const Vec3* w;
+  const double* rad;
+  const double* mass;
+  const std::uint8_t* fixed;
+  Vec3* f;
+  Vec3* t;
+};
+
+StepArrays step_arrays(Particles& p, NeighborList& nl, PairForceBuffer& buf) {
+  return {nl.partner().data(), nl.owner().data(), nl.history().data(), nl.touching().data(), buf.force.data(),
+          buf.torque.data(), p.x.data(), p.v.data(), p.omega.data(), p.radius.data(), p.mass.data(), p.fixed.data(),
+          p.f.data(), p.torque.data()};
+}
+
+// The first pass: the pairs of the owners in `range` that touch, in pair order; the others'
+// history and forces cleared, and the owners' sums zeroed.
+void list_contacts(const StepArrays& arr, const NeighborList& nl, const ParticleRange& range,
+                   std::vector<std::uint32_t>& contacts) {
+  const std::uint32_t* partner = arr.partner;
+  Vec3* shear = arr.shear;
+  std::uint8_t* touch = arr.touch;
+  Vec3* force = arr.force;
+  Vec3* torque = arr.torque;
+  const Vec3* x = arr.x;
+  const double* rad = arr.rad;
+  Vec3* f = arr.f;
+  Vec3* t = arr.t;
+  contacts.clear();
+  for (std::size_t a = range.lo; a < range.hi; ++a) {
+    const std::size_t i = range[a];
+    const Vec3 xi = x[i];
+    const double ri = rad[i];
+    f[i] = {};
+    t[i] = {};
+    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::uint32_t j = partner[k];
+      const double dx = xi.x - x[j].x, dy = xi.y - x[j].y, dz = xi.z - x[j].z;
+      const double radsum = ri + rad[j];
+      if (dx * dx + dy * dy + dz * dz < radsum * radsum) {
+        touch[k] = 1;
+        contacts.push_back(k);
+      } else {
+        touch[k] = 0;
+        shear[k] = {};
+        force[k] = {};
+        torque[k] = {};
       }
     }
   }
+}
+
+// The second pass: the branch-free law over blocks of contacts staged as structure of arrays
+// (gathering by index is slow, and not generated, on this CPU; contiguous lanes are not), each
+// contact's force summed onto its owner.
+template <class E>
+void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double dt,
+                       const std::vector<std::uint32_t>& contacts, ContactBlock& blk) {
+  static_assert(E::kHistoryWidth == 1, "the block loop stages one history vector per contact");
+  const std::uint32_t* partner = arr.partner;
+  const std::uint32_t* owner = arr.owner;
+  Vec3* shear = arr.shear;
+  Vec3* force = arr.force;
+  Vec3* torque = arr.torque;
+  const Vec3* x = arr.x;
+  const Vec3* v = arr.v;
+  const Vec3* w = arr.w;
+  const double* rad = arr.rad;
+  const double* mass = arr.mass;
+  const std::uint8_t* fixed = arr.fixed;
+  Vec3* f = arr.f;
+  Vec3* t = arr.t;
+  const std::size_t nc = contacts.size();
+  for (std::size_t b0 = 0; b0 < nc; b0 += ContactBlock::kSize) {
+    const std::size_t nb = std::min(ContactBlock::kSize, nc - b0);
+    for (std::size_t m = 0; m < nb; ++m) {
+      const std::uint32_t k = contacts[b0 + m];
+      const std::uint32_t i = owner[k], j = partner[k];
+      const double ri = rad[i], rj = rad[j];
+      blk.dx[m] = x[i].x - x[j].x;
+      blk.dy[m] = x[i].y - x[j].y;
+      blk.dz[m] = x[i].z - x[j].z;
+      blk.ri[m] = ri;
+      blk.rj[m] = rj;
+      blk.vx[m] = v[i].x - v[j].x;
+      blk.vy[m] = v[i].y - v[j].y;
+      blk.vz[m] = v[i].z - v[j].z;
+      blk.wx[m] = w[i].x * ri + w[j].x * rj;
+      blk.wy[m] = w[i].y * ri + w[j].y * rj;
+      blk.wz[m] = w[i].z * ri + w[j].z * rj;
+      const double mi = mass[i], mj = mass[j];
+      blk.meff[m] = fixed[i] ? mj : fixed[j] ? mi : mi * mj / (mi + mj);
+      blk.ux[m] = shear[k].x;
+      blk.uy[m] = shear[k].y;
+      blk.uz[m] = shear[k].z;
+    }
+#pragma omp simd
+    for (std::size_t m = 0; m < nb; ++m) {
+      const double rsq = blk.dx[m] * blk.dx[m] + blk.dy[m] * blk.dy[m] + blk.dz[m] * blk.dz[m];
+      const double radsum = blk.ri[m] + blk.rj[m];
+      E::advance_lane(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], rsq, radsum, blk.ri[m] * blk.rj[m] / radsum, blk.vx[m],
+                      blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], blk.meff[m], blk.ux[m], blk.uy[m],
+                      blk.uz[m], blk.fx[m], blk.fy[m], blk.fz[m], blk.tx[m], blk.ty[m], blk.tz[m]);
+    }
+    // Each pair's owner was handled by this thread, so its sums are this thread's to write;
+    // contacts come in pair order, the order of the owner's own list.
+    for (std::size_t m = 0; m < nb; ++m) {
+      const std::uint32_t k = contacts[b0 + m];
+      const std::uint32_t i = owner[k];
+      shear[k] = {blk.ux[m], blk.uy[m], blk.uz[m]};
+      force[k] = {blk.fx[m], blk.fy[m], blk.fz[m]};
+      torque[k] = {blk.tx[m], blk.ty[m], blk.tz[m]};
+      f[i] += force[k];
+      t[i] += torque[k];
+    }
+  }
+}
+
+// A step with friction, part `me` of `team`: each thread a run of owners with an equal share of
+// the pairs (results do not depend on the split: every pair is computed alone and summed onto its
+// owner in pair order).
+template <class E>
+void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
+                          PairForceBuffer& buf, std::size_t me, std::size_t team) {
+  const StepArrays arr = step_arrays(p, nl, buf);
+  list_contacts(arr, nl, particle_range(nl.offsets(), ctx.active, me, team), buf.contacts[me]);
+  law_over_contacts<E>(arr, prm, ctx.dt, buf.contacts[me], *buf.blocks[me]);
 }
 
 template <class E>

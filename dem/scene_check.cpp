@@ -142,8 +142,9 @@ double shortest_contact_time(const Scene& s) {
   return std::min(tc(s.contact.kn, 0.5 * m.min_mass, s.contact.gamma_n), tc(s.wall.kn, m.min_mass, s.wall.gamma_n));
 }
 
-std::vector<std::string> validate_scene(const Scene& s) {
-  std::vector<std::string> warnings;
+namespace {
+
+void check_contacts_run_and_outputs(const Scene& s) {
   check_contact("contact", s.contact);
   check_contact("wall", s.wall);
   positive("run.dt", s.run.dt);
@@ -176,7 +177,9 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (s.output.field_grid > 2.0 * s.output.field_width)
     bad("output.field_grid", num(s.output.field_grid) + " is more than twice output.field_width = " +
                                  num(s.output.field_width) + ": the grid would not resolve the kernel");
+}
 
+void check_sleep(const Scene& s) {
   if (s.sleep.enabled) {
     if (s.run.integrator != IntegratorKind::verlet) bad("sleep.enabled", "sleeping grains need run.integrator = verlet");
     if (!(norm(s.gravity) > 0)) bad("sleep.enabled", "sleeping grains need gravity (their thresholds are in m g)");
@@ -187,7 +190,10 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (!(s.sleep.wake_force > s.sleep.force) || !std::isfinite(s.sleep.wake_force))
     bad("sleep.wake_force", "must be larger than sleep.force = " + num(s.sleep.force) + " (or grains wake as they fall asleep), is " +
                                 num(s.sleep.wake_force));
+}
 
+// The time step against the stability bounds: refused above them, warned near them.
+void check_time_step(const Scene& s, std::vector<std::string>& warnings) {
   // Masses and sizes first: the stability limit below depends on them.
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
     positive("particle[" + std::to_string(i) + "].diameter", s.particles[i].diameter);
@@ -218,64 +224,76 @@ std::vector<std::string> validate_scene(const Scene& s) {
   if (s.run.dt > dt_packing)
     warnings.push_back("run.dt = " + above_packing +
                        ": a dense pile may chatter or be stopped by the watchdog (README, numerical stability)");
+}
 
-  if (s.protocol == Protocol::pour) {
+void check_pour(const Scene& s) {
+  positive("cell.w", s.cell.w);
+  positive("cell.length", s.cell.length);
+  positive("cell.height", s.cell.height);
+  if (s.cell.w <= 1.0) bad("cell.w", num(s.cell.w) + " is not wider than a grain (diameter 1)");
+  if (s.pour.grains <= 0) bad("pour.grains", "must be positive");
+  if (s.pour.batch <= 0) bad("pour.batch", "must be positive");
+  positive("pour.settle_ke", s.pour.settle_ke);
+  non_negative("pour.min_settle_time", s.pour.min_settle_time);
+  positive("pour.max_batch_time", s.pour.max_batch_time);
+  positive("pour.release_gap", s.pour.release_gap);
+  positive("pour.measure_window", s.pour.measure_window);
+  positive("pour.roller_distance", s.pour.roller_distance);
+  non_negative("pour.interval", s.pour.interval);
+  if (s.pour.box_length < 1.5 || s.pour.box_length > s.cell.length)
+    bad("pour.box_length", num(s.pour.box_length) + " must hold a grain and fit in the cell (1.5 to cell.length)");
+  // Streams a pour does not write are refused, not ignored (a user would wait for them).
+  if (s.output.trajectory_every > 0)
+    bad("output.trajectory_every", "a pour (protocol = \"pour\") writes no trajectory; it writes particle snapshots "
+                                   "every output.snapshot_every batches, or run its final.data with protocol = \"free\"");
+  if (s.output.walls_every > 0)
+    bad("output.walls_every", "a pour (protocol = \"pour\") writes no walls.csv; its wall forces at rest are the "
+                              "F_b, F_v, F_s columns of batches.csv, or run its final.data with protocol = \"free\"");
+  if (!(s.pour.max_lost_share >= 0.0 && s.pour.max_lost_share <= 1.0))
+    bad("pour.max_lost_share", "must be a share between 0 and 1, is " + num(s.pour.max_lost_share));
+  if (const double shortest = shortest_cell_for(s); s.cell.length < shortest)
+    bad("cell.length", num(s.cell.length) + " cannot hold pour.grains = " + std::to_string(s.pour.grains) + " in cell.w = " +
+                           num(s.cell.w) + ": even a heap as steep (35 deg) and dense (packing fraction 0.64) as spheres get "
+                           "reaches " + num(shortest) + " from the spacer; make cell.length at least that or pour fewer grains");
+  if (!s.particles.empty()) bad("particle", "explicit particles need protocol = \"free\"");
+  if (!(s.gravity.z < 0.0)) bad("gravity", "a pour needs gravity pointing down (negative z)");
+  if (s.pour.release == ReleaseMode::top && s.cell.height < 6.0) bad("cell.height", "too low to hold the release box");
+  non_negative("pour.box_height", s.pour.box_height);
+  if (s.pour.release == ReleaseMode::box) {
+    if (s.pour.box_height > 0 && s.pour.box_height < 2.0)
+      bad("pour.box_height", num(s.pour.box_height) + " cannot hold a grain: 0 (as tall as a batch needs) or at least 2");
+    const ReleaseBox box = release_box_footprint(s);
+    const double tall = s.pour.box_height > 0 ? s.pour.box_height : fill_height(box, static_cast<int>(std::min<std::int64_t>(s.pour.batch, s.pour.grains)), 1.0) + 1.0;
+    const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
+    if (s.cell.height - tall < floor + 2.0)
+      bad("cell.height", num(s.cell.height) + " leaves no room below a release box " + num(tall) +
+                             " tall (pour.release = box hangs the box from cell.height)");
+  }
+}
+
+void check_free_run(const Scene& s) {
+  if (s.cell.named) {
     positive("cell.w", s.cell.w);
     positive("cell.length", s.cell.length);
-    positive("cell.height", s.cell.height);
-    if (s.cell.w <= 1.0) bad("cell.w", num(s.cell.w) + " is not wider than a grain (diameter 1)");
-    if (s.pour.grains <= 0) bad("pour.grains", "must be positive");
-    if (s.pour.batch <= 0) bad("pour.batch", "must be positive");
-    positive("pour.settle_ke", s.pour.settle_ke);
-    non_negative("pour.min_settle_time", s.pour.min_settle_time);
-    positive("pour.max_batch_time", s.pour.max_batch_time);
-    positive("pour.release_gap", s.pour.release_gap);
-    positive("pour.measure_window", s.pour.measure_window);
-    positive("pour.roller_distance", s.pour.roller_distance);
-    non_negative("pour.interval", s.pour.interval);
-    if (s.pour.box_length < 1.5 || s.pour.box_length > s.cell.length)
-      bad("pour.box_length", num(s.pour.box_length) + " must hold a grain and fit in the cell (1.5 to cell.length)");
-    // Streams a pour does not write are refused, not ignored (a user would wait for them).
-    if (s.output.trajectory_every > 0)
-      bad("output.trajectory_every", "a pour (protocol = \"pour\") writes no trajectory; it writes particle snapshots "
-                                     "every output.snapshot_every batches, or run its final.data with protocol = \"free\"");
-    if (s.output.walls_every > 0)
-      bad("output.walls_every", "a pour (protocol = \"pour\") writes no walls.csv; its wall forces at rest are the "
-                                "F_b, F_v, F_s columns of batches.csv, or run its final.data with protocol = \"free\"");
-    if (!(s.pour.max_lost_share >= 0.0 && s.pour.max_lost_share <= 1.0))
-      bad("pour.max_lost_share", "must be a share between 0 and 1, is " + num(s.pour.max_lost_share));
-    if (const double shortest = shortest_cell_for(s); s.cell.length < shortest)
-      bad("cell.length", num(s.cell.length) + " cannot hold pour.grains = " + std::to_string(s.pour.grains) + " in cell.w = " +
-                             num(s.cell.w) + ": even a heap as steep (35 deg) and dense (packing fraction 0.64) as spheres get "
-                             "reaches " + num(shortest) + " from the spacer; make cell.length at least that or pour fewer grains");
-    if (!s.particles.empty()) bad("particle", "explicit particles need protocol = \"free\"");
-    if (!(s.gravity.z < 0.0)) bad("gravity", "a pour needs gravity pointing down (negative z)");
-    if (s.pour.release == ReleaseMode::top && s.cell.height < 6.0) bad("cell.height", "too low to hold the release box");
-    non_negative("pour.box_height", s.pour.box_height);
-    if (s.pour.release == ReleaseMode::box) {
-      if (s.pour.box_height > 0 && s.pour.box_height < 2.0)
-        bad("pour.box_height", num(s.pour.box_height) + " cannot hold a grain: 0 (as tall as a batch needs) or at least 2");
-      const ReleaseBox box = release_box_footprint(s);
-      const double tall = s.pour.box_height > 0 ? s.pour.box_height : fill_height(box, static_cast<int>(std::min<std::int64_t>(s.pour.batch, s.pour.grains)), 1.0) + 1.0;
-      const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
-      if (s.cell.height - tall < floor + 2.0)
-        bad("cell.height", num(s.cell.height) + " leaves no room below a release box " + num(tall) +
-                               " tall (pour.release = box hangs the box from cell.height)");
-    }
-  } else {
-    if (s.cell.named) {
-      positive("cell.w", s.cell.w);
-      positive("cell.length", s.cell.length);
-    }
-    positive("run.duration", s.run.duration);
-    if (s.output.snapshot_every > 0)
-      bad("output.snapshot_every", "counts batches, which a free run (protocol = \"free\") has none of; use "
-                                   "output.trajectory_every (steps) and final.data");
-    if (s.output.field_every > 0)
-      bad("output.field_every", "counts batches, which a free run (protocol = \"free\") has none of");
-    if (s.particles.empty() && s.particles_from.empty()) bad("particle", "a free run needs particles ([[particle]] or particles.from)");
   }
+  positive("run.duration", s.run.duration);
+  if (s.output.snapshot_every > 0)
+    bad("output.snapshot_every", "counts batches, which a free run (protocol = \"free\") has none of; use "
+                                 "output.trajectory_every (steps) and final.data");
+  if (s.output.field_every > 0)
+    bad("output.field_every", "counts batches, which a free run (protocol = \"free\") has none of");
+  if (s.particles.empty() && s.particles_from.empty()) bad("particle", "a free run needs particles ([[particle]] or particles.from)");
+}
 
+}  // namespace
+
+std::vector<std::string> validate_scene(const Scene& s) {
+  std::vector<std::string> warnings;
+  check_contacts_run_and_outputs(s);
+  check_sleep(s);
+  check_time_step(s, warnings);
+  if (s.protocol == Protocol::pour) check_pour(s);
+  else check_free_run(s);
   for (std::size_t i = 0; i < s.planes.size(); ++i) {
     const PlaneSpec& pl = s.planes[i];
     if (norm(pl.normal) < 1e-12) bad("plane[" + std::to_string(i) + "].normal", "must not be zero");

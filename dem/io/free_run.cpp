@@ -74,6 +74,65 @@ WatchdogLimits limits_of_start(const World& world, const Scene& s) {
   return limits;
 }
 
+// The streams a free run writes as it goes, started fresh or continued where a checkpoint left
+// them.
+struct FreeRunStreams {
+  std::optional<FrameSeries> frames;
+  std::optional<TrajectoryWriter> traj;
+  std::optional<WallsWriter> walls;
+
+  FreeRunStreams(const Scene& s, const std::filesystem::path& dir, World& world, const FreeRunProgress* resumed) {
+    if (writes_frames(s))
+      frames.emplace(dir, s, world, resumed ? std::optional<std::uint64_t>(world.steps()) : std::nullopt);
+    auto from = [&](std::uint64_t bytes) { return resumed ? std::optional<std::uint64_t>(bytes) : std::nullopt; };
+    if (s.output.trajectory_every > 0)
+      traj.emplace(dir / "trajectory.csv", s.output.trajectory_ids, from(resumed ? resumed->trajectory_bytes : 0));
+    if (s.output.walls_every > 0) walls.emplace(dir / "walls.csv", from(resumed ? resumed->walls_bytes : 0));
+  }
+  void after_step(const World& world, const Scene& s, std::uint64_t n) {
+    if (traj && n % s.output.trajectory_every == 0) traj->write(world);
+    if (walls && n % s.output.walls_every == 0) walls->write(world);
+    if (frames) frames->after_step(world);
+  }
+  // Flushed to disk, with the lengths a checkpoint records.
+  void sync(FreeRunProgress& at) {
+    if (traj) at.trajectory_bytes = traj->sync();
+    if (walls) at.walls_bytes = walls->sync();
+    if (frames) frames->sync();
+  }
+  void finish() {
+    if (traj) traj->finish();
+    if (walls) walls->finish();
+    if (frames) frames->finish();
+  }
+};
+
+// When the loop writes a checkpoint. One costs about 6 ns per grain (an image of the world, its
+// checksum, fsync): at every tenth of a run of a few seconds that was a fifth of the loop
+// (bench/README.md). At a tenth one is written only if the loop has run kCheckpointCostShare
+// times its cost since the last (at most 2% of the run); every `every_seconds` in any case.
+struct CheckpointPacer {
+  double every_seconds;
+  std::uint64_t tenth;
+  double last_at = 0.0, last_cost = 0.0;  // loop seconds
+
+  bool due(std::uint64_t n, double now) const {
+    const double since = now - last_at;
+    return since >= every_seconds || (n % tenth == 0 && since >= kCheckpointCostShare * last_cost);
+  }
+};
+
+nlohmann::json free_run_summary(const World& world, const Scene& s, double wall_time_s, bool interrupted) {
+  nlohmann::json j = engine_summary(world, wall_time_s);
+  j["protocol"] = "free";
+  j["N"] = world.particles().size();
+  j["ke_per_grain"] = world.particles().size() ? world.kinetic_energy() / world.particles().size() : 0.0;
+  j["interrupted"] = interrupted;
+  j["grains_lost"] = 0;
+  j.update(provenance_fields(s));
+  return j;
+}
+
 }  // namespace
 
 void check_free_run_outputs(const Scene& s, const std::filesystem::path& dir, const FreeRunProgress& at) {
@@ -88,48 +147,30 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
   const bool resumed = checkpoints.resume && std::filesystem::exists(ck_path);
   if (resumed) {
     at = read_checkpoint(ck_path, s, world);
+    check_free_run_outputs(s, dir, at);
   } else {
     world.setup();
     at.limits = limits_of_start(world, s);
   }
-  if (resumed) check_free_run_outputs(s, dir, at);
-  std::optional<FrameSeries> frames;
-  if (writes_frames(s)) frames.emplace(dir, s, world, resumed ? std::optional<std::uint64_t>(world.steps()) : std::nullopt);
-  std::optional<TrajectoryWriter> traj;
-  std::optional<WallsWriter> walls;
-  auto from = [&](std::uint64_t bytes) { return resumed ? std::optional<std::uint64_t>(bytes) : std::nullopt; };
-  if (s.output.trajectory_every > 0) traj.emplace(dir / "trajectory.csv", s.output.trajectory_ids, from(at.trajectory_bytes));
-  if (s.output.walls_every > 0) walls.emplace(dir / "walls.csv", from(at.walls_bytes));
+  FreeRunStreams streams(s, dir, world, resumed ? &at : nullptr);
   const auto steps = static_cast<std::uint64_t>(std::llround(s.run.duration / s.run.dt));
   if (steps > 0) progress.start_at(static_cast<double>(world.steps()) / static_cast<double>(steps));
   const WatchdogLimits limits = at.limits;
   if (!resumed) {
     check_world(world, limits);
-    if (traj) traj->write(world);
+    if (streams.traj) streams.traj->write(world);
   }
   // The loop alone, as LAMMPS's "Loop time": the set-up is not a particle-step.
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   const double seconds_before = at.loop_seconds;
-  double last_cost = 0.0;  // seconds the last checkpoint took
+  CheckpointPacer pacer{checkpoints.every_seconds, std::max<std::uint64_t>(1, steps / 10)};
   auto checkpoint = [&] {
     const double t0 = elapsed();
-    if (traj) at.trajectory_bytes = traj->sync();
-    if (walls) at.walls_bytes = walls->sync();
-    if (frames) frames->sync();
+    streams.sync(at);
     at.loop_seconds = seconds_before + t0;
     write_checkpoint(ck_path, s, world, at);
-    last_cost = elapsed() - t0;
-  };
-  const std::uint64_t tenth = std::max<std::uint64_t>(1, steps / 10);
-  double last_checkpoint = 0.0;
-  // A checkpoint costs about 6 ns per grain (an image of the world, its checksum, fsync): at
-  // every tenth of a run of a few seconds that was a fifth of the loop (bench/README.md). At a
-  // tenth one is written only if the loop has run 50 times its cost since the last (at most 2%
-  // of the run); every `every_seconds` in any case.
-  const auto checkpoint_due = [&](std::uint64_t n) {
-    const double since = elapsed() - last_checkpoint;
-    return since >= checkpoints.every_seconds || (n % tenth == 0 && since >= kCheckpointCostShare * last_cost);
+    pacer.last_cost = elapsed() - t0;
   };
   bool interrupted = false;
   for (std::uint64_t n = world.steps() + 1; n <= steps; ++n) {
@@ -139,29 +180,19 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
     }
     world.step();
     if (n % 100 == 0) check_world(world, limits);
-    if (traj && n % s.output.trajectory_every == 0) traj->write(world);
-    if (walls && n % s.output.walls_every == 0) walls->write(world);
-    if (frames) frames->after_step(world);
+    streams.after_step(world, s, n);
     progress.update(static_cast<double>(n) / steps, "t = " + std::to_string(world.time()));
     // Not after the last step: a finished run needs none, and a resumed run must take a step
     // before it has wall loads to report.
-    if (n < steps && checkpoint_due(n)) {
+    if (n < steps && pacer.due(n, elapsed())) {
       checkpoint();
-      last_checkpoint = elapsed();
+      pacer.last_at = elapsed();
     }
   }
   progress.finish();
   if (interrupted) checkpoint();
-  if (traj) traj->finish();
-  if (walls) walls->finish();
-  if (frames) frames->finish();
-  nlohmann::json j = engine_summary(world, seconds_before + elapsed());
-  j["protocol"] = "free";
-  j["N"] = world.particles().size();
-  j["ke_per_grain"] = world.particles().size() ? world.kinetic_energy() / world.particles().size() : 0.0;
-  j["interrupted"] = interrupted;
-  j["grains_lost"] = 0;
-  j.update(provenance_fields(s));
+  streams.finish();
+  nlohmann::json j = free_run_summary(world, s, seconds_before + elapsed(), interrupted);
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
   // A finished run has nothing to continue: a --resume of its folder would cut its outputs back
   // to the last checkpoint and redo the end.

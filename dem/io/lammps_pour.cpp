@@ -51,12 +51,8 @@ void settle_loop(std::ostringstream& in, const Scene& s) {
      << "  label rested\n";
 }
 
-}  // namespace
-
-LammpsPourExport export_lammps_pour(const Scene& s) {
-  check_exportable(s);
-  LammpsPourExport out;
-  // The same rough layer and batches as PourProtocol: one random stream, the layer first.
+// The same rough layer and batches as PourProtocol: one random stream, the layer first.
+void lay_bottom_and_place_batches(const Scene& s, LammpsPourExport& out) {
   RandomStream rng(static_cast<std::uint64_t>(s.run.seed));
   World w = make_world(s);
   if (s.pour.rough_bottom) PourProtocol::lay_rough_bottom(w, s, rng);
@@ -73,12 +69,12 @@ LammpsPourExport export_lammps_pour(const Scene& s) {
     out.batches.push_back(b.str());
     done += count;
   }
+}
 
+// Units, the law, the neighbour list, the frozen layer, integration, gravity and the walls.
+void write_set_up(std::ostringstream& in, const Scene& s) {
   const std::vector<Wall> walls = cell_walls(s);
   const double g = norm(s.gravity);
-  const double density = 1.0 / (std::numbers::pi / 6.0);  // unit mass for a unit diameter
-  const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
-  std::ostringstream in;
   in << "# LAMMPS input written by hscell export-lammps --pour: the pour of this scene, batch by batch\n"
      << "# (" << s.pour.grains << " grains in batches of " << s.pour.batch << ", release " << release_name(s.pour.release) << ", "
      << (s.pour.rough_bottom ? "rough" : "flat") << " bottom). Run: lmp -in in.lmp\n"
@@ -98,6 +94,12 @@ LammpsPourExport export_lammps_pour(const Scene& s) {
        << f17(s.gravity.z / g) << "\n";
   const char* names[] = {"bottom", "front", "rear", "spacer"};
   for (std::size_t k = 0; k < walls.size(); ++k) in << lammps_wall_fix(s, walls[k], names[k], "mobile", "contacts") << "\n";
+}
+
+// What a batch's measurement reads: the walls' forces, the kinetic energy, and on a flat plate
+// the foot of the pile and the grains rolled away from it.
+void write_measures(std::ostringstream& in, const Scene& s) {
+  const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
   // Columns 2-4 of a wall's per-atom contact array: the wall's force on the grain.
   in << "compute plate mobile reduce sum f_bottom[4]\n"
      << "compute front mobile reduce sum f_front[3] f_front[4]\n"
@@ -117,13 +119,18 @@ LammpsPourExport export_lammps_pour(const Scene& s) {
        << "compute foot mobile reduce max v_at_foot\n"
        << "variable rolled_away atom \"(c_contacts == 0) && (z < " << f17(floor + 0.75) << ") && (x > c_foot + "
        << f17(s.pour.roller_distance) << ")\"\n";
+}
+
+// Batch after batch: placed, settled, measured over the window, dumped.
+void write_batch_loop(std::ostringstream& in, const Scene& s, std::size_t batches) {
+  const double density = 1.0 / (std::numbers::pi / 6.0);  // unit mass for a unit diameter
   // Computes read by variables between runs must have run on the last step: thermo output at
   // every look at the pile does that.
   in << "thermo " << std::max<long long>(1, std::llround(0.1 / s.run.dt)) << "\n"
      << "thermo_style custom step v_N c_ket c_ker" << (s.pour.rough_bottom ? "" : " c_foot") << "\nthermo_modify lost ignore\n"
      << "shell mkdir " << kLammpsPourDumps << "\n"
      << "print \"batch N step F_b F_v_front F_v_rear F_s wall_friction_z\" file " << kLammpsPourForces << " screen no\n"
-     << "variable b loop " << out.batches.size() << "\n"
+     << "variable b loop " << batches << "\n"
      << "label batch\n"
      << "  include batches/batch_${b}.lmp\n"
      << "  set type 1 diameter 1.0 density " << f17(density) << "\n"
@@ -138,6 +145,18 @@ LammpsPourExport export_lammps_pour(const Scene& s) {
      << "  print \"batch ${b}: N = ${N}, t = ${t}\"\n"
      << "  next b\n"
      << "  jump SELF batch\n";
+}
+
+}  // namespace
+
+LammpsPourExport export_lammps_pour(const Scene& s) {
+  check_exportable(s);
+  LammpsPourExport out;
+  lay_bottom_and_place_batches(s, out);
+  std::ostringstream in;
+  write_set_up(in, s);
+  write_measures(in, s);
+  write_batch_loop(in, s, out.batches.size());
   out.input = in.str();
   return out;
 }
