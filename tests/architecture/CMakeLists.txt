@@ -1,1 +1,1 @@
-hscell_test(hscell_architecture_tests SOURCES test_include_graph.cpp LIBS hscell_common)
+hscell_test(hscell_architecture_tests SOURCES test_include_graph.cpp test_function_length.cpp LIBS hscell_common)
