@@ -34,11 +34,11 @@ int main(int argc, char** argv) {
   std::atomic<bool> stop{false};
   hscell::Progress quiet(hscell::Progress::Mode::quiet);
   double next = 0;
-  std::printf("t,grains,asleep,frozen,builds,integrate,neighbors,pair_forces,gather,walls\n");
+  std::printf("t,grains,asleep,frozen,builds,partial_builds,integrate,neighbors,pair_forces,gather,walls\n");
   auto line = [&](const World& x) {
     const StageTimers& t = x.timers();
-    std::printf("%.1f,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f\n", x.time(), x.particles().size(), x.sleep().sleeping(),
-                x.sleep().frozen_count(), x.neighbors().builds(), t.seconds(Stage::integrate), t.seconds(Stage::neighbors),
+    std::printf("%.1f,%zu,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f\n", x.time(), x.particles().size(), x.sleep().sleeping(),
+                x.sleep().frozen_count(), x.neighbors().builds(), x.neighbors().partial_builds(), t.seconds(Stage::integrate), t.seconds(Stage::neighbors),
                 t.seconds(Stage::pair_forces), t.seconds(Stage::gather), t.seconds(Stage::walls));
     std::fflush(stdout);
   };
