@@ -2,6 +2,7 @@
 #include "dem/parallel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <omp.h>
 
 
@@ -229,6 +230,18 @@ void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const
   pair_kernel_scalar<E, Friction>(p, nl, prm, ctx, buf);
 }
 
+// A grain wall's grains are fixed: what the moving grains put on them (their net force: the pair
+// forces, summed by the pair kernel and the gather, kept when frozen) the wall exerts back.
+void add_grain_wall_load(const Particles& p, const Wall& wall, const std::vector<std::uint32_t>& grains, WallLoad& load) {
+  for (const std::uint32_t i : grains) {
+    const Vec3 f = p.f[i] * -1.0;
+    const Vec3 fn = wall.normal * dot(f, wall.normal);
+    load.normal += fn;
+    load.tangential += f - fn;
+    load.contacts += norm2(f) > 0.0;
+  }
+}
+
 // Wall loads are summed per fixed chunk of particles and the chunks then in order, so the sums
 // do not depend on the number of threads.
 constexpr std::size_t kWallChunk = 512;
@@ -301,6 +314,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
       loads[w].tangential += L.tangential;
       loads[w].contacts += L.contacts;
     }
+    if (w < cand.grains_of.size()) add_grain_wall_load(p, wall, cand.grains_of[w], loads[w]);
   }
 }
 
@@ -329,7 +343,23 @@ void WallHistory::permute(const std::vector<std::uint32_t>& order) {
   }
 }
 
+void WallCandidates::assign_grains(const Particles& p, const std::vector<Wall>& walls) {
+  grains_of.assign(walls.size(), {});
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    if (!p.fixed[i]) continue;
+    std::size_t nearest = walls.size();
+    double gap = 2.0 * p.radius[i];  // a grain wall's grains lie within a diameter of its plane
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      if (!walls[w].carries_grains || !walls[w].covers(p.x[i])) continue;
+      const double h = std::abs(walls[w].gap(p.x[i]));
+      if (h < gap) gap = h, nearest = w;
+    }
+    if (nearest < walls.size()) grains_of[nearest].push_back(i);
+  }
+}
+
 void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept) {
+  assign_grains(p, walls);
   of_wall.resize(walls.size());
   carry_kept = carry_kept && kept.size() == walls.size();
   for (std::size_t w = 0; w < walls.size(); ++w) {

@@ -68,9 +68,13 @@ struct WallCandidates {
   bool recording = false;
   std::vector<std::vector<Kept>> record;
   mutable std::vector<WallLoad> partial;  // scratch for the per-chunk sums, kept to avoid allocation
+  // The fixed grains of each grain wall (Wall::carries_grains), in index order; empty for others.
+  std::vector<std::vector<std::uint32_t>> grains_of;
   // `carry_kept`: particles have kept their indices since the last build, so each candidate's
-  // kept force follows it into the new list.
+  // kept force follows it into the new list. Assigns the grain walls' grains too.
   void build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept = false);
+  // Only the grain walls' grains (they never move: the same as at the last build).
+  void assign_grains(const Particles& p, const std::vector<Wall>& walls);
 };
 
 struct StepContext {

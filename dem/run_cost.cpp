@@ -31,9 +31,11 @@ double machine_memory_bytes() {
 RunCost estimate_run_cost(const Scene& s, std::size_t particles_from_file) {
   RunCost c;
   if (s.protocol == Protocol::pour) {
-    // One fixed grain per unit of bottom area (dem/pour/pour_protocol.cpp, lay_rough_bottom).
-    const double bottom = s.pour.rough_bottom ? std::floor(s.cell.length) * std::floor(s.cell.w) : 0.0;
-    c.particles = static_cast<double>(s.pour.grains) + bottom;
+    // One fixed grain per unit of rough wall area (dem/pour/pour_protocol.cpp, lay_rough_walls).
+    const double length = std::floor(s.cell.length), w = std::floor(s.cell.w), height = std::floor(s.cell.height);
+    const double layers = (s.pour.rough_bottom ? length * w : 0.0) + (s.pour.rough_front + s.pour.rough_rear) * length * height +
+                          (s.pour.rough_spacer ? w * height : 0.0);
+    c.particles = static_cast<double>(s.pour.grains) + layers;
     // Each batch settles at most pour.max_batch_time (or pours every pour.interval).
     const double batches = std::ceil(static_cast<double>(s.pour.grains) / static_cast<double>(s.pour.batch));
     const double batch_time = s.pour.interval > 0 ? std::min(s.pour.interval, s.pour.max_batch_time) : s.pour.max_batch_time;
@@ -50,12 +52,15 @@ void check_run_cost(const Scene& s, std::size_t particles_from_file, bool force,
   const RunCost c = estimate_run_cost(s, particles_from_file);
   const bool pour = s.protocol == Protocol::pour;
   const double bottom = pour ? c.particles - static_cast<double>(s.pour.grains) : 0.0;
-  const std::string counted = bottom > 0 ? " (pour.grains " + num(static_cast<double>(s.pour.grains)) + " and a rough bottom of " +
-                                               num(bottom) + " grains, cell.length x cell.w)"
+  const bool only_bottom = !(s.pour.rough_front || s.pour.rough_rear || s.pour.rough_spacer);
+  const std::string counted = bottom > 0 ? " (pour.grains " + num(static_cast<double>(s.pour.grains)) + (only_bottom ? " and a rough bottom of " : " and rough walls of ") +
+                                               num(bottom) + (only_bottom ? " grains, cell.length x cell.w)" : " grains, one per unit of their area)")
                                          : "";
   // The key to blame is the one that brings most of the particles.
   std::string particles_key = particles_from_file > 0 ? "particles.from" : "particle";
-  if (pour) particles_key = bottom > static_cast<double>(s.pour.grains) ? "cell.length, cell.w" : "pour.grains";
+  if (pour)
+    particles_key = bottom > static_cast<double>(s.pour.grains) ? (only_bottom ? "cell.length, cell.w" : "cell.length, cell.w, cell.height")
+                                                                : "pour.grains";
   const std::string steps_key = pour ? "run.dt" : "run.duration, run.dt";
   const std::string steps_what = pour ? " (pour.grains / pour.batch batches of up to pour.max_batch_time / run.dt steps)"
                                       : " (run.duration / run.dt)";

@@ -91,6 +91,9 @@ struct Scene {
     double measure_window = 0.5;
     double roller_distance = 5.0;  // flat plate: lone grains on it this far beyond the foot are removed
     bool rough_bottom = true;  // the study's "fixed rough walls"; see README "The bottom"
+    // The other walls covered with fixed grains too (README "Rough walls"): a layer on the
+    // front, rear or spacer wall, up to cell.height.
+    bool rough_front = false, rough_rear = false, rough_spacer = false;
     // A pour that loses more than this share of its grains (off the plate's end, or removed as
     // rollers) ends with exit 1: what stays is not the pile that was asked for.
     double max_lost_share = 0.05;

@@ -23,6 +23,9 @@ std::vector<Wall> cell_walls(const Scene& s) {
   Wall front{"front", {0, 0, 0}, {0, 1, 0}, INFINITY, p};
   Wall rear{"rear", {0, s.cell.w, 0}, {0, -1, 0}, INFINITY, p};
   Wall spacer{"spacer", {0, 0, 0}, {1, 0, 0}, INFINITY, p};
+  // A pour's fixed grains are its rough bottom and walls: each wall's load includes its layer's.
+  // (A free run's fixed grains, from a pour's final.data, stay grains of their own.)
+  for (Wall* w : {&bottom, &front, &rear, &spacer}) w->carries_grains = s.protocol == Protocol::pour;
   return {bottom, front, rear, spacer};
 }
 

@@ -18,6 +18,10 @@ struct Wall {
   // that is open at +x ends there.
   double x_max = std::numeric_limits<double>::infinity();
   ContactParams params;
+  // A grain wall: the fixed grains lying on the plane (centre within a diameter of it, and
+  // nearer to it than to any other such wall) are part of it, and its load includes what they
+  // carry, as a plane's does: the rough bottom and rough walls of a pour.
+  bool carries_grains = false;
 
   // Distance of a point from the plane, positive on the grains' side.
   double gap(const Vec3& x) const { return dot(x - point, normal); }
@@ -32,7 +36,8 @@ struct Wall {
   Vec3 foot(const Vec3& x, double h) const { return x - normal * h; }
 };
 
-// Force the wall exerts on the grains over one step, split along its normal.
+// Force the wall exerts on the grains over one step, split along its normal; a grain wall's
+// includes the force its grains exert (and `contacts` counts those of them that touch a grain).
 struct WallLoad {
   Vec3 normal;
   Vec3 tangential;

@@ -180,6 +180,8 @@ void World::load(BinaryReader& in, bool with_sleep_state) {
     for (auto i : c)
       if (i >= p_.size()) in.fail("wall candidate out of range");
   }
+  // Not saved: fixed grains do not move, so they are found as the last rebuild found them.
+  wall_candidates_.assign_grains(p_, walls_);
   integrator_.load(in);
   if (with_sleep_state) sleep_.load(in, p_.size());
   else if (sleep_.enabled()) in.fail("checkpoint version 2 holds no sleep state: it continues with sleep.enabled = false");

@@ -25,6 +25,11 @@ void check_exportable(const Scene& s) {
   if (s.run.integrator != IntegratorKind::verlet) throw_input_error("run.integrator", "LAMMPS's granular integrator is nve/sphere: use verlet");
   if (s.sleep.enabled) throw_input_error("sleep.enabled", "LAMMPS has no sleeping grains");
   if (s.pour.interval > 0) throw_input_error("pour.interval", "continuous pouring is not exported");
+  // fix freeze sums the force on all frozen grains into one vector: F_b, which a rough wall's
+  // layer would join.
+  for (const auto& [key, on] : {std::pair{"pour.rough_front", s.pour.rough_front}, std::pair{"pour.rough_rear", s.pour.rough_rear},
+                                std::pair{"pour.rough_spacer", s.pour.rough_spacer}})
+    if (on) throw_input_error(key, "rough walls other than the bottom are not exported (the input measures F_b on all frozen grains)");
 }
 
 // The settling loop of one batch, as PourProtocol::run: a look every 0.1 t0 that deletes the
@@ -55,7 +60,7 @@ void settle_loop(std::ostringstream& in, const Scene& s) {
 void lay_bottom_and_place_batches(const Scene& s, LammpsPourExport& out) {
   RandomStream rng(static_cast<std::uint64_t>(s.run.seed));
   World w = make_world(s);
-  if (s.pour.rough_bottom) PourProtocol::lay_rough_bottom(w, s, rng);
+  PourProtocol::lay_rough_walls(w, s, rng);
   std::vector<ParticleSpec> layer;
   const Particles& p = w.particles();
   for (std::size_t i = 0; i < p.size(); ++i) layer.push_back({p.x[i], {}, {}, 2.0 * p.radius[i], p.mass[i], true});

@@ -32,13 +32,24 @@ PourProtocol::PourProtocol(const Scene& s)
   limits_.max_ke_per_grain = 10.0 * g_ * (s.cell.height + 10.0);
 }
 
-void PourProtocol::lay_rough_bottom(World& world, const Scene& s, RandomStream& rng) {
+void PourProtocol::lay_rough_walls(World& world, const Scene& s, RandomStream& rng) {
   if (world.particles().size() != 0) return;  // a scene that starts from particles has its own bottom
-  // A square lattice of touching grains resting on the plate, jittered along z by a tenth of a
-  // diameter so that the surface is rough at the grain scale.
+  // Each a square lattice of touching grains resting on its wall, jittered away from it by up to
+  // a tenth of a diameter so that the surface is rough at the grain scale. The bottom first (and
+  // alone, the random numbers of a pour as they always were); the walls' layers stand on it.
+  auto fixed = [&](Vec3 x) { world.add_particle({x, {}, {}, 1.0, 1.0, true}); };
+  if (s.pour.rough_bottom)
+    for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
+      for (double y = 0.5; y <= s.cell.w - 0.5 + 1e-9; y += 1.0) fixed({x, y, 0.5 - 0.1 * rng.uniform()});
+  const double z0 = s.pour.rough_bottom ? 1.5 : 0.5;
   for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
-    for (double y = 0.5; y <= s.cell.w - 0.5 + 1e-9; y += 1.0)
-      world.add_particle({{x, y, 0.5 - 0.1 * rng.uniform()}, {}, {}, 1.0, 1.0, true});
+    for (double z = z0; z <= s.cell.height - 0.5; z += 1.0) {
+      if (s.pour.rough_front) fixed({x, 0.5 - 0.1 * rng.uniform(), z});
+      if (s.pour.rough_rear) fixed({x, s.cell.w - 0.5 + 0.1 * rng.uniform(), z});
+    }
+  if (s.pour.rough_spacer)
+    for (double y = s.pour.rough_front ? 1.5 : 0.5; y <= s.cell.w - (s.pour.rough_rear ? 1.5 : 0.5) + 1e-9; y += 1.0)
+      for (double z = z0; z <= s.cell.height - 0.5; z += 1.0) fixed({0.5 - 0.1 * rng.uniform(), y, z});
 }
 
 ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
@@ -146,14 +157,11 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
   n = std::max<std::int64_t>(n, 1);
   BatchRecord rec;
   rec.forces = {sum.F_b / n, sum.F_v_front / n, sum.F_v_rear / n, sum.F_s / n, sum.wall_friction_z / n};
+  // The rough bottom's F_b is its load at the last step of the window, not the window's mean as
+  // for the other walls: so it was measured when the layer was protocol code, and so the long
+  // runs of this study (issue 15) measure it to their end (README "The bottom").
+  if (s_.pour.rough_bottom) rec.forces.F_b = world.wall_loads()[kBottom].normal.z;
   const Particles& p = world.particles();
-  if (s_.pour.rough_bottom) {
-    // The plate carries what the fixed grains carry: minus the forces the moving grains put on them.
-    double fz = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.fixed[i]) fz -= p.f[i].z;
-    rec.forces.F_b = fz;
-  }
   PileState st = inspect(world, false);
   std::vector<double> x, z, r;
   double weight = 0;
@@ -214,7 +222,7 @@ void PourProtocol::load(BinaryReader& in) {
 
 bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
                        const CheckpointCallback& on_checkpoint) {
-  if (s_.pour.rough_bottom && !bottom_laid_) lay_rough_bottom(world, s_, rng_);
+  if (!bottom_laid_) lay_rough_walls(world, s_, rng_);
   bottom_laid_ = true;
   const auto check_steps = std::max<std::int64_t>(1, std::llround(kCheckInterval / s_.run.dt));
   // Energy enters only with a batch; from the first look after it (neighbours and forces then

@@ -69,8 +69,9 @@ class PourProtocol {
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in);
 
-  // Lays the fixed grains of a rough bottom (pour.rough_bottom) into an empty world.
-  static void lay_rough_bottom(World& world, const Scene& s, RandomStream& rng);
+  // Lays the fixed grains of a rough bottom and rough walls (pour.rough_bottom, rough_front,
+  // rough_rear, rough_spacer) into an empty world; each wall's load then includes its layer's.
+  static void lay_rough_walls(World& world, const Scene& s, RandomStream& rng);
 
  private:
   struct PileState {

@@ -136,3 +136,51 @@ TEST(Pour, GearSettlesBelowItsDashpotBoundAndChattersAbove) {
   for (const BatchRecord& r : run_pour(s)) worst_above = std::max(worst_above, std::fabs(r.balance_residual));
   EXPECT_GT(worst_above, 2.0 * worst_below) << worst_below;
 }
+
+// Rough front, rear and spacer walls (pour.rough_*) are grain walls: layers of fixed grains
+// whose loads are their walls'. Newton's third law, at every look: what the moving grains get
+// from walls and fixed grains (their net force less gravity) is what the walls' loads sum to, so
+// every fixed grain is in exactly one wall. And after every batch the walls carry the weight.
+TEST(Pour, RoughWallsAreGrainWallsThatCarryTheWeight) {
+  Scene s = small_pour(600, 200, 2);
+  s.cell.length = 24;
+  s.cell.height = 16;
+  s.pour.rough_front = s.pour.rough_rear = s.pour.rough_spacer = true;
+  s.pour.release = ReleaseMode::rest;
+  resolve_defaults(s);
+  validate_scene(s);
+  World w = make_world(s);
+  PourProtocol pour(s);
+  std::vector<BatchRecord> recs;
+  std::atomic<bool> stop{false};
+  hscell::Progress quiet(hscell::Progress::Mode::quiet);
+  double worst_newton = 0;
+  std::size_t looks = 0;
+  const auto newton = [&](const World& x, const PourProtocol&, bool, bool) {
+    const Particles& p = x.particles();
+    Vec3 on_moving{}, loads{};
+    double scale = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.fixed[i]) on_moving += p.f[i] - s.gravity * p.mass[i], scale += p.mass[i];
+    for (const WallLoad& L : x.wall_loads()) loads += L.total();
+    worst_newton = std::max(worst_newton, norm(on_moving - loads) / scale);
+    ++looks;
+  };
+  pour.run(w, stop, [&](const BatchRecord& r, const World&) { recs.push_back(r); }, quiet, newton);
+  ASSERT_EQ(recs.size(), 3u);
+  EXPECT_GT(looks, 100u);
+  EXPECT_LT(worst_newton, 1e-9);
+  // The layers: a bottom 24 x 6 and walls 24 x 15, 24 x 15 and 4 x 15 grains.
+  std::size_t fixed = 0;
+  for (std::size_t i = 0; i < w.particles().size(); ++i) fixed += w.particles().fixed[i];
+  EXPECT_EQ(fixed, 24u * 6 + 2 * 24 * 15 + 4 * 15);
+  for (const BatchRecord& r : recs) {
+    EXPECT_TRUE(r.at_rest) << "batch " << r.batch;
+    EXPECT_LT(std::fabs(r.balance_residual), 1e-3) << "batch " << r.batch;
+  }
+  // Once the pile stands twice as high as the cell is wide, the rough walls hold part of it up
+  // (on the lowest grains, under the walls' first row, they push down: measured -21 of a weight
+  // of 200 after the first batch, +58 of 600 after the third).
+  EXPECT_GT(recs.back().shape.H, 10.0);
+  EXPECT_GT(recs.back().forces.wall_friction_z, 0.05 * recs.back().weight);
+}
