@@ -11,7 +11,8 @@
 
 namespace hscell::dem::testing {
 
-inline std::vector<BatchRecord> run_pour(Scene s) {
+// `on_look`: called at each look at the settling pile (PourProtocol's checkpoint callback).
+inline std::vector<BatchRecord> run_pour(Scene s, const PourProtocol::CheckpointCallback& on_look = {}) {
   resolve_defaults(s);
   validate_scene(s);
   World w = make_world(s);
@@ -19,7 +20,7 @@ inline std::vector<BatchRecord> run_pour(Scene s) {
   std::vector<BatchRecord> out;
   std::atomic<bool> stop{false};
   Progress quiet(Progress::Mode::quiet);
-  pour.run(w, stop, [&](const BatchRecord& r, const World&) { out.push_back(r); }, quiet);
+  pour.run(w, stop, [&](const BatchRecord& r, const World&) { out.push_back(r); }, quiet, on_look);
   return out;
 }
 

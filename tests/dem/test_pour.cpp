@@ -147,32 +147,25 @@ TEST(Pour, RoughWallsAreGrainWallsThatCarryTheWeight) {
   s.cell.height = 16;
   s.pour.rough_front = s.pour.rough_rear = s.pour.rough_spacer = true;
   s.pour.release = ReleaseMode::rest;
-  resolve_defaults(s);
-  validate_scene(s);
-  World w = make_world(s);
-  PourProtocol pour(s);
-  std::vector<BatchRecord> recs;
-  std::atomic<bool> stop{false};
-  hscell::Progress quiet(hscell::Progress::Mode::quiet);
   double worst_newton = 0;
-  std::size_t looks = 0;
+  std::size_t looks = 0, fixed = 0;
   const auto newton = [&](const World& x, const PourProtocol&, bool, bool) {
     const Particles& p = x.particles();
     Vec3 on_moving{}, loads{};
     double scale = 0;
+    fixed = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (!p.fixed[i]) on_moving += p.f[i] - s.gravity * p.mass[i], scale += p.mass[i];
+      else ++fixed;
     for (const WallLoad& L : x.wall_loads()) loads += L.total();
     worst_newton = std::max(worst_newton, norm(on_moving - loads) / scale);
     ++looks;
   };
-  pour.run(w, stop, [&](const BatchRecord& r, const World&) { recs.push_back(r); }, quiet, newton);
+  const auto recs = run_pour(s, newton);
   ASSERT_EQ(recs.size(), 3u);
   EXPECT_GT(looks, 100u);
   EXPECT_LT(worst_newton, 1e-9);
   // The layers: a bottom 24 x 6 and walls 24 x 15, 24 x 15 and 4 x 15 grains.
-  std::size_t fixed = 0;
-  for (std::size_t i = 0; i < w.particles().size(); ++i) fixed += w.particles().fixed[i];
   EXPECT_EQ(fixed, 24u * 6 + 2 * 24 * 15 + 4 * 15);
   for (const BatchRecord& r : recs) {
     EXPECT_TRUE(r.at_rest) << "batch " << r.batch;
