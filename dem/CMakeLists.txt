@@ -22,6 +22,7 @@ target_sources(hscell_dem PRIVATE
   io/scene_toml.cpp
   io/run_writers.cpp
   io/free_run.cpp
+  io/pour_run.cpp
   io/lammps_files.cpp
   io/lammps_pour.cpp
   io/lammps_pour_measure.cpp
