@@ -51,7 +51,7 @@ TEST(LammpsPour, TheFirstBatchIsTheSamePourInBothCodes) {
 }
 
 // What LAMMPS cannot run as hscell does is refused, naming the key.
-TEST(LammpsPour, ReleasesByThePileAndGearAreRefused) {
+TEST(LammpsPour, ReleasesByThePileGearAndRoughSideWallsAreRefused) {
   const std::string scene = std::string(HSCELL_SOURCE_DIR) + "/scenes/study_w6.toml";
   const fs::path d = fresh_dir("lammps_pour_refused");
   auto r = run_hscell("export-lammps '" + scene + "' --pour --set pour.release=follow --out '" + d.string() + "'");
@@ -61,5 +61,9 @@ TEST(LammpsPour, ReleasesByThePileAndGearAreRefused) {
                  d.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("run.integrator"), std::string::npos) << r.output;
+  // Its F_b is the force on all frozen grains: a rough side wall's layer would join it.
+  r = run_hscell("export-lammps '" + scene + "' --pour --set pour.release=box --set pour.rough_rear=true --out '" + d.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("pour.rough_rear: rough walls other than the bottom are not exported"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "in.lmp"));
 }
