@@ -46,32 +46,24 @@ DemRun read_dem_run(const std::filesystem::path& dir) {
     throw_input_error(summary_path.string(), std::string("not valid JSON: ") + e.what());
   }
 
-  // The scene as run is the primary source of the cell; summary.json repeats it as a fallback.
+  // The cell is the scene's as run: hscell writes every key of it into the folder's scene.toml
+  // (summary.json does not repeat it).
   std::optional<double> w, mu_w;
   const fs::path scene_path = dir / "scene.toml";
-  if (fs::exists(scene_path)) {
-    try {
-      const std::string text = read_input_file(scene_path, "scene file");
-      check_toml_limits(text, scene_path.string());
-      toml::table scene = toml::parse(text, scene_path.string());
-      w = toml_number(scene, "cell.w");
-      mu_w = toml_number(scene, "wall.mu");
-    } catch (const toml::parse_error& e) {
-      throw_input_error(scene_path.string(), std::string("not valid TOML: ") + std::string(e.description()));
-    }
+  if (!fs::exists(scene_path)) throw_input_error(scene_path.string(), "missing (is this an hscell run folder?)");
+  try {
+    const std::string text = read_input_file(scene_path, "scene file");
+    check_toml_limits(text, scene_path.string());
+    toml::table scene = toml::parse(text, scene_path.string());
+    w = toml_number(scene, "cell.w");
+    mu_w = toml_number(scene, "wall.mu");
+  } catch (const toml::parse_error& e) {
+    throw_input_error(scene_path.string(), std::string("not valid TOML: ") + std::string(e.description()));
   }
+  if (!w) throw_input_error(scene_path.string(), "no number cell.w (the cell's thickness)");
+  if (!mu_w) throw_input_error(scene_path.string(), "no number wall.mu (the wall friction)");
   run.w_source = "scene.toml cell.w";
   run.mu_w_source = "scene.toml wall.mu";
-  if (!w) {
-    w = json_number(summary, "w");
-    run.w_source = "summary.json w";
-  }
-  if (!mu_w) {
-    mu_w = json_number(summary, "mu_w");
-    run.mu_w_source = "summary.json mu_w";
-  }
-  if (!w) throw_input_error(dir.string(), "cell thickness not found (scene.toml cell.w or summary.json w)");
-  if (!mu_w) throw_input_error(dir.string(), "wall friction not found (scene.toml wall.mu or summary.json mu_w)");
   run.w = *w;
   run.mu_w = *mu_w;
   run.theta_deg = require_json(summary, "theta_deg", summary_path);

@@ -11,12 +11,12 @@ namespace hscell::continuum {
 
 struct DemRun {
   std::filesystem::path dir;
-  double w = 0, mu_w = 0;          // scene.toml cell.w, wall.mu (summary.json w, mu_w if absent)
+  double w = 0, mu_w = 0;          // scene.toml cell.w, wall.mu
   double theta_deg = 0;            // summary.json
   double packing_fraction = 0;     // summary.json
   double kappa = 0;                // summary.json: the measured sigma_v / sigma_b
   double N = 0;                    // summary.json: grains in the last measured state
-  std::string w_source, mu_w_source;  // "scene.toml cell.w" or "summary.json w", for reports
+  std::string w_source, mu_w_source;  // where they were read ("scene.toml cell.w"), for reports
   CsvTable batches;                // batches.csv as written by the DEM
 };
 

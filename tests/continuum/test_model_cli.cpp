@@ -147,6 +147,16 @@ TEST(ModelCli, BadInputExitsWithCode2AndSaysWhy) {
     EXPECT_EQ(r.code, 2) << b.args << ": " << r.err;
     EXPECT_NE(r.err.find(b.says), std::string::npos) << b.args << ": " << r.err;
   }
+  // A run folder without its scene.toml: the cell is read from there only (summary.json does
+  // not hold it), so the message names it.
+  const fs::path bare = fs::temp_directory_path() / "hscell_model_no_scene";
+  fs::remove_all(bare);
+  fs::create_directories(bare);
+  for (const char* f : {"summary.json", "batches.csv"}) fs::copy_file(fs::path(fixture) / f, bare / f);
+  Result r = hscell_model("heap --from-run " + bare.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("scene.toml: missing"), std::string::npos) << r.err;
+  fs::remove_all(bare);
 }
 
 TEST(ModelCli, SlabFromRunUsesTheRunsCellFrictionKappaAndDensity) {
