@@ -85,14 +85,6 @@ void NeighborList::build(const Particles& p, bool partial) {
 
 namespace {
 
-struct CellCoords {
-  int x, y, z;
-};
-
-// Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
-// with the members of a cell in index order, (rank, j) is the order of i's pairs.
-int walk_rank(CellCoords a, CellCoords b) { return ((b.z - a.z + 1) * 3 + (b.y - a.y + 1)) * 3 + (b.x - a.x + 1); }
-
 // Calls visit(j) for every particle in the 27 cells around x, in find_pairs' order.
 template <class Visit>
 void for_each_near(const CellGrid& grid, Vec3 x, Visit&& visit) {
@@ -163,7 +155,13 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
   }
   std::sort(found_.begin(), found_.end());
 
-  std::vector<CellCoords> cell(n);
+  // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
+  // with the members of a cell in index order, (rank, j) is the order of a row's pairs.
+  auto walk_rank = [](CellCoords a, CellCoords b) {
+    return ((b.z - a.z + 1) * 3 + (b.y - a.y + 1)) * 3 + (b.x - a.x + 1);
+  };
+  std::vector<CellCoords>& cell = cells_;
+  cell.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     int c[3];
     grid.coords(p.x[i], c);
@@ -171,7 +169,7 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
   }
   start_.assign(n + 1, 0);
   j_.clear();
-  std::vector<std::pair<int, std::uint32_t>> row;
+  std::vector<std::pair<int, std::uint32_t>>& row = row_;
   for (std::size_t i = 0, f = 0; i < n; ++i) {
     const std::size_t row_begin = j_.size();
     if (!moved_[i])

@@ -105,6 +105,11 @@ class NeighborList {
   std::size_t partial_builds_ = 0;
   std::vector<std::uint8_t> moved_;                            // scratch of a partial build
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
+  struct CellCoords {
+    int x, y, z;
+  };
+  std::vector<CellCoords> cells_;                    // scratch: each particle's cell
+  std::vector<std::pair<int, std::uint32_t>> row_;   // scratch: a row's (walk rank, partner)
 };
 
 }  // namespace hscell::dem
