@@ -26,7 +26,7 @@
 #include "dem/io/scene_particles.hpp"
 #include "dem/io/scene_toml.hpp"
 #include "dem/io/snapshots.hpp"
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 #include "dem/run_cost.hpp"
 #include "dem/scene_check.hpp"
 #include "dem/scene_world.hpp"
@@ -131,7 +131,8 @@ bool usable_checkpoint(const fs::path& dir, const Scene& s, const std::vector<Pa
   try {
     World scratch = make_world(s, particles);
     if (s.protocol == Protocol::free) {
-      check_free_run_outputs(s, dir, read_checkpoint(ck, s, scratch));
+      FreeProtocol free(s);
+      check_free_run_outputs(s, dir, read_checkpoint(ck, s, scratch, free));
     } else {
       PourProtocol pour(s);
       read_checkpoint(ck, s, scratch, pour);

@@ -1,4 +1,5 @@
-# The engine core (no I/O library) and, under io/ and pour/, its edges and the study's protocol.
+# The engine core (no I/O library) and, under pour/, protocol/ and io/, the study's measurements,
+# the protocols and their run folders.
 add_library(hscell_dem
   particles.cpp
   cell_grid.cpp
@@ -18,9 +19,11 @@ target_sources(hscell_dem PRIVATE
   scene_release_box.cpp
   run_cost.cpp
   scene_world.cpp
+  scene_rough_walls.cpp
   io/scene_keys.cpp
   io/scene_toml.cpp
   io/run_writers.cpp
+  protocol/free_protocol.cpp
   io/free_run.cpp
   io/pour_run.cpp
   io/lammps_files.cpp
@@ -47,7 +50,7 @@ target_sources(hscell_dem PRIVATE
   pour/contact_clusters.cpp
   pour/flat_plate_rollers.cpp
   pour/release_box.cpp
-  pour/pour_protocol.cpp
+  protocol/pour_protocol.cpp
   pour/batch_eta.cpp
   io/pour_outputs.cpp
   io/profile_output.cpp

@@ -31,7 +31,7 @@ double machine_memory_bytes() {
 RunCost estimate_run_cost(const Scene& s, std::size_t particles_from_file) {
   RunCost c;
   if (s.protocol == Protocol::pour) {
-    // One fixed grain per unit of rough wall area (dem/pour/pour_protocol.cpp, lay_rough_walls).
+    // One fixed grain per unit of rough wall area (dem/protocol/pour_protocol.cpp, lay_rough_walls).
     const double length = std::floor(s.cell.length), w = std::floor(s.cell.w), height = std::floor(s.cell.height);
     const double layers = (s.pour.rough_bottom ? length * w : 0.0) + (s.pour.rough_front + s.pour.rough_rear) * length * height +
                           (s.pour.rough_spacer ? w * height : 0.0);

@@ -14,7 +14,7 @@ struct ReleaseBox {
 };
 
 // The box's horizontal extent for grains of diameter 1, beside the spacer and across the whole
-// thickness; z0 and height are the release mode's (dem/pour/pour_protocol.cpp).
+// thickness; z0 and height are the release mode's (dem/protocol/pour_protocol.cpp).
 ReleaseBox release_box_footprint(const Scene& s);
 
 // The height of centres a batch of `count` grains of this diameter takes in a box of this

@@ -1,5 +1,7 @@
 #include "dem/scene_world.hpp"
 
+#include "dem/scene_rough_walls.hpp"
+
 namespace hscell::dem {
 
 ContactParams contact_params(const ContactSpec& c) { return {c.kn, c.kt, c.gamma_n, c.gamma_t, c.mu, c.roll}; }
@@ -47,6 +49,10 @@ std::vector<Wall> scene_walls(const Scene& s) {
 
 World make_world(const Scene& s, const std::vector<ParticleSpec>& particles) {
   World w(world_config(s), scene_walls(s));
+  if (lays_rough_walls(s)) {
+    RandomStream rng(static_cast<std::uint64_t>(s.run.seed));
+    for (const Vec3& x : rough_wall_grains(s, rng)) w.add_particle({x, {}, {}, 1.0, 1.0, true});
+  }
   for (const ParticleSpec& p : particles) w.add_particle({p.x, p.v, p.omega, p.diameter, p.mass, p.fixed});
   return w;
 }

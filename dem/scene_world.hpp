@@ -21,7 +21,8 @@ bool has_cell_walls(const Scene& s);
 // The walls a run of the scene has: the cell's (first, in cell_walls() order) and the planes.
 std::vector<Wall> scene_walls(const Scene& s);
 
-// A World with the walls of the protocol and the given particles (scene_particles()).
+// A World with the walls of the protocol, the rough walls' fixed grains of a pour that starts
+// from nothing (scene_rough_walls.hpp), and the given particles (scene_particles()).
 World make_world(const Scene& s, const std::vector<ParticleSpec>& particles);
 inline World make_world(const Scene& s) { return make_world(s, s.particles); }
 

@@ -9,7 +9,7 @@
 #include "common/progress.hpp"
 #include "dem/io/scene_particles.hpp"
 #include "dem/io/scene_toml.hpp"
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 #include "dem/scene_check.hpp"
 #include "dem/scene_world.hpp"
 

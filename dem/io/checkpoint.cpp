@@ -122,13 +122,22 @@ CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scen
   return p;
 }
 
-void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const FreeRunProgress& progress) {
-  write_envelope(path, s, w, Kind::free, [&](BinaryWriter& out) { out.pod(progress); });
+// The protocol's limits first, then the streams' lengths: the layout of the one record that
+// free-run checkpoints always had, so older ones load as they are.
+void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const FreeProtocol& free,
+                      const FreeRunProgress& progress) {
+  write_envelope(path, s, w, Kind::free, [&](BinaryWriter& out) {
+    free.save(out);
+    out.pod(progress);
+  });
 }
 
-FreeRunProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w) {
+FreeRunProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, FreeProtocol& free) {
   FreeRunProgress p;
-  read_envelope(path, s, w, Kind::free, [&](BinaryReader& in, std::uint32_t) { in.pod(p); });
+  read_envelope(path, s, w, Kind::free, [&](BinaryReader& in, std::uint32_t) {
+    free.load(in);
+    in.pod(p);
+  });
   return p;
 }
 

@@ -8,7 +8,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/free_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 #include "dem/scene.hpp"
 #include "dem/watchdog.hpp"
 #include "dem/world.hpp"
@@ -31,15 +32,16 @@ void write_checkpoint(const std::filesystem::path& path, const Scene& s, const W
 // and the reason when it cannot be used.
 CheckpointProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, PourProtocol& pour);
 
-// Where a free run is: its limits are those of the state it started from, so they are kept.
+// Where a free run's streamed outputs are (the protocol saves its own position: its limits,
+// which are those of the state it started from).
 struct FreeRunProgress {
-  WatchdogLimits limits;
   std::uint64_t trajectory_bytes = 0;
   std::uint64_t walls_bytes = 0;
   double loop_seconds = 0.0;  // wall time of the stepping so far, for the speed in the summary
 };
 
-void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const FreeRunProgress& progress);
-FreeRunProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w);
+void write_checkpoint(const std::filesystem::path& path, const Scene& s, const World& w, const FreeProtocol& free,
+                      const FreeRunProgress& progress);
+FreeRunProgress read_checkpoint(const std::filesystem::path& path, const Scene& s, World& w, FreeProtocol& free);
 
 }  // namespace hscell::dem

@@ -11,6 +11,7 @@
 #include "dem/io/frame_series.hpp"
 #include "dem/io/provenance.hpp"
 #include "dem/io/run_writers.hpp"
+#include "dem/protocol/free_protocol.hpp"
 #include "dem/watchdog.hpp"
 
 namespace hscell::dem {
@@ -39,40 +40,6 @@ nlohmann::json engine_summary(const World& w, double wall_time_s) {
 }
 
 namespace {
-
-// The lowest a grain can fall, as -g.x: the highest floor (a plane facing against gravity over
-// its whole extent) below the grains; none (a scene without a floor, or with only a plate that
-// ends, as a cell's bottom does at its open side): a fall without end.
-std::optional<double> floor_level(const World& world, const Scene& s) {
-  const double g = norm(s.gravity);
-  if (!(g > 0.0)) return std::nullopt;
-  const Vec3 up = s.gravity * (-1.0 / g);
-  std::optional<double> level;
-  for (const Wall& w : world.walls())
-    if (w.x_max == std::numeric_limits<double>::infinity() && dot(w.normal, up) > 1.0 - 1e-12)
-      level = std::max(level.value_or(-1e300), -dot(s.gravity, w.point));
-  return level;
-}
-
-// Contacts only dissipate (or, undamped, conserve): the kinetic energy can never exceed the
-// initial kinetic plus potential energy (measured from the floor) by much. Without a floor
-// there is no such bound: a falling grain gains without end, and only the mechanical-energy
-// ceiling (which a fall conserves) is checked.
-WatchdogLimits limits_of_start(const World& world, const Scene& s) {
-  WatchdogLimits limits;
-  const Particles& p = world.particles();
-  const std::optional<double> floor = floor_level(world, s);
-  double e = world.kinetic_energy();
-  std::size_t moving = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.fixed[i]) {
-      ++moving;
-      if (floor) e += p.mass[i] * std::max(0.0, -dot(s.gravity, p.x[i]) - *floor);
-    }
-  if (moving && (floor || !(norm(s.gravity) > 0.0))) limits.max_ke_per_grain = 2.0 * e / moving + 1.0;
-  limits.max_energy = energy_ceiling(world);
-  return limits;
-}
 
 // The streams a free run writes as it goes, started fresh or continued where a checkpoint left
 // them.
@@ -143,23 +110,18 @@ void check_free_run_outputs(const Scene& s, const std::filesystem::path& dir, co
 nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::path& dir, const std::atomic<bool>& stop,
                         Progress& progress, const FreeRunCheckpoints& checkpoints) {
   const auto ck_path = dir / kCheckpointFile;
+  FreeProtocol free(s);
   FreeRunProgress at;
   const bool resumed = checkpoints.resume && std::filesystem::exists(ck_path);
   if (resumed) {
-    at = read_checkpoint(ck_path, s, world);
+    at = read_checkpoint(ck_path, s, world, free);
     check_free_run_outputs(s, dir, at);
-  } else {
-    world.setup();
-    at.limits = limits_of_start(world, s);
   }
+  free.prepare(world);
   FreeRunStreams streams(s, dir, world, resumed ? &at : nullptr);
-  const auto steps = static_cast<std::uint64_t>(std::llround(s.run.duration / s.run.dt));
-  if (steps > 0) progress.start_at(static_cast<double>(world.steps()) / static_cast<double>(steps));
-  const WatchdogLimits limits = at.limits;
-  if (!resumed) {
-    check_world(world, limits);
-    if (streams.traj) streams.traj->write(world);
-  }
+  const std::uint64_t steps = free.steps();
+  if (steps > 0) progress.start_at(static_cast<double>(free.step()) / static_cast<double>(steps));
+  if (!resumed && streams.traj) streams.traj->write(world);
   // The loop alone, as LAMMPS's "Loop time": the set-up is not a particle-step.
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -169,17 +131,16 @@ nlohmann::json run_free(World& world, const Scene& s, const std::filesystem::pat
     const double t0 = elapsed();
     streams.sync(at);
     at.loop_seconds = seconds_before + t0;
-    write_checkpoint(ck_path, s, world, at);
+    write_checkpoint(ck_path, s, world, free, at);
     pacer.last_cost = elapsed() - t0;
   };
   bool interrupted = false;
-  for (std::uint64_t n = world.steps() + 1; n <= steps; ++n) {
-    if (stop.load(std::memory_order_relaxed)) {
+  while (!free.done()) {
+    if (!free.advance(world, stop)) {
       interrupted = true;
       break;
     }
-    world.step();
-    if (n % 100 == 0) check_world(world, limits);
+    const std::uint64_t n = free.step();
     streams.after_step(world, s, n);
     progress.update(static_cast<double>(n) / steps, "t = " + std::to_string(world.time()));
     // Not after the last step: a finished run needs none, and a resumed run must take a step

@@ -1,6 +1,7 @@
 #pragma once
-// Protocol "free": the scene's explicit particles and planes, run for run.duration, with the
-// trajectory and wall forces written at their intervals and a summary at the end.
+// Protocol "free" in its run folder (dem/protocol/free_protocol.hpp steps it): the trajectory,
+// wall forces and frames written at their intervals, checkpoints as paced below, and a summary
+// at the end.
 #include <atomic>
 #include <filesystem>
 

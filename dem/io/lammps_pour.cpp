@@ -7,8 +7,9 @@
 
 #include "common/input_error.hpp"
 #include "dem/io/lammps_files.hpp"
-#include "dem/pour/pour_protocol.hpp"
 #include "dem/pour/release_box.hpp"
+#include "dem/protocol/pour_protocol.hpp"
+#include "dem/scene_rough_walls.hpp"
 #include "dem/scene_world.hpp"
 
 namespace hscell::dem {
@@ -59,11 +60,9 @@ void settle_loop(std::ostringstream& in, const Scene& s) {
 // The same rough layer and batches as PourProtocol: one random stream, the layer first.
 void lay_bottom_and_place_batches(const Scene& s, LammpsPourExport& out) {
   RandomStream rng(static_cast<std::uint64_t>(s.run.seed));
-  World w = make_world(s);
-  PourProtocol::lay_rough_walls(w, s, rng);
   std::vector<ParticleSpec> layer;
-  const Particles& p = w.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) layer.push_back({p.x[i], {}, {}, 2.0 * p.radius[i], p.mass[i], true});
+  if (lays_rough_walls(s))
+    for (const Vec3& x : rough_wall_grains(s, rng)) layer.push_back({x, {}, {}, 1.0, 1.0, true});
   const LammpsBox box{{-1.0, -1.0, -2.0}, {s.cell.length + 2.0, s.cell.w + 1.0, s.cell.height + 2.0}};
   out.bottom_data = lammps_data(layer, &box);
   for (std::int64_t done = 0; done < s.pour.grains;) {

@@ -56,7 +56,8 @@ std::vector<BatchRecord> measure_lammps_pour(const std::filesystem::path& dir, c
     rec.forces = {s.pour.rough_bottom ? w.last_F_b : w.sum.F_b / n, w.sum.F_v_front / n, w.sum.F_v_rear / n, w.sum.F_s / n,
                   w.sum.wall_friction_z / n};
     // The pile as hscell takes it: the largest cluster of grains in contact.
-    World world = make_world(s, {});
+    // The cell's walls alone: the dump holds the moving grains, not the frozen layer.
+    World world(world_config(s), scene_walls(s));
     for (const ParticleSpec& p : read_lammps_dump(dir / kLammpsPourDumps / ("batch_" + std::to_string(batch) + ".dump")))
       world.add_particle({p.x, p.v, p.omega, p.diameter, p.mass});
     world.setup();

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 #include "dem/scene.hpp"
 
 namespace hscell::dem {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/csv_table.hpp"
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 
 namespace hscell::dem {
 

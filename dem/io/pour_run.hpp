@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/progress.hpp"
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 #include "dem/scene.hpp"
 #include "dem/world.hpp"
 

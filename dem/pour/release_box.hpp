@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "dem/particles.hpp"
-#include "dem/pour/random_stream.hpp"
+#include "dem/random_stream.hpp"
 #include "dem/scene_release_box.hpp"
 
 namespace hscell::dem {

@@ -5,8 +5,9 @@
 //   dem (the engine) and dem/contact   common, the engine, dem/contact
 //   the scene layer (dem/scene*, dem/run_cost)   common, the engine
 //   dem/pour                    common, the engine, the scene layer
-//   dem/io                      common, dem, dem/pour
-//   campaign                    common, fitting, continuum, dem, dem/io
+//   dem/protocol                common, the engine, the scene layer, dem/pour
+//   dem/io                      common, dem, dem/pour, dem/protocol
+//   campaign                    common, fitting, continuum, dem, dem/io, dem/protocol
 //   cli                         everything
 // The checker is tested on small graphs first, so that a clean result on the sources means
 // something.
@@ -45,9 +46,10 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"dem", {"common"}},
       {"dem/scene", {"common", "dem"}},
       {"dem/pour", {"common", "dem", "dem/scene"}},
-      {"dem/io", {"common", "dem", "dem/scene", "dem/pour"}},
-      {"campaign", {"common", "fitting", "continuum", "dem", "dem/scene", "dem/io", "dem/pour"}},
-      {"cli", {"common", "fitting", "continuum", "dem", "dem/scene", "dem/io", "dem/pour", "campaign"}},
+      {"dem/protocol", {"common", "dem", "dem/scene", "dem/pour"}},
+      {"dem/io", {"common", "dem", "dem/scene", "dem/pour", "dem/protocol"}},
+      {"campaign", {"common", "fitting", "continuum", "dem", "dem/scene", "dem/io", "dem/pour", "dem/protocol"}},
+      {"cli", {"common", "fitting", "continuum", "dem", "dem/scene", "dem/io", "dem/pour", "dem/protocol", "campaign"}},
   };
   return a;
 }
@@ -126,10 +128,11 @@ TEST(IncludeGraph, TheCheckerFindsACycleAndAWrongWayInclude) {
   const Graph wrong = {{"dem/world.cpp", {"dem/io/checkpoint.hpp", "dem/contact/hooke.hpp"}},
                        {"dem/scene_check.cpp", {"dem/pour/release_box.hpp"}},
                        {"common/csv_table.cpp", {"dem/vec3.hpp"}},
+                       {"dem/pour/pile_geometry.cpp", {"dem/protocol/pour_protocol.hpp"}},
                        {"campaign/driver.cpp", {"cli/commands.hpp"}}};
   EXPECT_EQ(joined(direction_violations(wrong), "; "),
             "campaign/driver.cpp includes cli/commands.hpp; common/csv_table.cpp includes dem/vec3.hpp; "
-            "dem/scene_check.cpp includes dem/pour/release_box.hpp; dem/world.cpp includes dem/io/checkpoint.hpp");
+            "dem/pour/pile_geometry.cpp includes dem/protocol/pour_protocol.hpp; dem/scene_check.cpp includes dem/pour/release_box.hpp; dem/world.cpp includes dem/io/checkpoint.hpp");
 }
 
 TEST(IncludeGraph, TheSourcesHaveNoCycleAndDependInOneDirection) {

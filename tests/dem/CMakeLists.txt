@@ -10,6 +10,7 @@ hscell_test(test_dem_physics SOURCES
   test_depth_profile.cpp
   test_pour.cpp
   test_pour_release.cpp
+  test_protocol_stages.cpp
   test_batch_eta.cpp
   test_threads.cpp
   test_sleep.cpp

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "dem/io/lammps_files.hpp"
-#include "dem/pour/random_stream.hpp"
+#include "dem/random_stream.hpp"
 #include "dem/scene_check.hpp"
 #include "dem/scene_world.hpp"
 

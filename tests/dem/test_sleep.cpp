@@ -6,7 +6,7 @@
 #include <cmath>
 #include <map>
 
-#include "dem/pour/random_stream.hpp"
+#include "dem/random_stream.hpp"
 #include "dem/world.hpp"
 #include "box_walls.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "common/progress.hpp"
 #include "dem/io/contact_list.hpp"
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 #include "dem/pour/stress_field.hpp"
 #include "dem/scene_check.hpp"
 #include "dem/scene_world.hpp"

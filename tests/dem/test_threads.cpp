@@ -5,7 +5,7 @@
 #include <omp.h>
 
 #include "dem/parallel.hpp"
-#include "dem/pour/random_stream.hpp"
+#include "dem/random_stream.hpp"
 #include "dem/world.hpp"
 #include "box_walls.hpp"
 

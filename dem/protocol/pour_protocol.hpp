@@ -5,12 +5,14 @@
 // beyond the foot are removed and counted, and grains that leave the plate are removed.
 #include <atomic>
 #include <functional>
+#include <optional>
 
 #include "common/progress.hpp"
 #include "dem/pour/pile_geometry.hpp"
 #include "dem/pour/pile_stresses.hpp"
-#include "dem/pour/random_stream.hpp"
 #include "dem/pour/release_box.hpp"
+#include "dem/protocol/protocol.hpp"
+#include "dem/random_stream.hpp"
 #include "dem/scene.hpp"
 #include "dem/watchdog.hpp"
 #include "dem/world.hpp"
@@ -44,6 +46,13 @@ struct BatchRecord {
 // release = box with the pile grown into the box is a runtime_error.
 ReleaseBox release_box_of(const Scene& s, int count, double pile_top);
 
+// What one stage of the pour did (PourProtocol::advance).
+struct PourAdvance {
+  bool released = false;             // a batch was released first
+  std::optional<BatchRecord> batch;  // the batch came to rest (or out of time) and was measured
+  bool stopped = false;              // `stop` cut the measurement short: nothing to record
+};
+
 class PourProtocol {
  public:
   using BatchCallback = std::function<void(const BatchRecord&, const World&)>;
@@ -51,27 +60,33 @@ class PourProtocol {
   // at a settling pile (the callee decides by wall time whether to write one).
   // `stopping`: the run stops right after (Ctrl-C), so this is the last chance to write one.
   using CheckpointCallback = std::function<void(const World&, const PourProtocol&, bool batch_end, bool stopping)>;
+  // The random stream continues the scene's after its rough walls (scene_rough_walls.hpp),
+  // which the world was made with.
   explicit PourProtocol(const Scene& s);
   // Called after every step of the pour (settling and measuring alike), for outputs by steps
   // (frame_series.hpp); it may only read the world.
   using StepCallback = std::function<void(const World&)>;
   void set_step_callback(StepCallback f) { on_step_ = std::move(f); }
 
-  // Pours until pour.grains are in and the last batch is measured, or until `stop` is set.
-  // Returns true when complete. A protocol loaded from a checkpoint continues where it was.
-  bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
-           const CheckpointCallback& on_checkpoint = {});
-
+  // The stages (protocol.hpp). prepare: the energy ceiling is taken afresh at the next look.
+  void prepare(World& world);
+  // Releases a batch if none is settling, then steps to the next look at the pile (a tenth of
+  // a time unit); if the batch has come to rest there, or its time is up, measures it.
+  PourAdvance advance(World& world, const std::atomic<bool>& stop);
   // Every grain poured and the last batch measured: nothing left to do for this scene.
   bool done() const { return released_ >= s_.pour.grains && !settling_; }
-
   // The protocol's position and random state, for checkpoints.
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in);
 
-  // Lays the fixed grains of a rough bottom and rough walls (pour.rough_bottom, rough_front,
-  // rough_rear, rough_spacer) into an empty world; each wall's load then includes its layer's.
-  static void lay_rough_walls(World& world, const Scene& s, RandomStream& rng);
+  // The stages in a loop, with progress: pours until pour.grains are in and the last batch is
+  // measured, or until `stop` is set. Returns true when complete. A protocol loaded from a
+  // checkpoint continues where it was.
+  bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
+           const CheckpointCallback& on_checkpoint = {});
+
+  int batch() const { return batch_; }
+  std::int64_t released() const { return released_; }
 
  private:
   struct PileState {
@@ -91,11 +106,12 @@ class PourProtocol {
   std::int64_t released_ = 0;
   std::size_t off_plate_ = 0, rollers_ = 0;
   double pile_top_ = 0;
-  bool bottom_laid_ = false;
   bool settling_ = false;  // a batch is released and not yet measured
   double batch_t0_ = 0;    // when it was released
+  bool rebase_energy_ = true;  // the energy ceiling is taken at the next look
   WatchdogLimits limits_;
   StepCallback on_step_;
 };
+static_assert(RunProtocol<PourProtocol>);
 
 }  // namespace hscell::dem

@@ -1,13 +1,16 @@
-#include "dem/pour/pour_protocol.hpp"
+#include "dem/protocol/pour_protocol.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "dem/pour/batch_eta.hpp"
 #include "dem/pour/contact_clusters.hpp"
 #include "dem/pour/flat_plate_rollers.hpp"
 #include "dem/pour/release_box.hpp"
+#include "dem/scene_rough_walls.hpp"
 #include "dem/scene_world.hpp"
 #include "dem/watchdog.hpp"
 
@@ -21,35 +24,25 @@ constexpr double kRollerCheckInterval = 1.0;  // t0: how often the flat plate's 
 // `floor`: the height grains rest on (the plate, or the top of the rough layer).
 bool touches_bottom(const Particles& p, std::size_t i, double floor) { return p.x[i].z - floor < 1.5 * p.radius[i]; }
 
+// The line a finished batch prints.
+std::string batch_line(const BatchRecord& rec, const World& world) {
+  char line[256];
+  std::snprintf(line, sizeof line, "batch %d: N = %zu, t = %.1f, L = %.2f, H = %.2f, theta = %.1f deg, kappa = %.3f%s",
+                rec.batch, rec.N, rec.t, rec.shape.L, rec.shape.H, rec.shape.theta_deg, rec.stresses.kappa,
+                rec.at_rest ? "" : " (not at rest)");
+  std::string said = line;
+  if (world.sleep().enabled())
+    said += ", asleep " + std::to_string(world.sleep().sleeping()) + " (frozen " + std::to_string(world.sleep().frozen_count()) + ")";
+  return said;
+}
+
 }  // namespace
 
-
-
 PourProtocol::PourProtocol(const Scene& s)
-    : s_(s), rng_(static_cast<std::uint64_t>(s.run.seed)), g_(norm(s.gravity)) {
+    : s_(s), rng_(random_stream_after_rough_walls(s)), g_(norm(s.gravity)) {
   // No grain can gain more than a fall from the top of the cell gives it; ten times that is
   // energy from nowhere.
   limits_.max_ke_per_grain = 10.0 * g_ * (s.cell.height + 10.0);
-}
-
-void PourProtocol::lay_rough_walls(World& world, const Scene& s, RandomStream& rng) {
-  if (world.particles().size() != 0) return;  // a scene that starts from particles has its own bottom
-  // Each a square lattice of touching grains resting on its wall, jittered away from it by up to
-  // a tenth of a diameter so that the surface is rough at the grain scale. The bottom first (and
-  // alone, the random numbers of a pour as they always were); the walls' layers stand on it.
-  auto fixed = [&](Vec3 x) { world.add_particle({x, {}, {}, 1.0, 1.0, true}); };
-  if (s.pour.rough_bottom)
-    for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
-      for (double y = 0.5; y <= s.cell.w - 0.5 + 1e-9; y += 1.0) fixed({x, y, 0.5 - 0.1 * rng.uniform()});
-  const double z0 = s.pour.rough_bottom ? 1.5 : 0.5;
-  for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
-    for (double z = z0; z <= s.cell.height - 0.5; z += 1.0) {
-      if (s.pour.rough_front) fixed({x, 0.5 - 0.1 * rng.uniform(), z});
-      if (s.pour.rough_rear) fixed({x, s.cell.w - 0.5 + 0.1 * rng.uniform(), z});
-    }
-  if (s.pour.rough_spacer)
-    for (double y = s.pour.rough_front ? 1.5 : 0.5; y <= s.cell.w - (s.pour.rough_rear ? 1.5 : 0.5) + 1e-9; y += 1.0)
-      for (double z = z0; z <= s.cell.height - 0.5; z += 1.0) fixed({0.5 - 0.1 * rng.uniform(), y, z});
 }
 
 ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
@@ -202,7 +195,7 @@ void PourProtocol::save(BinaryWriter& out) const {
   out.pod<std::uint64_t>(off_plate_);
   out.pod<std::uint64_t>(rollers_);
   out.pod(pile_top_);
-  out.pod(bottom_laid_);
+  out.pod(true);  // was "the rough bottom is laid", when the pour laid it: kept for the format
   out.pod(settling_);
   out.pod(batch_t0_);
 }
@@ -214,20 +207,53 @@ void PourProtocol::load(BinaryReader& in) {
   off_plate_ = in.pod<std::uint64_t>();
   rollers_ = in.pod<std::uint64_t>();
   in.pod(pile_top_);
-  in.pod(bottom_laid_);
+  in.pod<bool>();
   in.pod(settling_);
   in.pod(batch_t0_);
   if (released_ < 0 || released_ > s_.pour.grains) in.fail("made for another scene (pour.grains)");
 }
 
+void PourProtocol::prepare(World&) { rebase_energy_ = true; }
+
+PourAdvance PourProtocol::advance(World& world, const std::atomic<bool>& stop) {
+  PourAdvance out;
+  if (!settling_) {
+    const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
+    release_batch(world, count);
+    // Energy enters only with a batch; from the first look after it (neighbours and forces then
+    // fresh) until the next batch, it can only fall.
+    rebase_energy_ = true;
+    batch_t0_ = world.time();
+    settling_ = true;
+    out.released = true;
+  }
+  const bool last = released_ >= s_.pour.grains;
+  const auto check_steps = std::max<std::int64_t>(1, std::llround(kCheckInterval / s_.run.dt));
+  for (std::int64_t k = 0; k < check_steps; ++k) {
+    world.step();
+    if (on_step_) on_step_(world);
+  }
+  const double elapsed = world.time() - batch_t0_;
+  if (rebase_energy_) limits_.max_energy = energy_ceiling(world), rebase_energy_ = false;
+  check_world(world, limits_);
+  const PileState st = inspect(world, elapsed >= s_.pour.min_settle_time);
+  const bool at_rest = elapsed >= s_.pour.min_settle_time && st.ke_per_grain < s_.pour.settle_ke;
+  const bool interval_up = s_.pour.interval > 0 && !last && elapsed >= s_.pour.interval;
+  if (!interval_up && !at_rest && elapsed < s_.pour.max_batch_time) return out;
+  BatchRecord rec = measure(world, stop, at_rest && !interval_up);
+  if (stop.load(std::memory_order_relaxed)) {
+    out.stopped = true;
+    return out;
+  }
+  check_world(world, limits_);
+  settling_ = false;
+  out.batch = rec;
+  return out;
+}
+
 bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
                        const CheckpointCallback& on_checkpoint) {
-  if (!bottom_laid_) lay_rough_walls(world, s_, rng_);
-  bottom_laid_ = true;
-  const auto check_steps = std::max<std::int64_t>(1, std::llround(kCheckInterval / s_.run.dt));
-  // Energy enters only with a batch; from the first look after it (neighbours and forces then
-  // fresh) until the next batch, it can only fall. Also after a resume.
-  bool rebase_energy = true;
+  prepare(world);
   const double grains = static_cast<double>(s_.pour.grains), batch = static_cast<double>(s_.pour.batch);
   progress.start_at(static_cast<double>(released_) / grains);
   BatchEta eta;
@@ -238,57 +264,27 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
     const double in_batch = progress.elapsed_s() - batch_wall_start;
     return eta.remaining(released_, batch, grains) + std::max(0.0, eta.cost(released_) - in_batch);
   };
-  while (released_ < s_.pour.grains || settling_) {
-    if (!settling_) {
-      const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
-      release_batch(world, count);
-      rebase_energy = true;
-      batch_t0_ = world.time();
-      settling_ = true;
-      batch_wall_start = progress.elapsed_s();
-    }
-    const bool last = released_ >= s_.pour.grains;
-    bool at_rest = false;
-    for (;;) {
-      for (std::int64_t k = 0; k < check_steps; ++k) {
-        world.step();
-        if (on_step_) on_step_(world);
-      }
-      const double elapsed = world.time() - batch_t0_;
-      if (rebase_energy) limits_.max_energy = energy_ceiling(world), rebase_energy = false;
-      check_world(world, limits_);
-      PileState st = inspect(world, elapsed >= s_.pour.min_settle_time);
-      progress.update(static_cast<double>(released_) / grains,
-                      "grains " + std::to_string(released_) + "/" + std::to_string(s_.pour.grains) + "  batch " +
-                          std::to_string(batch_) + "  t = " + std::to_string(static_cast<long>(world.time())),
-                      eta_now());
-      if (s_.pour.interval > 0 && !last && elapsed >= s_.pour.interval) break;
-      if (elapsed >= s_.pour.min_settle_time && st.ke_per_grain < s_.pour.settle_ke) {
-        at_rest = true;
-        break;
-      }
-      if (elapsed >= s_.pour.max_batch_time) break;
+  while (!done()) {
+    if (!settling_) batch_wall_start = progress.elapsed_s();
+    const PourAdvance a = advance(world, stop);
+    if (a.stopped) return false;
+    progress.update(static_cast<double>(released_) / grains,
+                    "grains " + std::to_string(released_) + "/" + std::to_string(s_.pour.grains) + "  batch " +
+                        std::to_string(batch_) + "  t = " + std::to_string(static_cast<long>(world.time())),
+                    eta_now());
+    if (!a.batch) {
       // A stop lands here, where a resumed run picks up exactly: the next look at the pile.
       const bool stopping = stop.load(std::memory_order_relaxed);
       if (on_checkpoint) on_checkpoint(world, *this, false, stopping);
       if (stopping) return false;
+      continue;
     }
-    BatchRecord rec = measure(world, stop, at_rest);
-    if (stop.load(std::memory_order_relaxed)) return false;
-    check_world(world, limits_);
-    settling_ = false;
+    const BatchRecord& rec = *a.batch;
     on_batch(rec, world);
     if (on_checkpoint) on_checkpoint(world, *this, true, false);
-    char line[256];
-    std::snprintf(line, sizeof line, "batch %d: N = %zu, t = %.1f, L = %.2f, H = %.2f, theta = %.1f deg, kappa = %.3f%s",
-                  rec.batch, rec.N, rec.t, rec.shape.L, rec.shape.H, rec.shape.theta_deg, rec.stresses.kappa,
-                  rec.at_rest ? "" : " (not at rest)");
-    std::string said = line;
-    if (world.sleep().enabled())
-      said += ", asleep " + std::to_string(world.sleep().sleeping()) + " (frozen " + std::to_string(world.sleep().frozen_count()) + ")";
     if (!partial_batch) eta.add(static_cast<double>(released_), progress.elapsed_s() - batch_wall_start);
     partial_batch = false;
-    progress.milestone(static_cast<double>(released_) / grains, said, eta.remaining(released_, batch, grains));
+    progress.milestone(static_cast<double>(released_) / grains, batch_line(rec, world), eta.remaining(released_, batch, grains));
   }
   return true;
 }
