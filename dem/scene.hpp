@@ -3,6 +3,7 @@
 // docs/study.md). Read and written by dem/io/scene_toml; checked by validate_scene.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,10 +25,18 @@ struct ContactSpec {
   RollingParams roll;  // mu_roll, k_roll, eta_roll (dem/contact/rolling_epsd.hpp)
 };
 
+// A [[plane]]'s own grain-wall law, key by key; a key it does not set is [wall]'s
+// (plane_contact() in scene_world.hpp).
+struct PlaneContact {
+  std::optional<double> kn, kt, gamma_n, gamma_t, mu, mu_roll, k_roll, eta_roll;
+  bool any() const { return kn || kt || gamma_n || gamma_t || mu || mu_roll || k_roll || eta_roll; }
+};
+
 struct PlaneSpec {
   std::string name;
   Vec3 point;
   Vec3 normal;
+  PlaneContact own{};
 };
 
 struct ParticleSpec {

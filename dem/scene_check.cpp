@@ -67,13 +67,13 @@ struct ContactModes {
   std::vector<ContactMode> pair, wall;
 };
 
-ContactModes contact_modes(const Scene& s) {
+ContactModes contact_modes(const Scene& s, const ContactSpec& wall_contact) {
   MassRange m = mass_range(s);
   const double d = m.max_diameter;
   // A solid sphere's I + m R^2 = 7/5 m R^2 about its contact point; half that for a pair.
   const double irot = 1.4 * m.min_mass * 0.25 * d * d;
   const ModeScale pair{0.5 * m.min_mass, 0.25 * d, 0.05 * d, 0.5 * irot}, wall{m.min_mass, 0.5 * d, 0.05 * d, irot};
-  const ContactParams cp = contact_params(s.contact), cw = contact_params(s.wall);
+  const ContactParams cp = contact_params(s.contact), cw = contact_params(wall_contact);
   return {with_evaluator(s.contact.model, cp.has_rolling(), [&]<class E>() { return E::modes(cp, pair); }),
           with_evaluator(s.contact.model, cw.has_rolling(), [&]<class E>() { return E::modes(cw, wall); })};
 }
@@ -104,11 +104,14 @@ void resolve_defaults(Scene& s) {
   if (std::isnan(s.wall.kt)) s.wall.kt = s.wall.kn * 2.0 / 7.0;
 }
 
+// Each bound is the lowest over the scene's grain-wall laws ([wall] and each plane's own).
 double stability_limit_dt(const Scene& s) {
   double dt = INFINITY;
-  const ContactModes modes = contact_modes(s);
-  for (const auto* list : {&modes.pair, &modes.wall})
-    for (const ContactMode& m : *list) dt = std::min(dt, damped_limit(m));
+  for (const ContactSpec& wall : wall_contacts(s)) {
+    const ContactModes modes = contact_modes(s, wall);
+    for (const auto* list : {&modes.pair, &modes.wall})
+      for (const ContactMode& m : *list) dt = std::min(dt, damped_limit(m));
+  }
   return dt;
 }
 
@@ -116,20 +119,22 @@ double packing_limit_dt(const Scene& s) {
   // Gershgorin's bound on the highest frequency (and on its damping) of a grain touching 12
   // others and 3 walls, the most a monodisperse packing in a cell corner allows: a pair contact
   // adds 2 k_pair/m to the row sum (omega_0^2 = 2 k_pair/m), a wall k_wall/m.
-  const ContactModes modes = contact_modes(s);
-  const ContactMode m[2] = {modes.pair[0], modes.wall[0]};
-  const double omega2 = 12.0 * 2.0 * 0.5 * m[0].omega0 * m[0].omega0 + 3.0 * m[1].omega0 * m[1].omega0;
-  return damped_limit({std::sqrt(omega2), 12.0 * m[0].c + 3.0 * m[1].c});
+  double dt = INFINITY;
+  for (const ContactSpec& wall : wall_contacts(s)) {
+    const ContactModes modes = contact_modes(s, wall);
+    const ContactMode m[2] = {modes.pair[0], modes.wall[0]};
+    const double omega2 = 12.0 * 2.0 * 0.5 * m[0].omega0 * m[0].omega0 + 3.0 * m[1].omega0 * m[1].omega0;
+    dt = std::min(dt, damped_limit({std::sqrt(omega2), 12.0 * m[0].c + 3.0 * m[1].c}));
+  }
+  return dt;
 }
 
 double gear_dashpot_limit_dt(const Scene& s) {
   constexpr double kPileContacts = 6.0;
   constexpr double kSpin = 2.5;  // R^2 m / I of a solid sphere
   // Grain-grain (equal grains, m_eff = m/2) and grain-wall (m_eff = m): the same rate.
-  const double pair = s.contact.gamma_t * 0.5 * (2.0 + 2.0 * kSpin);
-  const double wall = s.wall.gamma_t * (1.0 + kSpin);
-  const double normal = std::max(s.contact.gamma_n, s.wall.gamma_n);
-  const double c = std::max({pair, wall, normal});
+  double c = std::max(s.contact.gamma_t * 0.5 * (2.0 + 2.0 * kSpin), s.contact.gamma_n);
+  for (const ContactSpec& wall : wall_contacts(s)) c = std::max({c, wall.gamma_t * (1.0 + kSpin), wall.gamma_n});
   return c > 0 ? kGearDashpotLimit / (kPileContacts * c) : INFINITY;
 }
 
@@ -139,7 +144,9 @@ double shortest_contact_time(const Scene& s) {
     double w2 = k / meff - g * g / 4.0;
     return w2 > 0 ? std::numbers::pi / std::sqrt(w2) : INFINITY;
   };
-  return std::min(tc(s.contact.kn, 0.5 * m.min_mass, s.contact.gamma_n), tc(s.wall.kn, m.min_mass, s.wall.gamma_n));
+  double t = tc(s.contact.kn, 0.5 * m.min_mass, s.contact.gamma_n);
+  for (const ContactSpec& wall : wall_contacts(s)) t = std::min(t, tc(wall.kn, m.min_mass, wall.gamma_n));
+  return t;
 }
 
 namespace {
@@ -147,6 +154,8 @@ namespace {
 void check_contacts_run_and_outputs(const Scene& s) {
   check_contact("contact", s.contact);
   check_contact("wall", s.wall);
+  for (std::size_t i = 0; i < s.planes.size(); ++i)
+    if (s.planes[i].own.any()) check_contact("plane[" + std::to_string(i) + "]", plane_contact(s, s.planes[i]));
   positive("run.dt", s.run.dt);
   positive("run.skin", s.run.skin);
   if (s.run.sort_every < 0 || s.run.sort_every > 1000000) bad("run.sort_every", "must be between 0 (never) and 1000000");

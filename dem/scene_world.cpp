@@ -31,10 +31,31 @@ std::vector<Wall> cell_walls(const Scene& s) {
   return {bottom, front, rear, spacer};
 }
 
+ContactSpec plane_contact(const Scene& s, const PlaneSpec& pl) {
+  ContactSpec c = s.wall;
+  const PlaneContact& o = pl.own;
+  if (o.kn) c.kn = *o.kn, c.kt = *o.kn * 2.0 / 7.0;
+  if (o.kt) c.kt = *o.kt;
+  if (o.gamma_n) c.gamma_n = *o.gamma_n;
+  if (o.gamma_t) c.gamma_t = *o.gamma_t;
+  if (o.mu) c.mu = *o.mu;
+  if (o.mu_roll) c.roll.mu = *o.mu_roll;
+  if (o.k_roll) c.roll.k = *o.k_roll;
+  if (o.eta_roll) c.roll.eta = *o.eta_roll;
+  return c;
+}
+
+std::vector<ContactSpec> wall_contacts(const Scene& s) {
+  std::vector<ContactSpec> out{s.wall};
+  for (const PlaneSpec& pl : s.planes)
+    if (pl.own.any()) out.push_back(plane_contact(s, pl));
+  return out;
+}
+
 std::vector<Wall> plane_walls(const Scene& s) {
   std::vector<Wall> out;
-  const ContactParams p = contact_params(s.wall);
-  for (const PlaneSpec& pl : s.planes) out.push_back({pl.name, pl.point, pl.normal * (1.0 / norm(pl.normal)), INFINITY, p});
+  for (const PlaneSpec& pl : s.planes)
+    out.push_back({pl.name, pl.point, pl.normal * (1.0 / norm(pl.normal)), INFINITY, contact_params(plane_contact(s, pl))});
   return out;
 }
 

@@ -13,7 +13,12 @@ WorldConfig world_config(const Scene& s);
 // The Hele-Shaw cell: bottom plate z = 0 (ending at cell.length), front wall y = 0, rear wall
 // y = w, spacer x = 0; open at +x and at the top.
 std::vector<Wall> cell_walls(const Scene& s);
-// The scene's [[plane]] walls, normals made unit.
+// A [[plane]]'s grain-wall law: [wall]'s with the keys the plane sets; a plane that sets kn
+// and not kt has kt = 2/7 of its own kn, as [wall] has of its.
+ContactSpec plane_contact(const Scene& s, const PlaneSpec& pl);
+// Every grain-wall law a run of the scene has: [wall]'s first, then each plane's own.
+std::vector<ContactSpec> wall_contacts(const Scene& s);
+// The scene's [[plane]] walls, normals made unit, each with its own law.
 std::vector<Wall> plane_walls(const Scene& s);
 
 // Whether the scene has the cell's walls: a pour always, a free run when it names a [cell] key.

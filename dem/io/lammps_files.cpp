@@ -18,7 +18,7 @@ namespace {
 
 std::string f17(double v) { return lammps_number(v); }
 
-std::string contact_args(const ContactSpec& c) {
+std::string contact_args(const ContactParams& c) {
   return f17(c.kn) + " " + f17(c.kt) + " " + f17(c.gamma_n) + " " + f17(c.gamma_t) + " " + f17(c.mu) + " 1";
 }
 
@@ -325,13 +325,16 @@ std::string evaluator_style(const Scene& s) {
 // not this model either (README, rolling resistance).
 std::string lammps_pair_style(const Scene& s) {
   if (s.contact.roll.mu > 0.0) throw_input_error("contact.mu_roll", "LAMMPS gran/*/history has no rolling resistance: export needs 0");
-  return "pair_style gran/" + evaluator_style(s) + " " + contact_args(s.contact);
+  return "pair_style gran/" + evaluator_style(s) + " " + contact_args(contact_params(s.contact));
 }
 
 std::string lammps_wall_fix(const Scene& s, const Wall& w, const std::string& id, const std::string& group,
                             const std::string& extra) {
-  if (s.wall.roll.mu > 0.0) throw_input_error("wall.mu_roll", "LAMMPS wall/gran has no rolling resistance: export needs 0");
-  return "fix " + id + " " + group + " wall/gran " + evaluator_style(s) + " " + contact_args(s.wall) + " " + wall_args(w) +
+  // Each wall with its own law: a [[plane]] may have its own (scene_world.hpp, plane_contact).
+  if (w.params.roll.mu > 0.0)
+    throw_input_error(s.wall.roll.mu > 0.0 ? "wall.mu_roll" : "plane '" + w.name + "' mu_roll",
+                      "LAMMPS wall/gran has no rolling resistance: export needs 0");
+  return "fix " + id + " " + group + " wall/gran " + evaluator_style(s) + " " + contact_args(w.params) + " " + wall_args(w) +
          (extra.empty() ? "" : " " + extra);
 }
 

@@ -42,6 +42,7 @@ std::vector<std::string> scene_key_names();
 std::string_view scene_key_type(const SceneKey& key);
 // Names of the explicit-object arrays and their fields, for messages.
 inline constexpr std::string_view kParticleFields[] = {"x", "v", "omega", "diameter", "mass", "fixed"};
-inline constexpr std::string_view kPlaneFields[] = {"name", "point", "normal"};
+inline constexpr std::string_view kPlaneFields[] = {"name", "point", "normal", "kn", "kt", "gamma_n", "gamma_t",
+                                                     "mu", "mu_roll", "k_roll", "eta_roll"};
 
 }  // namespace hscell::dem

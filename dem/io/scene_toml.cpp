@@ -115,6 +115,19 @@ ParticleSpec read_particle(const toml::table& t, const std::string& source, std:
   return p;
 }
 
+// The plane's own grain-wall law, by the [wall] key's name; nullptr for another key.
+std::optional<double>* plane_contact_key(PlaneContact& c, const std::string& key) {
+  if (key == "kn") return &c.kn;
+  if (key == "kt") return &c.kt;
+  if (key == "gamma_n") return &c.gamma_n;
+  if (key == "gamma_t") return &c.gamma_t;
+  if (key == "mu") return &c.mu;
+  if (key == "mu_roll") return &c.mu_roll;
+  if (key == "k_roll") return &c.k_roll;
+  if (key == "eta_roll") return &c.eta_roll;
+  return nullptr;
+}
+
 PlaneSpec read_plane(const toml::table& t, const std::string& source, std::size_t index) {
   PlaneSpec p;
   bool has_point = false, has_normal = false;
@@ -125,6 +138,7 @@ PlaneSpec read_plane(const toml::table& t, const std::string& source, std::size_
     std::string where = place(source, v);
     if (key == "point") p.point = as_vec3(v, where, what + ".point"), has_point = true;
     else if (key == "normal") p.normal = as_vec3(v, where, what + ".normal"), has_normal = true;
+    else if (std::optional<double>* own = plane_contact_key(p.own, key)) *own = as_real(v, where, what + "." + key);
     else if (key == "name") {
       auto s = v.value_exact<std::string>();
       if (!s) throw_input_error(where, what + ".name must be a string");
@@ -334,8 +348,12 @@ std::string scene_to_toml(const Scene& scene_in) {
     }
     out << leaf << " = " << scene_key_value_text(k, s) << "\n";
   }
-  for (const PlaneSpec& p : s.planes)
+  for (PlaneSpec p : s.planes) {
     out << "\n[[plane]]\nname = " << toml_string(p.name) << "\npoint = " << vec_text(p.point) << "\nnormal = " << vec_text(p.normal) << "\n";
+    for (std::string_view key : kPlaneFields)
+      if (const std::optional<double>* own = plane_contact_key(p.own, std::string(key)); own && *own)
+        out << key << " = " << real_text(**own) << "\n";
+  }
   for (const ParticleSpec& p : s.particles)
     out << "\n[[particle]]\nx = " << vec_text(p.x) << "\nv = " << vec_text(p.v) << "\nomega = " << vec_text(p.omega)
         << "\ndiameter = " << real_text(p.diameter) << "\nmass = " << real_text(p.mass)

@@ -11,6 +11,7 @@ hscell_test(test_dem_physics SOURCES
   test_pour.cpp
   test_pour_release.cpp
   test_protocol_stages.cpp
+  test_plane_contact.cpp
   test_batch_eta.cpp
   test_threads.cpp
   test_sleep.cpp
