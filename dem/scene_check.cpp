@@ -8,6 +8,7 @@
 #include "dem/neighbor_list.hpp"
 #include "dem/scene_release_box.hpp"
 #include "dem/scene_world.hpp"
+#include "dem/scene_rough_walls.hpp"
 
 namespace hscell::dem {
 namespace {
@@ -273,7 +274,7 @@ void check_pour(const Scene& s) {
       bad("pour.box_height", num(s.pour.box_height) + " cannot hold a grain: 0 (as tall as a batch needs) or at least 2");
     const ReleaseBox box = release_box_footprint(s);
     const double tall = s.pour.box_height > 0 ? s.pour.box_height : fill_height(box, static_cast<int>(std::min<std::int64_t>(s.pour.batch, s.pour.grains)), 1.0) + 1.0;
-    const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
+    const double floor = floor_height(s);
     if (s.cell.height - tall < floor + 2.0)
       bad("cell.height", num(s.cell.height) + " leaves no room below a release box " + num(tall) +
                              " tall (pour.release = box hangs the box from cell.height)");

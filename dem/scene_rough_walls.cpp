@@ -11,7 +11,7 @@ std::vector<Vec3> rough_wall_grains(const Scene& s, RandomStream& rng) {
   if (s.pour.rough_bottom)
     for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
       for (double y = 0.5; y <= s.cell.w - 0.5 + 1e-9; y += 1.0) out.push_back({x, y, 0.5 - 0.1 * rng.uniform()});
-  const double z0 = s.pour.rough_bottom ? 1.5 : 0.5;
+  const double z0 = floor_height(s) + 0.5;  // the side layers stand on the bottom one
   for (double x = 0.5; x <= s.cell.length - 0.5; x += 1.0)
     for (double z = z0; z <= s.cell.height - 0.5; z += 1.0) {
       if (s.pour.rough_front) out.push_back({x, 0.5 - 0.1 * rng.uniform(), z});

@@ -12,6 +12,10 @@
 
 namespace hscell::dem {
 
+// The height a pour's grains rest on and its heights are measured from: the plate (0), or the
+// top of the rough bottom's layer (1 d: grains of diameter 1 centred at most 0.5 above the plate).
+inline double floor_height(const Scene& s) { return s.pour.rough_bottom ? 1.0 : 0.0; }
+
 // Whether a world made from the scene starts with its rough walls: a pour that starts from no
 // given particles (a pour from particles.from or [[particle]] entries has its own bottom).
 bool lays_rough_walls(const Scene& s);

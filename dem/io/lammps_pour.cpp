@@ -103,7 +103,7 @@ void write_set_up(std::ostringstream& in, const Scene& s) {
 // What a batch's measurement reads: the walls' forces, the kinetic energy, and on a flat plate
 // the foot of the pile and the grains rolled away from it.
 void write_measures(std::ostringstream& in, const Scene& s) {
-  const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
+  const double floor = floor_height(s);
   // Columns 2-4 of a wall's per-atom contact array: the wall's force on the grain.
   in << "compute plate mobile reduce sum f_bottom[4]\n"
      << "compute front mobile reduce sum f_front[3] f_front[4]\n"

@@ -11,6 +11,7 @@
 #include "dem/io/lammps_pour.hpp"
 #include "dem/pour/contact_clusters.hpp"
 #include "dem/scene_world.hpp"
+#include "dem/scene_rough_walls.hpp"
 
 namespace hscell::dem {
 namespace {
@@ -46,7 +47,7 @@ std::map<int, WindowSum> read_forces(const std::filesystem::path& file) {
 }  // namespace
 
 std::vector<BatchRecord> measure_lammps_pour(const std::filesystem::path& dir, const Scene& s) {
-  const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
+  const double floor = floor_height(s);
   const double g = norm(s.gravity);
   std::vector<BatchRecord> out;
   for (const auto& [batch, w] : read_forces(dir / kLammpsPourForces)) {

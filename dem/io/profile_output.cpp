@@ -1,6 +1,7 @@
 #include "dem/io/profile_output.hpp"
 
 #include "common/csv_table.hpp"
+#include "dem/scene_rough_walls.hpp"
 
 namespace hscell::dem {
 
@@ -11,7 +12,7 @@ DepthProfileSpec profile_spec(const Scene& s) {
   spec.thickness = s.cell.w;
   spec.width = s.output.profile_width;
   // The rough layer's grains sit on the plate: depths and heights are measured from its top.
-  spec.floor = s.pour.rough_bottom ? 1.0 : 0.0;
+  spec.floor = floor_height(s);
   return spec;
 }
 

@@ -48,7 +48,7 @@ PourProtocol::PourProtocol(const Scene& s)
 ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
   const double r = 0.5;
   ReleaseBox box = release_box_footprint(s);
-  const double floor = s.pour.rough_bottom ? 1.0 : 0.0;
+  const double floor = floor_height(s);
   if (s.pour.release == ReleaseMode::follow || s.pour.release == ReleaseMode::rest) {
     box.z0 = std::max(pile_top, floor) + s.pour.release_gap + r;
   } else if (s.pour.release == ReleaseMode::box) {
@@ -87,7 +87,7 @@ void PourProtocol::release_batch(World& world, int count) {
 PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers) {
   Particles& p = world.particles();
   PileState st;
-  const double floor = s_.pour.rough_bottom ? 1.0 : 0.0;
+  const double floor = floor_height(s_);
   st.in_pile = largest_contact_cluster(p, world.neighbors());
   for (std::size_t i = 0; i < p.size(); ++i)
     if (st.in_pile[i]) {
@@ -165,7 +165,7 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
     weight += p.mass[i] * g_;
     if (!st.in_pile[i]) continue;
     x.push_back(p.x[i].x);
-    z.push_back(p.x[i].z - (s_.pour.rough_bottom ? 1.0 : 0.0));
+    z.push_back(p.x[i].z - floor_height(s_));
     r.push_back(p.radius[i]);
   }
   rec.batch = batch_;
