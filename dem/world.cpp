@@ -105,6 +105,11 @@ void World::compute_forces(bool update_history) {
   wall_kernel_(p_, walls_, wall_candidates_, wall_hist_, ctx, loads_);
 }
 
+void World::stop_sleeping() {
+  cfg_.sleep.enabled = false;
+  sleep_ = Sleep(cfg_.sleep, norm(cfg_.gravity), cfg_.dt);
+}
+
 void World::setup() {
   rebuild_neighbors();
   compute_forces(false);

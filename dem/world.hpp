@@ -42,6 +42,10 @@ class World {
   const StageTimers& timers() const { return timers_; }
   const PairForceBuffer& pair_forces() const { return pair_buf_; }
   const Sleep& sleep() const { return sleep_; }
+  // From now on every grain is stepped and every contact computed, as in a run without sleeping:
+  // what the frozen contacts held is computed again from positions and histories. For measuring
+  // what sleeping left in a pile (bench/dem/sleep_relax.cpp).
+  void stop_sleeping();
   // Each grain's wall forces of the last force evaluation, for contact outputs: kept only while
   // recording is on (off by default: an output that is off costs nothing).
   void record_wall_contacts(bool on) { wall_candidates_.recording = on; }
