@@ -197,6 +197,7 @@ void check_sleep(const Scene& s) {
   positive("sleep.speed", s.sleep.speed);
   positive("sleep.force", s.sleep.force);
   positive("sleep.time", s.sleep.time);
+  if (!(s.sleep.relax_time >= 0.0) || !std::isfinite(s.sleep.relax_time)) bad("sleep.relax_time", "must be zero or positive");
   if (!(s.sleep.wake_force > s.sleep.force) || !std::isfinite(s.sleep.wake_force))
     bad("sleep.wake_force", "must be larger than sleep.force = " + num(s.sleep.force) + " (or grains wake as they fall asleep), is " +
                                 num(s.sleep.wake_force));

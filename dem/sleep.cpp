@@ -54,6 +54,16 @@ void Sleep::thaw_all() {
   since_freeze_ = kRefreshSteps;  // renewed at the end of this step
 }
 
+void Sleep::wake_all_and_hold() {
+  if (!cfg_.enabled) return;
+  std::fill(asleep_.begin(), asleep_.end(), kAwake);
+  std::fill(still_steps_.begin(), still_steps_.end(), 0);
+  std::fill(frozen_.begin(), frozen_.end(), 0);
+  list_active();
+  pending_ = false;
+  held_ = true;
+}
+
 void Sleep::unfreeze_around(std::size_t i, const NeighborList& nl) {
   frozen_[i] = 0;
   for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) frozen_[nl.partner()[k]] = 0;
@@ -77,7 +87,7 @@ void Sleep::wake(const Particles& p, const NeighborList& nl) {
 }
 
 void Sleep::doze(Particles& p, const NeighborList& nl) {
-  if (!cfg_.enabled) return;
+  if (!cfg_.enabled || held_) return;
   const double vs2 = cfg_.speed * cfg_.speed;
   for (const std::uint32_t i : active_) {
     if (asleep_[i] == kDrowsy) {

@@ -51,6 +51,11 @@ class Sleep {
   // the new list, at once.
   void renew(const Particles& p, const NeighborList& nl) { freeze(p, nl); }
 
+  // Every grain awake and computed, and none falls asleep while held (a pour's relaxation and
+  // measurement, sleep.relax_time); released, they fall asleep again as they always do.
+  void wake_all_and_hold();
+  void release() { held_ = false; }
+
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in, std::size_t n);
 
@@ -64,6 +69,7 @@ class Sleep {
   std::uint32_t still_needed_ = 1;  // steps
   std::uint32_t since_freeze_ = 0;
   bool pending_ = false;  // the frozen set is out of date
+  bool held_ = false;     // wake_all_and_hold: nobody dozes
   std::vector<std::uint8_t> asleep_, frozen_;
   std::vector<std::uint32_t> still_steps_;
   std::vector<std::uint32_t> active_;

@@ -10,6 +10,10 @@ struct SleepConfig {
   double force = 0.05;      // ... if the net force on them is below this, in m g (torque: m g r)
   double time = 0.5;        // still for this long (tau): asleep
   double wake_force = 0.1;  // a sleeper pushed by more than this (in m g) wakes
+  // A pour wakes every grain this long (tau) before it measures a batch, and keeps them awake
+  // through the measurement: the forces its frozen contacts held relax first. 0: measured as
+  // the pile sleeps (README "Sleeping grains").
+  double relax_time = 0.0;
 };
 
 }  // namespace hscell::dem

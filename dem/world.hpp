@@ -46,6 +46,9 @@ class World {
   // what the frozen contacts held is computed again from positions and histories. For measuring
   // what sleeping left in a pile (bench/dem/sleep_relax.cpp).
   void stop_sleeping();
+  // Sleep::wake_all_and_hold and release, for a measurement of the pile awake.
+  void wake_all_and_hold() { sleep_.wake_all_and_hold(); }
+  void release_sleep() { sleep_.release(); }
   // Each grain's wall forces of the last force evaluation, for contact outputs: kept only while
   // recording is on (off by default: an output that is off costs nothing).
   void record_wall_contacts(bool on) { wall_candidates_.recording = on; }

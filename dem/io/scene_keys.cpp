@@ -56,6 +56,7 @@ const std::vector<SceneKey>& scene_keys() {
       HS_REAL("sleep.force", sleep.force, "m g", "... if the net force on it is below this"),
       HS_REAL("sleep.time", sleep.time, "t0", "... for this long"),
       HS_REAL("sleep.wake_force", sleep.wake_force, "m g", "a sleeping grain pushed by more than this wakes"),
+      HS_REAL("sleep.relax_time", sleep.relax_time, "t0", "a pour wakes every grain this long before measuring a batch, kept awake through it (0: measured asleep)"),
       HS_INT("pour.grains", pour.grains, "grains", "total number of grains N"),
       HS_INT("pour.batch", pour.batch, "grains", "grains per batch"),
       HS_REAL("pour.settle_ke", pour.settle_ke, "m g d", "kinetic energy per pile grain below which the pile is at rest"),

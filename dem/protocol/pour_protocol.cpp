@@ -134,6 +134,16 @@ PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers)
 }
 
 BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, bool at_rest) {
+  // sleep.relax_time: the pile measured awake, after the forces its frozen contacts held relaxed.
+  const bool relax = world.sleep().enabled() && s_.sleep.relax_time > 0.0;
+  if (relax) {
+    world.wake_all_and_hold();
+    const auto relax_steps = std::llround(s_.sleep.relax_time / s_.run.dt);
+    for (std::int64_t k = 0; k < relax_steps && !stop.load(std::memory_order_relaxed); ++k) {
+      world.step();
+      if (on_step_) on_step_(world);
+    }
+  }
   const auto steps = std::max<std::int64_t>(1, std::llround(s_.pour.measure_window / s_.run.dt));
   WallForces sum;
   std::int64_t n = 0;
@@ -148,6 +158,7 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
     sum.wall_friction_z += L[kFront].tangential.z + L[kRear].tangential.z + L[kSpacer].tangential.z;
   }
   n = std::max<std::int64_t>(n, 1);
+  if (relax) world.release_sleep();
   BatchRecord rec;
   rec.forces = {sum.F_b / n, sum.F_v_front / n, sum.F_v_rear / n, sum.F_s / n, sum.wall_friction_z / n};
   // The rough bottom's F_b is its load at the last step of the window, not the window's mean as

@@ -9,6 +9,7 @@
 #include "dem/random_stream.hpp"
 #include "dem/world.hpp"
 #include "box_walls.hpp"
+#include "pour_runner.hpp"
 
 using namespace hscell::dem;
 
@@ -228,4 +229,62 @@ TEST(Sleep, OffChangesNothing) {
   for (int s = 0; s < 3000; ++s) a.step(), b.step();
   EXPECT_EQ(b.sleep().sleeping(), 0u);
   for (std::size_t i = 0; i < a.particles().size(); ++i) ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
+}
+
+// A held pile stays awake however still it is, and falls asleep again once released; a world
+// that stops sleeping steps as a world that never slept from the same state.
+TEST(Sleep, WakingAllHoldsThePileAwakeUntilReleased) {
+  World w = bed(280, loose_sleep(), false);
+  for (int s = 0; s < 10000; ++s) w.step();
+  const std::size_t n = w.particles().size();
+  ASSERT_GT(w.sleep().sleeping(), 9 * n / 10);
+  World never_slept_from_here = w;
+  w.wake_all_and_hold();
+  EXPECT_EQ(w.sleep().sleeping(), 0u);
+  EXPECT_EQ(w.sleep().frozen_count(), 0u);
+  for (int s = 0; s < 2000; ++s) w.step();  // 4 tau, eight times sleep.time
+  EXPECT_EQ(w.sleep().sleeping(), 0u);
+  EXPECT_EQ(w.sleep().frozen_count(), 0u);
+  w.release_sleep();
+  for (int s = 0; s < 1000; ++s) w.step();
+  EXPECT_GT(w.sleep().sleeping(), 9 * n / 10);
+
+  // Stopped sleeping, every contact is computed: the first step's forces on the grains that were
+  // frozen are those a full computation of the same state and history gives.
+  World full = fully_computed(never_slept_from_here);
+  never_slept_from_here.stop_sleeping();
+  EXPECT_FALSE(never_slept_from_here.sleep().enabled());
+  never_slept_from_here.step();
+  full.stop_sleeping();
+  full.step();
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(never_slept_from_here.particles().x[i].z, full.particles().x[i].z) << i;
+    ASSERT_LT(norm(never_slept_from_here.particles().f[i] - full.particles().f[i]), 1e-9) << i;
+  }
+}
+
+// sleep.relax_time: each batch is measured with every grain awake, after the relaxation; between
+// measurements the pile sleeps as before; the weight balance that frozen contacts break holds.
+TEST(Sleep, APourWithRelaxTimeMeasuresItsPileAwake) {
+  Scene s = hscell::dem::testing::small_pour(600, 200, 2);
+  s.sleep.enabled = true;
+  const std::vector<BatchRecord> asleep = hscell::dem::testing::run_pour(s);
+  s.sleep.relax_time = 2.0;
+  std::size_t most_asleep = 0;
+  const std::vector<BatchRecord> relaxed = hscell::dem::testing::run_pour(
+      s, [&](const World& w, const PourProtocol&, bool, bool) { most_asleep = std::max(most_asleep, w.sleep().sleeping()); });
+  ASSERT_EQ(relaxed.size(), 3u);
+  ASSERT_EQ(asleep.size(), 3u);
+  EXPECT_GT(asleep.back().asleep, 150u);
+  EXPECT_GT(most_asleep, 150u);  // the pile slept while it settled
+  double worst_asleep = 0, worst_relaxed = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(relaxed[k].asleep, 0u) << k;
+    worst_asleep = std::max(worst_asleep, std::fabs(asleep[k].balance_residual));
+    worst_relaxed = std::max(worst_relaxed, std::fabs(relaxed[k].balance_residual));
+  }
+  // The weight balance, which frozen contacts break (they hold what they held when frozen),
+  // holds again once they have relaxed: measured 1.7e-3 asleep, 3.1e-4 relaxed.
+  EXPECT_GT(worst_asleep, 1e-3);
+  EXPECT_LT(worst_relaxed, 5e-4);
 }
