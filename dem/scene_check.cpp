@@ -198,6 +198,8 @@ void check_sleep(const Scene& s) {
   positive("sleep.force", s.sleep.force);
   positive("sleep.time", s.sleep.time);
   if (!(s.sleep.relax_time >= 0.0) || !std::isfinite(s.sleep.relax_time)) bad("sleep.relax_time", "must be zero or positive");
+  if (s.sleep.relax_time > 0.0 && (!s.sleep.enabled || s.protocol != Protocol::pour))
+    bad("sleep.relax_time", "wakes a sleeping pour's grains before each batch is measured: it needs sleep.enabled = true and protocol = \"pour\"");
   if (!(s.sleep.wake_force > s.sleep.force) || !std::isfinite(s.sleep.wake_force))
     bad("sleep.wake_force", "must be larger than sleep.force = " + num(s.sleep.force) + " (or grains wake as they fall asleep), is " +
                                 num(s.sleep.wake_force));

@@ -332,7 +332,7 @@ std::string lammps_wall_fix(const Scene& s, const Wall& w, const std::string& id
                             const std::string& extra) {
   // Each wall with its own law: a [[plane]] may have its own (scene_world.hpp, plane_contact).
   if (w.params.roll.mu > 0.0)
-    throw_input_error(s.wall.roll.mu > 0.0 ? "wall.mu_roll" : "plane '" + w.name + "' mu_roll",
+    throw_input_error(w.params.roll.mu == s.wall.roll.mu ? "wall.mu_roll" : "mu_roll of [[plane]] '" + w.name + "'",
                       "LAMMPS wall/gran has no rolling resistance: export needs 0");
   return "fix " + id + " " + group + " wall/gran " + evaluator_style(s) + " " + contact_args(w.params) + " " + wall_args(w) +
          (extra.empty() ? "" : " " + extra);

@@ -26,6 +26,9 @@ void check_exportable(const Scene& s) {
   if (s.run.integrator != IntegratorKind::verlet) throw_input_error("run.integrator", "LAMMPS's granular integrator is nve/sphere: use verlet");
   if (s.sleep.enabled) throw_input_error("sleep.enabled", "LAMMPS has no sleeping grains");
   if (s.pour.interval > 0) throw_input_error("pour.interval", "continuous pouring is not exported");
+  if (!s.particles_from.empty() || !s.particles.empty())
+    throw_input_error(s.particles_from.empty() ? "particle" : "particles.from",
+                      "a pour onto given grains is not exported (the input pours into an empty cell)");
   // fix freeze sums the force on all frozen grains into one vector: F_b, which a rough wall's
   // layer would join.
   for (const auto& [key, on] : {std::pair{"pour.rough_front", s.pour.rough_front}, std::pair{"pour.rough_rear", s.pour.rough_rear},

@@ -57,7 +57,7 @@ void FreeProtocol::prepare(World& world) {
 }
 
 bool FreeProtocol::advance(World& world, const std::atomic<bool>& stop) {
-  if (stop.load(std::memory_order_relaxed)) return false;
+  if (done() || stop.load(std::memory_order_relaxed)) return false;
   world.step();
   ++step_;
   if (step_ % kCheckEvery == 0) check_world(world, limits_);

@@ -20,7 +20,7 @@ class FreeProtocol {
   // Fresh: sets the world up and takes the watchdog's limits from its starting state (they bound
   // the energy the run may have). Loaded from a checkpoint: keeps the limits it had.
   void prepare(World& world);
-  // One step, the watchdog every kCheckEvery steps; false when stopped before it.
+  // One step, the watchdog every kCheckEvery steps; false (and no step) when stopped or done.
   bool advance(World& world, const std::atomic<bool>& stop);
   bool done() const { return step_ >= steps_; }
 

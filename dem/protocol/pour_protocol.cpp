@@ -228,6 +228,7 @@ void PourProtocol::prepare(World&) { rebase_energy_ = true; }
 
 PourAdvance PourProtocol::advance(World& world, const std::atomic<bool>& stop) {
   PourAdvance out;
+  if (done()) return out;
   if (!settling_) {
     const int count = static_cast<int>(std::min<std::int64_t>(s_.pour.batch, s_.pour.grains - released_));
     release_batch(world, count);

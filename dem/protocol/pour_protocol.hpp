@@ -71,7 +71,8 @@ class PourProtocol {
   // The stages (protocol.hpp). prepare: the energy ceiling is taken afresh at the next look.
   void prepare(World& world);
   // Releases a batch if none is settling, then steps to the next look at the pile (a tenth of
-  // a time unit); if the batch has come to rest there, or its time is up, measures it.
+  // a time unit); if the batch has come to rest there, or its time is up, measures it. Done:
+  // nothing.
   PourAdvance advance(World& world, const std::atomic<bool>& stop);
   // Every grain poured and the last batch measured: nothing left to do for this scene.
   bool done() const { return released_ >= s_.pour.grains && !settling_; }

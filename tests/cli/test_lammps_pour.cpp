@@ -65,5 +65,15 @@ TEST(LammpsPour, ReleasesByThePileGearAndRoughSideWallsAreRefused) {
   r = run_hscell("export-lammps '" + scene + "' --pour --set pour.release=box --set pour.rough_rear=true --out '" + d.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("pour.rough_rear: rough walls other than the bottom are not exported"), std::string::npos) << r.output;
+  // The input pours into an empty cell: a pour onto given grains would lose them.
+  const fs::path pile = d / "pile.data";
+  {
+    std::ofstream out(pile);
+    out << "LAMMPS data\n\n1 atoms\n1 atom types\n0 20 xlo xhi\n0 6 ylo yhi\n0 20 zlo zhi\n\nAtoms # sphere\n\n1 1 1 1.909859 5 3 3\n";
+  }
+  r = run_hscell("export-lammps '" + scene + "' --pour --set pour.release=box --set particles.from='\"" + pile.string() + "\"' --out '" +
+                 d.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("particles.from: a pour onto given grains is not exported"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "in.lmp"));
 }

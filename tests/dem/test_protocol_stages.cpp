@@ -28,6 +28,9 @@ Scene checked(Scene s) {
 
 }  // namespace
 
+// run() adds nothing to the stages but progress and callbacks: driven by hand they make the
+// same pour. (That the stages make the pour the monolithic loop before them made was checked
+// against that binary: the same batches.csv and final.data, byte for byte.)
 TEST(ProtocolStages, APourDrivenStageByStageIsThePourItsRunMakes) {
   const Scene s = checked(small_pour(150, 50, 4));
   const std::vector<BatchRecord> by_run = run_pour(s);
@@ -59,21 +62,13 @@ TEST(ProtocolStages, APourDrivenStageByStageIsThePourItsRunMakes) {
 
 // The world of a pour holds its rough walls before the pour begins, drawn from run.seed, and the
 // first batch is placed with the numbers that follow them: the first look at the pile is that of
-// a world given the same grains by hand and stepped as long.
+// a world given the same grains by hand and stepped as long. The layer and the stream are
+// rebuilt here from the rule itself (a lattice, one number per grain), not from the code.
 TEST(ProtocolStages, TheSceneLaysTheRoughWallsAndThePourContinuesItsRandomStream) {
   Scene walled = small_pour(60, 60, 9);
   walled.pour.rough_front = true;
   walled = checked(walled);
-  const World with_front = make_world(walled);
-  RandomStream walls_rng(static_cast<std::uint64_t>(walled.run.seed));
-  const std::vector<Vec3> front = rough_wall_grains(walled, walls_rng);
-  ASSERT_EQ(with_front.particles().size(), front.size());
-  EXPECT_EQ(front.size(), static_cast<std::size_t>(40 * 6 + 40 * 24));  // bottom 40 x 6, front 40 x 24 above it
-  for (std::size_t i = 0; i < front.size(); ++i) {
-    ASSERT_TRUE(with_front.particles().fixed[i]);
-    ASSERT_EQ(with_front.particles().x[i].y, front[i].y) << i;
-    ASSERT_EQ(with_front.particles().x[i].z, front[i].z) << i;
-  }
+  EXPECT_EQ(make_world(walled).particles().size(), static_cast<std::size_t>(40 * 6 + 40 * 24));  // bottom 40 x 6, front 40 x 24 on it
 
   // Released from the box at the top, far above the layer: no grain of it is in the way.
   Scene s = small_pour(60, 60, 9);
@@ -82,6 +77,14 @@ TEST(ProtocolStages, TheSceneLaysTheRoughWallsAndThePourContinuesItsRandomStream
   World w = make_world(s);
   const std::size_t layer = w.particles().size();
   ASSERT_EQ(layer, 40u * 6u);
+  RandomStream rng(static_cast<std::uint64_t>(s.run.seed));
+  for (std::size_t i = 0; i < layer; ++i) {
+    const Vec3 want{0.5 + static_cast<double>(i / 6), 0.5 + static_cast<double>(i % 6), 0.5 - 0.1 * rng.uniform()};
+    ASSERT_TRUE(w.particles().fixed[i]) << i;
+    ASSERT_EQ(w.particles().x[i].x, want.x) << i;
+    ASSERT_EQ(w.particles().x[i].y, want.y) << i;
+    ASSERT_EQ(w.particles().x[i].z, want.z) << i;
+  }
 
   PourProtocol pour(s);
   std::atomic<bool> stop{false};
@@ -91,7 +94,6 @@ TEST(ProtocolStages, TheSceneLaysTheRoughWallsAndThePourContinuesItsRandomStream
   ASSERT_FALSE(first.batch);
 
   World by_hand = make_world(s);
-  RandomStream rng = random_stream_after_rough_walls(s);
   for (const Vec3& c : place_batch(release_box_of(s, 60, 0.0), 60, 1.0, rng, {})) by_hand.add_particle({c, {}, {}, 1.0, 1.0});
   while (by_hand.steps() < w.steps()) by_hand.step();
   ASSERT_EQ(by_hand.particles().size(), w.particles().size());
@@ -99,11 +101,11 @@ TEST(ProtocolStages, TheSceneLaysTheRoughWallsAndThePourContinuesItsRandomStream
     ASSERT_EQ(by_hand.particles().x[i].x, w.particles().x[i].x) << i;
     ASSERT_EQ(by_hand.particles().x[i].z, w.particles().x[i].z) << i;
   }
-  // A pour from given particles has its own bottom: the scene lays none and draws nothing.
+  // A pour from a pile (particles.from) has that pile's bottom: the scene lays none, draws nothing.
   Scene from = s;
-  from.particles = {{{5, 3, 5}, {}, {}, 1.0, 1.0, false}};
+  from.particles_from = "pile.data";
   EXPECT_FALSE(lays_rough_walls(from));
-  EXPECT_EQ(make_world(from, from.particles).particles().size(), 1u);
+  EXPECT_EQ(make_world(from, {}).particles().size(), 0u);
   RandomStream fresh(static_cast<std::uint64_t>(s.run.seed));
   EXPECT_EQ(random_stream_after_rough_walls(from).uniform(), fresh.uniform());
 }
@@ -135,4 +137,8 @@ TEST(ProtocolStages, AFreeRunStepsItsDurationAndStopsWhenAsked) {
   stop = true;
   EXPECT_FALSE(again.advance(w2, stop));
   EXPECT_EQ(w2.steps(), 0u);
+  // Done, it takes no step past its duration.
+  stop = false;
+  EXPECT_FALSE(free.advance(w, stop));
+  EXPECT_EQ(w.steps(), steps);
 }

@@ -150,6 +150,7 @@ TEST(Scene, PhysicallyImpossibleValuesAreRejected) {
   EXPECT_NE(bad("output.profile_width=0").find("output.profile_width: must be positive"), std::string::npos);
   EXPECT_NE(bad("sleep.wake_force=0.04").find("sleep.wake_force: must be larger than sleep.force = 0.05"), std::string::npos);
   EXPECT_NE(bad("sleep.time=0").find("sleep.time: must be positive"), std::string::npos);
+  EXPECT_NE(bad("sleep.relax_time=2").find("sleep.relax_time: wakes a sleeping pour's grains"), std::string::npos);
   // Sleeping grains are skipped by the Verlet integrator only; with Gear-3 they would drift.
   Scene gear = load_scene_text("", "s");
   apply_override(gear, "sleep.enabled=true");
