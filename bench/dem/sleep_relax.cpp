@@ -61,10 +61,8 @@ int main(int argc, char** argv) {
     double fb = 0, fv = 0, fz = 0;
     for (long k = 0; k < steps; ++k) {
       w.step();
-      const auto& L = w.wall_loads();
-      fb += L[kBottom].normal.z;
-      fv += 0.5 * (L[kFront].normal.y - L[kRear].normal.y);
-      fz += L[kFront].tangential.z + L[kRear].tangential.z + L[kSpacer].tangential.z;
+      const WallForces now = cell_wall_forces(w);
+      fb += now.F_b, fv += now.F_v(), fz += now.wall_friction_z;
     }
     fb /= steps, fv /= steps, fz /= steps;
     std::printf("%.2f,%.3f,%.3f,%.3f,%.4f,%zu,%.3e\n", w.time(), fb, fv, fz, 2.0 * s.cell.w * fv / (last.shape.H * fb),

@@ -45,6 +45,17 @@ PourProtocol::PourProtocol(const Scene& s)
   limits_.max_ke_per_grain = 10.0 * g_ * (s.cell.height + 10.0);
 }
 
+WallForces cell_wall_forces(const World& world) {
+  const auto& L = world.wall_loads();
+  return {L[kBottom].normal.z, L[kFront].normal.y, -L[kRear].normal.y, L[kSpacer].normal.x,
+          L[kFront].tangential.z + L[kRear].tangential.z + L[kSpacer].tangential.z};
+}
+
+void PourProtocol::step(World& world) {
+  world.step();
+  if (on_step_) on_step_(world);
+}
+
 ReleaseBox release_box_of(const Scene& s, int count, double pile_top) {
   const double r = 0.5;
   ReleaseBox box = release_box_footprint(s);
@@ -140,22 +151,20 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
     world.wake_all_and_hold();
     const auto relax_steps = std::llround(s_.sleep.relax_time / s_.run.dt);
     for (std::int64_t k = 0; k < relax_steps && !stop.load(std::memory_order_relaxed); ++k) {
-      world.step();
-      if (on_step_) on_step_(world);
+      step(world);
     }
   }
   const auto steps = std::max<std::int64_t>(1, std::llround(s_.pour.measure_window / s_.run.dt));
   WallForces sum;
   std::int64_t n = 0;
   for (; n < steps && !stop.load(std::memory_order_relaxed); ++n) {
-    world.step();
-    if (on_step_) on_step_(world);
-    const auto& L = world.wall_loads();
-    sum.F_b += L[kBottom].normal.z;
-    sum.F_v_front += L[kFront].normal.y;
-    sum.F_v_rear += -L[kRear].normal.y;
-    sum.F_s += L[kSpacer].normal.x;
-    sum.wall_friction_z += L[kFront].tangential.z + L[kRear].tangential.z + L[kSpacer].tangential.z;
+    step(world);
+    const WallForces now = cell_wall_forces(world);
+    sum.F_b += now.F_b;
+    sum.F_v_front += now.F_v_front;
+    sum.F_v_rear += now.F_v_rear;
+    sum.F_s += now.F_s;
+    sum.wall_friction_z += now.wall_friction_z;
   }
   n = std::max<std::int64_t>(n, 1);
   if (relax) world.release_sleep();
@@ -242,8 +251,7 @@ PourAdvance PourProtocol::advance(World& world, const std::atomic<bool>& stop) {
   const bool last = released_ >= s_.pour.grains;
   const auto check_steps = std::max<std::int64_t>(1, std::llround(kCheckInterval / s_.run.dt));
   for (std::int64_t k = 0; k < check_steps; ++k) {
-    world.step();
-    if (on_step_) on_step_(world);
+    step(world);
   }
   const double elapsed = world.time() - batch_t0_;
   if (rebase_energy_) limits_.max_energy = energy_ceiling(world), rebase_energy_ = false;

@@ -42,6 +42,9 @@ struct BatchRecord {
   std::size_t grains_lost() const { return grains_off_plate + rollers_removed; }
 };
 
+// The cell walls' forces on the grains at the last step (the pour's F_b, F_v, F_s, wall friction).
+WallForces cell_wall_forces(const World& world);
+
 // Where a batch of `count` grains is placed (pour.release), with the pile's top at `pile_top`.
 // release = box with the pile grown into the box is a runtime_error.
 ReleaseBox release_box_of(const Scene& s, int count, double pile_top);
@@ -86,9 +89,6 @@ class PourProtocol {
   bool run(World& world, const std::atomic<bool>& stop, const BatchCallback& on_batch, Progress& progress,
            const CheckpointCallback& on_checkpoint = {});
 
-  int batch() const { return batch_; }
-  std::int64_t released() const { return released_; }
-
  private:
   struct PileState {
     std::vector<std::uint8_t> in_pile;  // largest contact cluster
@@ -96,6 +96,7 @@ class PourProtocol {
     double top = 0;                     // highest grain top of the cluster
     double ke_per_grain = 0;            // over every moving grain that is not a lone roller
   };
+  void step(World& world);  // one step of the world, then the step callback
   void release_batch(World& world, int count);
   PileState inspect(World& world, bool remove_rollers);
   BatchRecord measure(World& world, const std::atomic<bool>& stop, bool at_rest);
