@@ -64,8 +64,8 @@ void settle_loop(std::ostringstream& in, const Scene& s) {
 void lay_bottom_and_place_batches(const Scene& s, LammpsPourExport& out) {
   RandomStream rng(static_cast<std::uint64_t>(s.run.seed));
   std::vector<ParticleSpec> layer;
-  if (lays_rough_walls(s))
-    for (const Vec3& x : rough_wall_grains(s, rng)) layer.push_back({x, {}, {}, 1.0, 1.0, true});
+  // check_exportable refused given grains, so the scene lays its rough walls (lays_rough_walls).
+  for (const Vec3& x : rough_wall_grains(s, rng)) layer.push_back({x, {}, {}, 1.0, 1.0, true});
   const LammpsBox box{{-1.0, -1.0, -2.0}, {s.cell.length + 2.0, s.cell.w + 1.0, s.cell.height + 2.0}};
   out.bottom_data = lammps_data(layer, &box);
   for (std::int64_t done = 0; done < s.pour.grains;) {
