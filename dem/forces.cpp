@@ -246,6 +246,92 @@ void add_grain_wall_load(const Particles& p, const Wall& wall, const std::vector
 // do not depend on the number of threads.
 constexpr std::size_t kWallChunk = 512;
 
+// The stepping wall contacts of a chunk, staged as the pair kernel stages its contacts and run
+// through the same branch-free law (a wall is a partner of infinite mass at rest: R_eff = r_i).
+// Lanes are flushed in candidate order, so forces and loads are summed as one by one.
+struct WallBlock {
+  static constexpr std::size_t kSize = 64;
+  alignas(64) double dx[kSize], dy[kSize], dz[kSize], rsq[kSize], r[kSize];
+  alignas(64) double vx[kSize], vy[kSize], vz[kSize], wx[kSize], wy[kSize], wz[kSize], m[kSize];
+  alignas(64) double ux[kSize], uy[kSize], uz[kSize];
+  alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize];
+  std::uint32_t slot[kSize];  // the lane's place in the wall's candidate list
+  std::size_t lanes = 0;
+};
+
+template <class E>
+void flush_wall_block(Particles& p, const Wall& wall, double dt, const std::vector<std::uint32_t>& list,
+                      Vec3* hist_w, WallCandidates::Kept* kept, WallCandidates::Kept* rec, WallBlock& blk,
+                      WallLoad& L) {
+  const std::size_t nb = blk.lanes;
+  const ContactParams& prm = wall.params;
+#pragma omp simd
+  for (std::size_t m = 0; m < nb; ++m)
+    E::advance_lane(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], blk.rsq[m], blk.r[m], blk.r[m], blk.vx[m], blk.vy[m],
+                    blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], blk.m[m], blk.ux[m], blk.uy[m], blk.uz[m], blk.fx[m],
+                    blk.fy[m], blk.fz[m], blk.tx[m], blk.ty[m], blk.tz[m]);
+  for (std::size_t m = 0; m < nb; ++m) {
+    const std::uint32_t c = blk.slot[m], i = list[c];
+    hist_w[i] = {blk.ux[m], blk.uy[m], blk.uz[m]};
+    const Vec3 force{blk.fx[m], blk.fy[m], blk.fz[m]};
+    p.f[i] += force;
+    p.torque[i] -= Vec3{blk.tx[m], blk.ty[m], blk.tz[m]} * blk.r[m];
+    const Vec3 fn = wall.normal * dot(force, wall.normal);
+    L.normal += fn;
+    L.tangential += force - fn;
+    ++L.contacts;
+    if (kept) kept[c] = {fn, force - fn, 1};
+    if (rec) rec[c] = {fn, force - fn, 1};
+  }
+  blk.lanes = 0;
+}
+
+// One chunk of a wall's candidates, [from, to), stepped with friction through the block law.
+template <class E>
+void wall_chunk_blocks(Particles& p, const Wall& wall, const std::vector<std::uint32_t>& list, std::size_t from,
+                       std::size_t to, Vec3* hist_w, WallCandidates::Kept* kept, WallCandidates::Kept* rec,
+                       const StepContext& ctx, WallLoad& L) {
+  static_assert(E::kHistoryWidth == 1, "the block loop stages one history vector per contact");
+  WallBlock blk;
+  for (std::size_t c = from; c < to; ++c) {
+    const std::uint32_t i = list[c];
+    if (kept && ctx.frozen[i]) {
+      if (blk.lanes) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, rec, blk, L);
+      L.normal += kept[c].normal;
+      L.tangential += kept[c].tangential;
+      L.contacts += kept[c].touching;
+      if (rec) rec[c] = kept[c];
+      continue;
+    }
+    const double ri = p.radius[i];
+    const double h = wall.gap(p.x[i]);
+    if (!(h < ri && wall.covers(p.x[i]))) {
+      hist_w[i] = {};
+      if (kept) kept[c] = {};
+      continue;
+    }
+    const std::size_t m = blk.lanes++;
+    blk.slot[m] = static_cast<std::uint32_t>(c);
+    blk.dx[m] = wall.normal.x * h;
+    blk.dy[m] = wall.normal.y * h;
+    blk.dz[m] = wall.normal.z * h;
+    blk.rsq[m] = h * h;
+    blk.r[m] = ri;
+    blk.vx[m] = p.v[i].x;
+    blk.vy[m] = p.v[i].y;
+    blk.vz[m] = p.v[i].z;
+    blk.wx[m] = p.omega[i].x * ri;
+    blk.wy[m] = p.omega[i].y * ri;
+    blk.wz[m] = p.omega[i].z * ri;
+    blk.m[m] = p.mass[i];
+    blk.ux[m] = hist_w[i].x;
+    blk.uy[m] = hist_w[i].y;
+    blk.uz[m] = hist_w[i].z;
+    if (blk.lanes == WallBlock::kSize) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, rec, blk, L);
+  }
+  if (blk.lanes) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, rec, blk, L);
+}
+
 template <class E, bool Friction>
 void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& cand, WallHistory& hist,
                  const StepContext& ctx, std::vector<WallLoad>& loads) {
@@ -277,6 +363,9 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
     parallel_for(chunks, n, [&](std::size_t c) {
       WallLoad& L = cand.partial[c];
       const std::size_t end = std::min(n, (c + 1) * kWallChunk);
+      if constexpr (Friction && E::kBlockLoop) {
+        if (ctx.update_history) return wall_chunk_blocks<E>(p, wall, list, c * kWallChunk, end, hist_w, kept, rec, ctx, L);
+      }
       for (std::size_t m = c * kWallChunk; m < end; ++m) {
         const std::uint32_t i = list[m];
         if (kept && ctx.frozen[i]) {
