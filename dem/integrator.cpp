@@ -37,6 +37,38 @@ void for_each_moving(const Particles& p, Asleep asleep, F f) {
   });
 }
 
+// Verlet's half steps over every particle (no sleepers), in flat loops over the coordinates
+// that the compiler vectorises: the same operations as half_kick and half_spin, a fixed grain's
+// values kept by a select instead of a branch. With `drift` the positions move by dt v too.
+template <bool Drift>
+void verlet_half_all(Particles& p, double dtf, double dtfrotate, double dt) {
+  const std::size_t n = p.size();
+  parallel_team(n, [&](std::size_t me, std::size_t team) {
+    double* x = &p.x.data()->x;
+    double* v = &p.v.data()->x;
+    double* w = &p.omega.data()->x;
+    const double* f = &p.f.data()->x;
+    const double* t = &p.torque.data()->x;
+    const double* mass = p.mass.data();
+    const double* rad = p.radius.data();
+    const std::uint8_t* fixed = p.fixed.data();
+    const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
+#pragma omp simd
+    for (std::size_t i = lo; i < hi; ++i) {
+      const bool moves = !fixed[i];
+      const double dtfm = dtf / mass[i];
+      const double dtirotate = dtfrotate / (rad[i] * rad[i] * mass[i]);
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double vc = v[3 * i + c] + dtfm * f[3 * i + c];
+        v[3 * i + c] = moves ? vc : v[3 * i + c];
+        if constexpr (Drift) x[3 * i + c] = moves ? x[3 * i + c] + dt * vc : x[3 * i + c];
+        const double wc = w[3 * i + c] + dtirotate * t[3 * i + c];
+        w[3 * i + c] = moves ? wc : w[3 * i + c];
+      }
+    }
+  });
+}
+
 }  // namespace
 
 void Integrator::resize(std::size_t n) {
@@ -86,6 +118,7 @@ void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
+    if (!asleep.flag && !asleep.active) return verlet_half_all<true>(p, dtf, dtfrotate, dt);
     for_each_moving(p, asleep, [&](std::size_t i) {
       half_kick(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
@@ -114,6 +147,7 @@ void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
+    if (!asleep.flag && !asleep.active) return verlet_half_all<false>(p, dtf, dtfrotate, dt);
     for_each_moving(p, asleep, [&](std::size_t i) {
       half_kick(p, i, dtf);
       half_spin(p, i, dtfrotate);
