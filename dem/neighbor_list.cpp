@@ -112,17 +112,49 @@ constexpr double kPartialShare = 0.5;
 }  // namespace
 
 // Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
+// The members' positions, radii and flags are first copied into cell order, so that the walk
+// streams them; the three cells of a row along x are one run of members (find_pairs'
+// order: dz, then dy, then dx, members in index order).
 void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
+  const std::vector<std::uint32_t>& members = grid.members();
+  cell_x_.resize(n);
+  cell_r_.resize(n);
+  cell_fixed_.resize(n);
+  for (std::size_t m = 0; m < n; ++m) {
+    const std::uint32_t j = members[m];
+    cell_x_[m] = p.x[j];
+    cell_r_[m] = p.radius[j];
+    cell_fixed_[m] = p.fixed[j];
+  }
   start_.assign(n + 1, 0);
   j_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
-    for_each_near(grid, xi, [&](std::uint32_t j) {
-      if (j <= i || (p.fixed[i] && p.fixed[j])) return;
-      const double cut = p.radius[i] + p.radius[j] + skin_;
-      if (norm2(xi - p.x[j]) < cut * cut) j_.push_back(j);
-    });
+    const double ri = p.radius[i];
+    const bool fixed_i = p.fixed[i];
+    int c[3];
+    grid.coords(xi, c);
+    const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, grid.nx() - 1);
+    for (int cz = c[2] - 1; cz <= c[2] + 1; ++cz) {
+      if (cz < 0 || cz >= grid.nz()) continue;
+      for (int cy = c[1] - 1; cy <= c[1] + 1; ++cy) {
+        if (cy < 0 || cy >= grid.ny()) continue;
+        const std::uint32_t m0 = grid.start(grid.index(x0, cy, cz)), m1 = grid.start(grid.index(x1, cy, cz) + 1);
+        // Branch-free: whether a member is a partner follows no pattern a predictor learns.
+        if (row_found_.size() < m1 - m0) row_found_.resize(2 * (m1 - m0));
+        std::uint32_t* out = row_found_.data();
+        std::size_t found = 0;
+        for (std::uint32_t m = m0; m < m1; ++m) {
+          const std::uint32_t j = members[m];
+          const double cut = ri + cell_r_[m] + skin_;
+          const bool near = norm2(xi - cell_x_[m]) < cut * cut;
+          out[found] = j;
+          found += near & (j > i) & !(fixed_i & (cell_fixed_[m] != 0));
+        }
+        j_.insert(j_.end(), out, out + found);
+      }
+    }
     start_[i + 1] = static_cast<std::uint32_t>(j_.size());
   }
 }

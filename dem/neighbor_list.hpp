@@ -109,6 +109,10 @@ class NeighborList {
     int x, y, z;
   };
   std::vector<CellCoords> cells_;                    // scratch: each particle's cell
+  std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
+  std::vector<double> cell_r_;                       // positions, radii and fixed flags in
+  std::vector<std::uint8_t> cell_fixed_;             // cell order
+  std::vector<std::uint32_t> row_found_;             // scratch of find_pairs: a run's partners
   std::vector<std::pair<int, std::uint32_t>> row_;   // scratch: a row's (walk rank, partner)
 };
 
