@@ -121,11 +121,14 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
   cell_x_.resize(n);
   cell_r_.resize(n);
   cell_fixed_.resize(n);
+  moving_before_.resize(n + 1);
+  moving_before_[0] = 0;
   for (std::size_t m = 0; m < n; ++m) {
     const std::uint32_t j = members[m];
     cell_x_[m] = p.x[j];
     cell_r_[m] = p.radius[j];
     cell_fixed_[m] = p.fixed[j];
+    moving_before_[m + 1] = moving_before_[m] + !p.fixed[j];
   }
   start_.assign(n + 1, 0);
   j_.clear();
@@ -141,6 +144,8 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
       for (int cy = c[1] - 1; cy <= c[1] + 1; ++cy) {
         if (cy < 0 || cy >= grid.ny()) continue;
         const std::uint32_t m0 = grid.start(grid.index(x0, cy, cz)), m1 = grid.start(grid.index(x1, cy, cz) + 1);
+        // A fixed grain pairs only with moving ones: most of a rough bottom has none near.
+        if (fixed_i && moving_before_[m1] == moving_before_[m0]) continue;
         // Branch-free: whether a member is a partner follows no pattern a predictor learns.
         if (row_found_.size() < m1 - m0) row_found_.resize(2 * (m1 - m0));
         std::uint32_t* out = row_found_.data();

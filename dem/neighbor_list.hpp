@@ -113,6 +113,7 @@ class NeighborList {
   std::vector<double> cell_r_;                       // positions, radii and fixed flags in
   std::vector<std::uint8_t> cell_fixed_;             // cell order
   std::vector<std::uint32_t> row_found_;             // scratch of find_pairs: a run's partners
+  std::vector<std::uint32_t> moving_before_;         // scratch of find_pairs: moving members before m
   std::vector<std::pair<int, std::uint32_t>> row_;   // scratch: a row's (walk rank, partner)
 };
 
