@@ -4,6 +4,7 @@ add_library(hscell_dem
   particles.cpp
   cell_grid.cpp
   neighbor_list.cpp
+  flight_group.cpp
   forces.cpp
   integrator.cpp
   sleep.cpp

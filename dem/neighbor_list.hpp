@@ -31,6 +31,8 @@ class NeighborList {
   void build(const Particles& p, bool partial = false);
 
   std::size_t pairs() const { return j_.size(); }
+  // The positions the list was built with (rebuild tests measure displacements from them).
+  const std::vector<Vec3>& positions_at_build() const { return x_at_build_; }
   std::size_t builds() const { return builds_; }
   std::size_t partial_builds() const { return partial_builds_; }
 

@@ -82,6 +82,7 @@ struct Scene {
     double duration = 10.0;  // protocol free
     double skin = 0.3;
     std::int64_t sort_every = 0;  // neighbour rebuilds between sorts along a Morton curve; 0: never
+    bool flight_group = true;     // a batch falling in one piece does not rebuild (dem/flight_group.hpp)
   } run;
 
   SleepConfig sleep;  // off: every grain is stepped every step

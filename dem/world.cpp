@@ -69,6 +69,7 @@ void World::sort_for_locality() {
 void World::rebuild_neighbors() {
   StageScope s(timers_, Stage::neighbors);
   nl_.build(p_, sleep_.enabled());
+  if (cfg_.flight_group) flight_.form(p_, nl_.positions_at_build(), walls_, cfg_.skin);
   // With the same indices as before, frozen grains stay frozen across the rebuild: their pair
   // and wall forces follow them into the new lists. After a permutation everything is computed
   // once more.
@@ -127,7 +128,8 @@ void World::step() {
   bool rebuild;
   {
     StageScope s(timers_, Stage::neighbors);
-    rebuild = nl_.needs_rebuild(p_, sleep_.active());
+    rebuild = cfg_.flight_group ? flight_.needs_rebuild(p_, nl_.positions_at_build(), cfg_.skin, sleep_.active())
+                                : nl_.needs_rebuild(p_, sleep_.active());
   }
   if (rebuild) {
     if (cfg_.sort_every > 0 && nl_.builds() % static_cast<std::size_t>(cfg_.sort_every) == 0) sort_for_locality();
@@ -167,9 +169,10 @@ void World::save(BinaryWriter& out) const {
   out.pod(step_);
   out.pod(particle_steps_);
   out.pod(time_);
+  out.pod<std::uint8_t>(cfg_.flight_group ? 1 : 0);
 }
 
-void World::load(BinaryReader& in, bool with_sleep_state) {
+void World::load(BinaryReader& in, bool with_sleep_state, bool with_rebuild_rule) {
   if (in.pod<std::uint64_t>() != walls_.size()) in.fail("made for another scene (number of walls)");
   if (in.pod<double>() != cfg_.dt) in.fail("made for another scene (run.dt)");
   p_.load(in);
@@ -210,6 +213,10 @@ void World::load(BinaryReader& in, bool with_sleep_state) {
   in.pod(step_);
   in.pod(particle_steps_);
   in.pod(time_);
+  // The rebuild rule a run began with stays with it, so that it continues as it began; the flight
+  // group is a function of the build's positions, formed again rather than stored.
+  cfg_.flight_group = with_rebuild_rule && in.pod<std::uint8_t>() != 0;
+  if (cfg_.flight_group) flight_.form(p_, nl_.positions_at_build(), walls_, cfg_.skin);
 }
 
 double World::kinetic_energy() const {

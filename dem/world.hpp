@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dem/contact/models.hpp"
+#include "dem/flight_group.hpp"
 #include "dem/forces.hpp"
 #include "dem/integrator.hpp"
 #include "dem/neighbor_list.hpp"
@@ -25,6 +26,9 @@ struct WorldConfig {
   // Every sort_every-th neighbour rebuild first sorts the particles along a Morton curve of the
   // cell grid, so that grains near in space are near in memory (0: never).
   int sort_every = 0;
+  // A batch falling in one piece is not a reason to rebuild (dem/flight_group.hpp); false:
+  // LAMMPS's test alone, every grain within half the skin of where the list was built.
+  bool flight_group = true;
   SleepConfig sleep;  // Verlet only
 };
 
@@ -75,8 +79,9 @@ class World {
   // the scene's and must be the same when loading (checked where it can be).
   void save(BinaryWriter& out) const;
   // with_sleep_state false: a checkpoint of version 2, written before sleeping grains existed
-  // (nothing asleep; refused when sleep.enabled).
-  void load(BinaryReader& in, bool with_sleep_state = true);
+  // (nothing asleep; refused when sleep.enabled). with_rebuild_rule false: one written before
+  // the flight group (version 4 and older), which goes on without it, as it began.
+  void load(BinaryReader& in, bool with_sleep_state = true, bool with_rebuild_rule = true);
 
   // Total kinetic energy, translational plus rotational.
   double kinetic_energy() const;
@@ -92,6 +97,7 @@ class World {
   std::vector<Wall> walls_;
   Particles p_;
   NeighborList nl_;
+  FlightGroup flight_;
   WallHistory wall_hist_;
   WallCandidates wall_candidates_;
   Integrator integrator_;

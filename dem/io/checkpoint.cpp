@@ -19,7 +19,8 @@ constexpr char kMagic[8] = {'H', 'S', 'C', 'E', 'L', 'L', 'C', 'K'};
 // 3: the World's sleep state after the integrator's; BatchRecord::asleep.
 // 4: BatchRecord::line and stresses_fit (the fitted surface line).
 //    and a pour's digest of the batches.csv rows it covers, after the protocol's part.
-constexpr std::uint32_t kVersion = 4;
+// 5: the World's rebuild rule (run.flight_group) after its counters.
+constexpr std::uint32_t kVersion = 5;
 // Still read: a run started before sleeping grains existed goes on with a newer hscell.
 constexpr std::uint32_t kOldestReadable = 2;
 enum class Kind : std::uint32_t { pour = 1, free = 2 };
@@ -72,7 +73,7 @@ void read_envelope(const std::filesystem::path& path, const Scene& s, World& w, 
   if (!made_for(body.pod<std::uint64_t>(), s, path.parent_path()))
     throw_input_error(where, "checkpoint was written for another scene than " + (path.parent_path() / "scene.toml").string());
   if (body.pod<Kind>() != kind) throw_input_error(where, "checkpoint was written by another protocol");
-  w.load(body, version >= 3);
+  w.load(body, version >= 3, version >= 5);
   protocol_part(body, version);
   if (!body.at_end()) throw_input_error(where, "checkpoint has trailing data");
 }

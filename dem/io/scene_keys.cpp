@@ -51,6 +51,7 @@ const std::vector<SceneKey>& scene_keys() {
       HS_REAL("run.duration", run.duration, "t0", "simulated time of a free run"),
       HS_REAL("run.skin", run.skin, "d", "Verlet-list skin"),
       HS_INT("run.sort_every", run.sort_every, "rebuilds", "sort particles along a Morton curve every n-th neighbour rebuild (0: never)"),
+      HS_BOOL("run.flight_group", run.flight_group, "-", "grains falling in one piece rebuild the neighbour list only as they near others (false: LAMMPS's test alone)"),
       HS_BOOL("sleep.enabled", sleep.enabled, "-", "put still grains to sleep and skip the frozen pile (README, Sleeping)"),
       HS_REAL("sleep.speed", sleep.speed, "sqrt(g d)", "a grain slower than this (and spinning slower, omega r) may sleep"),
       HS_REAL("sleep.force", sleep.force, "m g", "... if the net force on it is below this"),

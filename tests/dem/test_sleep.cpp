@@ -263,28 +263,60 @@ TEST(Sleep, WakingAllHoldsThePileAwakeUntilReleased) {
   EXPECT_GT(moving, sleepers.size() / 2);
 }
 
+// The weight balance, (F_b + wall friction - weight) / weight, averaged over `window` tau of steps.
+double weight_balance(World& w, double window) {
+  const auto steps = std::llround(window / w.config().dt);
+  double up = 0, weight = 0;
+  for (std::int64_t k = 0; k < steps; ++k) {
+    w.step();
+    const WallForces f = cell_wall_forces(w);
+    up += f.F_b + f.wall_friction_z;
+  }
+  const Particles& p = w.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) weight += p.fixed[i] ? 0.0 : p.mass[i];
+  return (up / static_cast<double>(steps) - weight) / weight;
+}
+
 // sleep.relax_time: each batch is measured with every grain awake, after the relaxation; between
-// measurements the pile sleeps as before; the weight balance that frozen contacts break holds.
+// measurements the pile sleeps as before.
 TEST(Sleep, APourWithRelaxTimeMeasuresItsPileAwake) {
   Scene s = hscell::dem::testing::small_pour(600, 200, 2);
   s.sleep.enabled = true;
-  const std::vector<BatchRecord> asleep = hscell::dem::testing::run_pour(s);
   s.sleep.relax_time = 2.0;
   std::size_t most_asleep = 0;
   const std::vector<BatchRecord> relaxed = hscell::dem::testing::run_pour(
       s, [&](const World& w, const PourProtocol&, bool, bool) { most_asleep = std::max(most_asleep, w.sleep().sleeping()); });
   ASSERT_EQ(relaxed.size(), 3u);
-  ASSERT_EQ(asleep.size(), 3u);
-  EXPECT_GT(asleep.back().asleep, 150u);
   EXPECT_GT(most_asleep, 150u);  // the pile slept while it settled
-  double worst_asleep = 0, worst_relaxed = 0;
-  for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(relaxed[k].asleep, 0u) << k;
-    worst_asleep = std::max(worst_asleep, std::fabs(asleep[k].balance_residual));
-    worst_relaxed = std::max(worst_relaxed, std::fabs(relaxed[k].balance_residual));
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(relaxed[k].asleep, 0u) << k;
+}
+
+// What the relaxation is for: a sleeping pile's frozen contacts hold what they held when they
+// froze, and break the weight balance; woken and held awake for relax_time, the same pile
+// balances its weight again. Each pile measured asleep and then relaxed, each averaged over 2
+// tau of steps, three seeds (a pour's batch records differ from another pour's by more than the
+// bias: measured 3e-5 to 1.3e-3 asleep, at most 2.6e-4 relaxed, over twelve such piles).
+TEST(Sleep, RelaxingASleepingPileRestoresItsWeightBalance) {
+  double asleep = 0, relaxed = 0, worst_relaxed = 0;
+  for (std::int64_t seed = 1; seed <= 3; ++seed) {
+    Scene s = hscell::dem::testing::small_pour(600, 200, seed);
+    s.sleep.enabled = true;
+    resolve_defaults(s);
+    validate_scene(s);
+    World w = make_world(s);
+    PourProtocol pour(s);
+    std::atomic<bool> stop{false};
+    hscell::Progress quiet(hscell::Progress::Mode::quiet);
+    pour.run(w, stop, [](const BatchRecord&, const World&) {}, quiet, {});
+    ASSERT_GT(w.sleep().sleeping(), 150u) << seed;
+    asleep += std::fabs(weight_balance(w, 2.0)) / 3;
+    w.wake_all_and_hold();
+    for (int k = 0; k < 1000; ++k) w.step();  // relax_time = 2
+    const double r = std::fabs(weight_balance(w, 2.0));
+    relaxed += r / 3;
+    worst_relaxed = std::max(worst_relaxed, r);
   }
-  // The weight balance, which frozen contacts break (they hold what they held when frozen),
-  // holds again once they have relaxed: measured 1.7e-3 asleep, 3.1e-4 relaxed.
-  EXPECT_GT(worst_asleep, 1e-3);
-  EXPECT_LT(worst_relaxed, 5e-4);
+  EXPECT_GT(asleep, 3e-4);
+  EXPECT_LT(relaxed, asleep / 4) << "asleep " << asleep << ", relaxed " << relaxed;
+  EXPECT_LT(worst_relaxed, 3e-4);
 }
