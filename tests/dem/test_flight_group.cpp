@@ -131,3 +131,19 @@ TEST(FlightGroup, ACheckpointTakenInFlightContinuesBitForBit) {
     ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
   }
 }
+
+// A checkpoint carries the rebuild rule its run began with: a run without the flight group
+// (or one started before it existed) goes on without it, whatever the scene now says.
+TEST(FlightGroup, ARunContinuesWithTheRebuildRuleItBeganWith) {
+  World a = bed_and_cloud(false, 40, 14.0, {});
+  for (int s = 0; s < 1200; ++s) a.step();
+  hscell::BinaryWriter out;
+  a.save(out);
+  World b = bed_and_cloud(true, 0, 14.0, {});
+  hscell::BinaryReader in(out.bytes(), "memory");
+  b.load(in);
+  EXPECT_FALSE(b.config().flight_group);
+  for (int s = 0; s < 2500; ++s) a.step(), b.step();
+  EXPECT_EQ(a.neighbors().builds(), b.neighbors().builds());
+  for (std::size_t i = 0; i < a.particles().size(); ++i) ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
+}
