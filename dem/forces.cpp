@@ -246,6 +246,14 @@ void add_grain_wall_load(const Particles& p, const Wall& wall, const std::vector
 // do not depend on the number of threads.
 constexpr std::size_t kWallChunk = 512;
 
+// A frozen grain's wall force, kept from when it froze, still counts in the wall's load.
+inline void add_kept_wall_force(const WallCandidates::Kept* kept, WallCandidates::Kept* rec, std::size_t c, WallLoad& L) {
+  L.normal += kept[c].normal;
+  L.tangential += kept[c].tangential;
+  L.contacts += kept[c].touching;
+  if (rec) rec[c] = kept[c];
+}
+
 // The stepping wall contacts of a chunk, staged as the pair kernel stages its contacts and run
 // through the same branch-free law (a wall is a partner of infinite mass at rest: R_eff = r_i).
 // Lanes are flushed in candidate order, so forces and loads are summed as one by one.
@@ -297,10 +305,7 @@ void wall_chunk_blocks(Particles& p, const Wall& wall, const std::vector<std::ui
     const std::uint32_t i = list[c];
     if (kept && ctx.frozen[i]) {
       if (blk.lanes) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, rec, blk, L);
-      L.normal += kept[c].normal;
-      L.tangential += kept[c].tangential;
-      L.contacts += kept[c].touching;
-      if (rec) rec[c] = kept[c];
+      add_kept_wall_force(kept, rec, c, L);
       continue;
     }
     const double ri = p.radius[i];
@@ -369,10 +374,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
       for (std::size_t m = c * kWallChunk; m < end; ++m) {
         const std::uint32_t i = list[m];
         if (kept && ctx.frozen[i]) {
-          L.normal += kept[m].normal;
-          L.tangential += kept[m].tangential;
-          L.contacts += kept[m].touching;
-          if (rec) rec[m] = kept[m];
+          add_kept_wall_force(kept, rec, m, L);
           continue;
         }
         const double ri = p.radius[i];
