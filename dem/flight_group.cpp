@@ -12,7 +12,11 @@ namespace {
 double gap_floor(const Particles& p, const std::vector<Vec3>& x, double width) {
   const std::size_t n = p.size();
   double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
-  for (std::size_t i = 0; i < n; ++i) zmin = std::min(zmin, x[i].z), zmax = std::max(zmax, x[i].z);
+  for (std::size_t i = 0; i < n; ++i) {
+    // A grain gone wild (the watchdog stops the run at its next look): no group.
+    if (!std::isfinite(x[i].z)) return -std::numeric_limits<double>::infinity();
+    zmin = std::min(zmin, x[i].z), zmax = std::max(zmax, x[i].z);
+  }
   if (!(zmax - zmin > 2.0 * width) || !std::isfinite(zmax - zmin)) return -std::numeric_limits<double>::infinity();
   const std::size_t bins = std::min<std::size_t>(static_cast<std::size_t>((zmax - zmin) / width) + 1, 4 * n + 16);
   const double inv = static_cast<double>(bins) / (zmax - zmin) * (1.0 - 1e-12);

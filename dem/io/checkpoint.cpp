@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstring>
 #include <functional>
+#include <iostream>
 #include <vector>
 
 #include "common/atomic_file.hpp"
@@ -74,6 +75,9 @@ void read_envelope(const std::filesystem::path& path, const Scene& s, World& w, 
     throw_input_error(where, "checkpoint was written for another scene than " + (path.parent_path() / "scene.toml").string());
   if (body.pod<Kind>() != kind) throw_input_error(where, "checkpoint was written by another protocol");
   w.load(body, version >= 3, version >= 5);
+  if (w.config().flight_group != s.run.flight_group)
+    std::cerr << "hscell: " << where << ": this run began with run.flight_group = "
+              << (w.config().flight_group ? "true" : "false") << " and goes on so\n";
   protocol_part(body, version);
   if (!body.at_end()) throw_input_error(where, "checkpoint has trailing data");
 }

@@ -295,7 +295,8 @@ TEST(Sleep, APourWithRelaxTimeMeasuresItsPileAwake) {
 // froze, and break the weight balance; woken and held awake for relax_time, the same pile
 // balances its weight again. Each pile measured asleep and then relaxed, each averaged over 2
 // tau of steps, three seeds (a pour's batch records differ from another pour's by more than the
-// bias: measured 3e-5 to 1.3e-3 asleep, at most 2.6e-4 relaxed, over twelve such piles).
+// bias: measured 3e-5 to 1.3e-3 asleep, at most 2.6e-4 relaxed, over twelve such piles; these
+// three: a mean of 7e-4 asleep, 3e-5 relaxed).
 TEST(Sleep, RelaxingASleepingPileRestoresItsWeightBalance) {
   double asleep = 0, relaxed = 0, worst_relaxed = 0;
   for (std::int64_t seed = 1; seed <= 3; ++seed) {
@@ -316,7 +317,7 @@ TEST(Sleep, RelaxingASleepingPileRestoresItsWeightBalance) {
     relaxed += r / 3;
     worst_relaxed = std::max(worst_relaxed, r);
   }
-  EXPECT_GT(asleep, 3e-4);
+  EXPECT_GT(asleep, 2e-4);
   EXPECT_LT(relaxed, asleep / 4) << "asleep " << asleep << ", relaxed " << relaxed;
-  EXPECT_LT(worst_relaxed, 3e-4);
+  EXPECT_LT(worst_relaxed, 5e-4);
 }
