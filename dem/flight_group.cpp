@@ -71,19 +71,12 @@ void FlightGroup::form(const Particles& p, const std::vector<Vec3>& x, const std
   }
 }
 
-bool FlightGroup::needs_rebuild(const Particles& p, const std::vector<Vec3>& x, double skin,
+bool FlightGroup::needs_rebuild(const Particles& p, const NeighborList& nl,
                                 const std::vector<std::uint32_t>* moving) const {
-  if (x.size() != p.size()) return true;
-  const double half = 0.5 * skin, limit2 = half * half;
-  auto moved_too_far = [&](std::size_t i) { return !member_[i] && norm2(p.x[i] - x[i]) > limit2; };
-  if (moving) {
-    for (const std::uint32_t i : *moving)
-      if (moved_too_far(i)) return true;
-  } else {
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (moved_too_far(i)) return true;
-  }
+  if (nl.needs_rebuild(p, moving, members_.empty() ? nullptr : member_.data())) return true;
   if (members_.empty()) return false;
+  const std::vector<Vec3>& x = nl.positions_at_build();
+  const double half = 0.5 * nl.skin(), limit2 = half * half;
   const Vec3 group = p.x[members_[0]] - x[members_[0]];
   for (const std::uint32_t i : members_)
     if (norm2((p.x[i] - x[i]) - group) > limit2) return true;

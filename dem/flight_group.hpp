@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/wall.hpp"
 
@@ -23,8 +24,8 @@ class FlightGroup {
   void form(const Particles& p, const std::vector<Vec3>& x_built, const std::vector<Wall>& walls, double skin);
   // Whether the list must be rebuilt: a grain moved more than half the skin (a member: from the
   // group), or the group moved too far. `moving`: the particles that can have moved (if given).
-  bool needs_rebuild(const Particles& p, const std::vector<Vec3>& x_built, double skin,
-                     const std::vector<std::uint32_t>* moving) const;
+  // Without a group, LAMMPS's test alone.
+  bool needs_rebuild(const Particles& p, const NeighborList& nl, const std::vector<std::uint32_t>* moving) const;
   std::size_t size() const { return members_.size(); }
 
  private:

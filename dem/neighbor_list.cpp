@@ -7,16 +7,20 @@
 
 namespace hscell::dem {
 
-bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving) const {
+bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving,
+                                 const std::uint8_t* exempt) const {
   if (x_at_build_.size() != p.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
+  auto moved_too_far = [&](std::size_t i) {
+    return !(exempt && exempt[i]) && norm2(p.x[i] - x_at_build_[i]) > limit2;
+  };
   if (moving) {
     for (const std::uint32_t i : *moving)
-      if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+      if (moved_too_far(i)) return true;
     return false;
   }
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (norm2(p.x[i] - x_at_build_[i]) > limit2) return true;
+    if (moved_too_far(i)) return true;
   return false;
 }
 
@@ -112,22 +116,20 @@ constexpr double kPartialShare = 0.5;
 }  // namespace
 
 // Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
-// The members' positions, radii and flags are first copied into cell order, so that the walk
-// streams them; the three cells of a row along x are one run of members (find_pairs'
-// order: dz, then dy, then dx, members in index order).
+// The members' positions and radii, and how many moving ones come before each, are first laid
+// out in cell order, so that the walk streams them; the three cells of a row along x are one
+// run of members (find_pairs' order: dz, then dy, then dx, members in index order).
 void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
   const std::vector<std::uint32_t>& members = grid.members();
   cell_x_.resize(n);
   cell_r_.resize(n);
-  cell_fixed_.resize(n);
   moving_before_.resize(n + 1);
   moving_before_[0] = 0;
   for (std::size_t m = 0; m < n; ++m) {
     const std::uint32_t j = members[m];
     cell_x_[m] = p.x[j];
     cell_r_[m] = p.radius[j];
-    cell_fixed_[m] = p.fixed[j];
     moving_before_[m + 1] = moving_before_[m] + !p.fixed[j];
   }
   start_.assign(n + 1, 0);
@@ -155,7 +157,8 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
           const double cut = ri + cell_r_[m] + skin_;
           const bool near = norm2(xi - cell_x_[m]) < cut * cut;
           out[found] = j;
-          found += near & (j > i) & !(fixed_i & (cell_fixed_[m] != 0));
+          const bool fixed_m = moving_before_[m + 1] == moving_before_[m];
+          found += near & (j > i) & !(fixed_i & fixed_m);
         }
         j_.insert(j_.end(), out, out + found);
       }

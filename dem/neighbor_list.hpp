@@ -20,8 +20,10 @@ class NeighborList {
   std::size_t history_width() const { return width_; }
 
   // True when some particle (of those that can have moved, if given) has moved more than half
-  // the skin since the last build.
-  bool needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving = nullptr) const;
+  // the skin since the last build; particles flagged in `exempt` are not looked at (a flight
+  // group tests its members itself, dem/flight_group.hpp).
+  bool needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving = nullptr,
+                     const std::uint8_t* exempt = nullptr) const;
 
   // Rebuilds the list for the current positions. Histories of pairs that were touching are
   // carried over by id. With `partial`, when few particles have moved since the last build
@@ -112,10 +114,10 @@ class NeighborList {
   };
   std::vector<CellCoords> cells_;                    // scratch: each particle's cell
   std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
-  std::vector<double> cell_r_;                       // positions, radii and fixed flags in
-  std::vector<std::uint8_t> cell_fixed_;             // cell order
+  std::vector<double> cell_r_;                       // positions and radii in cell order
   std::vector<std::uint32_t> row_found_;             // scratch of find_pairs: a run's partners
   std::vector<std::uint32_t> moving_before_;         // scratch of find_pairs: moving members before m
+                                                     // (member m is fixed when it adds none)
   std::vector<std::pair<int, std::uint32_t>> row_;   // scratch: a row's (walk rank, partner)
 };
 

@@ -128,8 +128,7 @@ void World::step() {
   bool rebuild;
   {
     StageScope s(timers_, Stage::neighbors);
-    rebuild = cfg_.flight_group ? flight_.needs_rebuild(p_, nl_.positions_at_build(), cfg_.skin, sleep_.active())
-                                : nl_.needs_rebuild(p_, sleep_.active());
+    rebuild = flight_.needs_rebuild(p_, nl_, sleep_.active());  // never formed without run.flight_group
   }
   if (rebuild) {
     if (cfg_.sort_every > 0 && nl_.builds() % static_cast<std::size_t>(cfg_.sort_every) == 0) sort_for_locality();
