@@ -97,12 +97,14 @@ void prepare_case(const CaseJob& job) {
 CaseCommand hscell_run_command(const fs::path& hscell_exe) {
   return [hscell_exe](const CaseJob& job, int threads) {
     const std::string t = std::to_string(std::max(1, threads));
+    // Not --quiet: a case's log.txt (not a terminal) gets its run's line per batch, so that a
+    // case of an hour can be followed (`tail -f`) while the campaign's own display counts cases.
     if (resumes_from_checkpoint(job))
-      return std::vector<std::string>{hscell_exe.string(), "run",     "--resume", job.dir.string(), "--or-restart",
-                                      "--quiet",          "--threads", t};
+      return std::vector<std::string>{hscell_exe.string(), "run", "--resume", job.dir.string(), "--or-restart",
+                                      "--threads", t};
     // --overwrite: the campaign has judged the folder (case_state) and clears what it reruns.
     return std::vector<std::string>{hscell_exe.string(), "run", (job.dir / "input.toml").string(), "--out",
-                                    job.dir.string(), "--overwrite", "--quiet", "--threads", t};
+                                    job.dir.string(), "--overwrite", "--threads", t};
   };
 }
 
@@ -212,10 +214,11 @@ std::string CampaignProgress::status() const {
   return o.str();
 }
 
-void CampaignProgress::started(const CaseJob&) {
+void CampaignProgress::started(const CaseJob& job) {
   ++running_;
   const std::size_t todo = total_ - already_;
-  progress_.update(todo ? static_cast<double>(done_ + failed_) / todo : 1.0, status());
+  progress_.milestone(todo ? static_cast<double>(done_ + failed_) / todo : 1.0,
+                      status() + "; " + job.spec.folder + " started, its progress in " + (job.dir / "log.txt").string());
 }
 
 void CampaignProgress::finished(const CaseJob& job, int exit_code, bool done, double seconds) {

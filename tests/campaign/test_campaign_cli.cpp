@@ -110,7 +110,13 @@ TEST_F(TinyStudy, RunsEveryGroupAndWritesTables) {
     CsvTable r = CsvTable::read(d / "results.csv");
     EXPECT_EQ(r.rows(), g.points) << g.name;
     std::size_t cases = 0;
-    for (auto& e : fs::directory_iterator(d / "cases")) cases += fs::exists(e.path() / "summary.json");
+    for (auto& e : fs::directory_iterator(d / "cases")) {
+      cases += fs::exists(e.path() / "summary.json");
+      // A case's progress can be followed in its log: a line per batch of its run.
+      EXPECT_NE(slurp(e.path() / "log.txt").find("batch 3: N = 90"), std::string::npos) << e.path();
+      EXPECT_NE(slurp(kRoot / "local.log").find(e.path().filename().string() + " started, its progress in "),
+                std::string::npos);
+    }
     EXPECT_EQ(cases, g.cases) << g.name;
     for (double n : r.column("N")) EXPECT_EQ(n, 90.0) << g.name;
     CsvTable c = CsvTable::read(d / "curves.csv");
