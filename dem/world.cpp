@@ -135,6 +135,7 @@ void World::step() {
     rebuild_neighbors();
   }
   compute_forces(true);
+  computed_particle_steps_ += sleep_.active() ? sleep_.active()->size() : p_.size();
   {
     StageScope s(timers_, Stage::integrate);
     sleep_.wake(p_, nl_);

@@ -60,6 +60,9 @@ class World {
   std::uint64_t steps() const { return step_; }
   double time() const { return time_; }
   std::uint64_t particle_steps() const { return particle_steps_; }
+  // Of those, the particle-steps whose forces were computed (all but frozen sleepers): what a
+  // step costs. Not checkpointed: counted from this process's start.
+  std::uint64_t computed_particle_steps() const { return computed_particle_steps_; }
 
   std::uint64_t add_particle(const ParticleInit& init);
   // Removes the particles whose index is flagged; their histories go with them.
@@ -112,6 +115,7 @@ class World {
   std::size_t unstarted_from_ = 0;
   std::uint64_t step_ = 0;
   std::uint64_t particle_steps_ = 0;
+  std::uint64_t computed_particle_steps_ = 0;
   double time_ = 0.0;
 };
 

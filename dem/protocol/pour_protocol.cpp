@@ -24,15 +24,18 @@ constexpr double kRollerCheckInterval = 1.0;  // t0: how often the flat plate's 
 // `floor`: the height grains rest on (the plate, or the top of the rough layer).
 bool touches_bottom(const Particles& p, std::size_t i, double floor) { return p.x[i].z - floor < 1.5 * p.radius[i]; }
 
-// The line a finished batch prints.
-std::string batch_line(const BatchRecord& rec, const World& world) {
+// The line a finished batch prints; `computed`: the share of the batch's particle-steps whose
+// forces were computed (sleeping grains only: what the frozen pile saved).
+std::string batch_line(const BatchRecord& rec, const World& world, double computed) {
   char line[256];
   std::snprintf(line, sizeof line, "batch %d: N = %zu, t = %.1f, L = %.2f, H = %.2f, theta = %.1f deg, kappa = %.3f%s",
                 rec.batch, rec.N, rec.t, rec.shape.L, rec.shape.H, rec.shape.theta_deg, rec.stresses.kappa,
                 rec.at_rest ? "" : " (not at rest)");
   std::string said = line;
-  if (world.sleep().enabled())
+  if (world.sleep().enabled()) {
     said += ", asleep " + std::to_string(world.sleep().sleeping()) + " (frozen " + std::to_string(world.sleep().frozen_count()) + ")";
+    if (computed >= 0.0) said += ", " + std::to_string(static_cast<int>(std::lround(100.0 * computed))) + "% computed";
+  }
   return said;
 }
 
@@ -279,13 +282,23 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
   BatchEta eta;
   bool partial_batch = settling_;  // resumed while a batch settled: this process sees only its end
   double batch_wall_start = progress.elapsed_s();
+  // What this process has stepped of the batch (a resumed run sees only the batch's end).
+  std::uint64_t steps_start = world.particle_steps(), computed_start = world.computed_particle_steps();
+  auto computed_share = [&] {
+    const std::uint64_t steps = world.particle_steps() - steps_start;
+    return steps ? static_cast<double>(world.computed_particle_steps() - computed_start) / static_cast<double>(steps)
+                 : -1.0;
+  };
   auto eta_now = [&] {
     if (eta.empty()) return -1.0;
     const double in_batch = progress.elapsed_s() - batch_wall_start;
     return eta.remaining(released_, batch, grains) + std::max(0.0, eta.cost(released_) - in_batch);
   };
   while (!done()) {
-    if (!settling_) batch_wall_start = progress.elapsed_s();
+    if (!settling_) {
+      batch_wall_start = progress.elapsed_s();
+      steps_start = world.particle_steps(), computed_start = world.computed_particle_steps();
+    }
     const PourAdvance a = advance(world, stop);
     if (a.stopped) return false;
     progress.update(static_cast<double>(released_) / grains,
@@ -304,7 +317,7 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
     if (on_checkpoint) on_checkpoint(world, *this, true, false);
     if (!partial_batch) eta.add(static_cast<double>(released_), progress.elapsed_s() - batch_wall_start);
     partial_batch = false;
-    progress.milestone(static_cast<double>(released_) / grains, batch_line(rec, world), eta.remaining(released_, batch, grains));
+    progress.milestone(static_cast<double>(released_) / grains, batch_line(rec, world, computed_share()), eta.remaining(released_, batch, grains));
   }
   return true;
 }

@@ -231,6 +231,34 @@ TEST(Sleep, OffChangesNothing) {
   for (std::size_t i = 0; i < a.particles().size(); ++i) ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
 }
 
+// The cost a pour reports ("N% computed" on a sleeping batch's line): every particle-step without
+// sleeping; on a bed asleep, only the grains not frozen, step by step.
+TEST(Sleep, ComputedParticleStepsCountOnlyWhatIsNotFrozen) {
+  World off = bed(280, SleepConfig{}, false);
+  for (int s = 0; s < 500; ++s) off.step();
+  EXPECT_EQ(off.computed_particle_steps(), off.particle_steps());
+  World w = bed(280, loose_sleep(), false);
+  const std::size_t n = w.particles().size();
+  for (int s = 0; s < 15000 && w.sleep().frozen_count() < n / 2; ++s) w.step();
+  ASSERT_GT(w.sleep().frozen_count(), n / 2);
+  ASSERT_LT(w.sleep().frozen_count(), n);  // some are computed
+  const std::uint64_t c0 = w.computed_particle_steps(), p0 = w.particle_steps();
+  int checked = 0;
+  for (int s = 0; s < 300; ++s) {
+    const std::size_t builds = w.neighbors().builds(), frozen = w.sleep().frozen_count();
+    const std::uint64_t before = w.computed_particle_steps();
+    w.step();
+    // A step computes what was not frozen at its start (grains thaw only after its forces), unless
+    // a rebuild renewed the frozen set first.
+    if (w.neighbors().builds() != builds) continue;
+    ASSERT_EQ(w.computed_particle_steps() - before, n - frozen) << "step " << s;
+    ++checked;
+  }
+  EXPECT_GT(checked, 250);
+  EXPECT_EQ(w.particle_steps() - p0, 300u * n);
+  EXPECT_LT(w.computed_particle_steps() - c0, 300u * n / 2);
+}
+
 // A held pile stays awake however still it is, and falls asleep again once released; a world
 // that stops sleeping integrates its sleepers again.
 TEST(Sleep, WakingAllHoldsThePileAwakeUntilReleased) {
