@@ -281,24 +281,26 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
   progress.start_at(static_cast<double>(released_) / grains);
   BatchEta eta;
   bool partial_batch = settling_;  // resumed while a batch settled: this process sees only its end
-  double batch_wall_start = progress.elapsed_s();
-  // What this process has stepped of the batch (a resumed run sees only the batch's end).
-  std::uint64_t steps_start = world.particle_steps(), computed_start = world.computed_particle_steps();
+  // Where this process began the batch (a resumed run sees only the batch's end): its wall
+  // time, particle-steps and computed ones.
+  struct BatchStart {
+    double wall;
+    std::uint64_t steps, computed;
+  };
+  auto mark = [&] { return BatchStart{progress.elapsed_s(), world.particle_steps(), world.computed_particle_steps()}; };
+  BatchStart start = mark();
   auto computed_share = [&] {
-    const std::uint64_t steps = world.particle_steps() - steps_start;
-    return steps ? static_cast<double>(world.computed_particle_steps() - computed_start) / static_cast<double>(steps)
+    const std::uint64_t steps = world.particle_steps() - start.steps;
+    return steps ? static_cast<double>(world.computed_particle_steps() - start.computed) / static_cast<double>(steps)
                  : -1.0;
   };
   auto eta_now = [&] {
     if (eta.empty()) return -1.0;
-    const double in_batch = progress.elapsed_s() - batch_wall_start;
+    const double in_batch = progress.elapsed_s() - start.wall;
     return eta.remaining(released_, batch, grains) + std::max(0.0, eta.cost(released_) - in_batch);
   };
   while (!done()) {
-    if (!settling_) {
-      batch_wall_start = progress.elapsed_s();
-      steps_start = world.particle_steps(), computed_start = world.computed_particle_steps();
-    }
+    if (!settling_) start = mark();
     const PourAdvance a = advance(world, stop);
     if (a.stopped) return false;
     progress.update(static_cast<double>(released_) / grains,
@@ -315,7 +317,7 @@ bool PourProtocol::run(World& world, const std::atomic<bool>& stop, const BatchC
     const BatchRecord& rec = *a.batch;
     on_batch(rec, world);
     if (on_checkpoint) on_checkpoint(world, *this, true, false);
-    if (!partial_batch) eta.add(static_cast<double>(released_), progress.elapsed_s() - batch_wall_start);
+    if (!partial_batch) eta.add(static_cast<double>(released_), progress.elapsed_s() - start.wall);
     partial_batch = false;
     progress.milestone(static_cast<double>(released_) / grains, batch_line(rec, world, computed_share()), eta.remaining(released_, batch, grains));
   }
