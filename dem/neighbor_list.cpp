@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dem/cell_grid.hpp"
+#include "dem/parallel.hpp"
 
 namespace hscell::dem {
 
@@ -73,8 +74,9 @@ void NeighborList::build(const Particles& p, bool partial) {
   else
     find_pairs(p, grid);
   i_.resize(j_.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
+  parallel_for(p.size(), [&](std::size_t i) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
+  });
 
   hist_.assign(j_.size() * width_, Vec3{});
   touch_.assign(j_.size(), 0);
@@ -89,37 +91,56 @@ void NeighborList::build(const Particles& p, bool partial) {
 
 namespace {
 
-// Calls visit(j) for every particle in the 27 cells around x, in find_pairs' order.
-template <class Visit>
-void for_each_near(const CellGrid& grid, Vec3 x, Visit&& visit) {
-  int c[3];
-  grid.coords(x, c);
-  for (int dz = -1; dz <= 1; ++dz) {
-    const int cz = c[2] + dz;
-    if (cz < 0 || cz >= grid.nz()) continue;
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int cy = c[1] + dy;
-      if (cy < 0 || cy >= grid.ny()) continue;
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int cx = c[0] + dx;
-        if (cx < 0 || cx >= grid.nx()) continue;
-        const std::size_t cell = grid.index(cx, cy, cz);
-        for (std::uint32_t m = grid.start(cell); m < grid.start(cell + 1); ++m) visit(grid.members()[m]);
-      }
-    }
-  }
-}
-
 // A partial build pays when at most this share of the particles has moved.
 constexpr double kPartialShare = 0.5;
 
 }  // namespace
 
+// start_ and j_ from row(i, out, part), which appends particle i's partners to out. On a team
+// each thread makes a run of rows into its own part; the parts are then laid end to end in
+// order of i, so that the list does not depend on the number of threads.
+template <class Row>
+void NeighborList::fill_rows(std::size_t n, Row&& row) {
+  start_.assign(n + 1, 0);
+  parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
+  if (!worth_a_team(n)) {
+    j_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      row(i, j_, parts_[0]);
+      start_[i + 1] = static_cast<std::uint32_t>(j_.size());
+    }
+    return;
+  }
+  std::size_t teams = 1;
+  parallel_team(n, [&](std::size_t me, std::size_t team) {
+    if (me == 0) teams = team;
+    RowPart& part = parts_[me];
+    part.begin = n * me / team;
+    part.end = n * (me + 1) / team;
+    part.j.clear();
+    for (std::size_t i = part.begin; i < part.end; ++i) {
+      row(i, part.j, part);
+      start_[i + 1] = static_cast<std::uint32_t>(part.j.size());  // within the part, for now
+    }
+  });
+  std::uint32_t base = 0;
+  for (std::size_t t = 0; t < teams; ++t) {
+    RowPart& part = parts_[t];
+    for (std::size_t i = part.begin; i < part.end; ++i) start_[i + 1] += base;
+    part.begin = base;  // now where its partners go in j_
+    base += static_cast<std::uint32_t>(part.j.size());
+  }
+  j_.resize(base);
+  parallel_for(teams, n, [&](std::size_t t) {
+    std::copy(parts_[t].j.begin(), parts_[t].j.end(), j_.begin() + static_cast<std::ptrdiff_t>(parts_[t].begin));
+  });
+}
+
 // Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
 // The members' positions and radii, and how many moving ones come before each, are first laid
 // out in cell order, so that the walk streams them; the three cells of a row along x are one
 // run of members (find_pairs' order: dz, then dy, then dx, members in index order).
-void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
+void NeighborList::lay_out_in_cell_order(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
   const std::vector<std::uint32_t>& members = grid.members();
   cell_x_.resize(n);
@@ -132,9 +153,13 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
     cell_r_[m] = p.radius[j];
     moving_before_[m + 1] = moving_before_[m] + !p.fixed[j];
   }
-  start_.assign(n + 1, 0);
-  j_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+}
+
+void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
+  const std::size_t n = p.size();
+  const std::vector<std::uint32_t>& members = grid.members();
+  lay_out_in_cell_order(p, grid);
+  fill_rows(n, [&](std::size_t i, std::vector<std::uint32_t>& row, RowPart& part) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     const bool fixed_i = p.fixed[i];
@@ -149,8 +174,8 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
         // A fixed grain pairs only with moving ones: most of a rough bottom has none near.
         if (fixed_i && moving_before_[m1] == moving_before_[m0]) continue;
         // Branch-free: whether a member is a partner follows no pattern a predictor learns.
-        if (row_found_.size() < m1 - m0) row_found_.resize(2 * (m1 - m0));
-        std::uint32_t* out = row_found_.data();
+        if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
+        std::uint32_t* out = part.run.data();
         std::size_t found = 0;
         for (std::uint32_t m = m0; m < m1; ++m) {
           const std::uint32_t j = members[m];
@@ -160,11 +185,10 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
           const bool fixed_m = moving_before_[m + 1] == moving_before_[m];
           found += near & (j > i) & !(fixed_i & fixed_m);
         }
-        j_.insert(j_.end(), out, out + found);
+        row.insert(row.end(), out, out + found);
       }
     }
-    start_[i + 1] = static_cast<std::uint32_t>(j_.size());
-  }
+  });
 }
 
 // The same list from the last one: a pair of two particles that have not moved since (bit for
@@ -182,18 +206,63 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
   }
   if (static_cast<double>(count) > kPartialShare * static_cast<double>(n)) return false;
 
-  // The pairs with a moved member, once each (a pair of two moved ones from the lower's search).
-  found_.clear();
-  for (std::uint32_t m = 0; m < n; ++m) {
-    if (!moved_[m]) continue;
-    const Vec3 xm = p.x[m];
-    for_each_near(grid, xm, [&](std::uint32_t q) {
-      if (q == m || (moved_[q] && q < m) || (p.fixed[m] && p.fixed[q])) return;
-      const double cut = p.radius[m] + p.radius[q] + skin_;
-      if (norm2(xm - p.x[q]) < cut * cut) found_.push_back(m < q ? std::pair{m, q} : std::pair{q, m});
-    });
+  // The pairs with a moved member, once each (a pair of two moved ones from the lower's search),
+  // each thread searching a run of the moved and sorting what it found; the runs are merged. A
+  // team whenever the pile is large: a search of even a thousand moved grains is a millisecond.
+  moved_list_.clear();
+  for (std::uint32_t m = 0; m < n; ++m)
+    if (moved_[m]) moved_list_.push_back(m);
+  lay_out_in_cell_order(p, grid);
+  const std::vector<std::uint32_t>& members = grid.members();
+  cell_moved_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) cell_moved_[k] = moved_[members[k]];
+  parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
+  std::size_t teams = 1;
+  parallel_team(n, [&](std::size_t me, std::size_t team) {
+    if (me == 0) teams = team;
+    RowPart& part = parts_[me];
+    part.found.clear();
+    for (std::size_t a = moved_list_.size() * me / team, e = moved_list_.size() * (me + 1) / team; a < e; ++a) {
+      const std::uint32_t m = moved_list_[a];
+      const Vec3 xm = p.x[m];
+      const double rm = p.radius[m];
+      const bool fixed_m = p.fixed[m];
+      int c[3];
+      grid.coords(xm, c);
+      const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, grid.nx() - 1);
+      for (int cz = c[2] - 1; cz <= c[2] + 1; ++cz) {
+        if (cz < 0 || cz >= grid.nz()) continue;
+        for (int cy = c[1] - 1; cy <= c[1] + 1; ++cy) {
+          if (cy < 0 || cy >= grid.ny()) continue;
+          // The three cells along x are one run of members, streamed as in find_pairs.
+          const std::uint32_t m0 = grid.start(grid.index(x0, cy, cz)), m1 = grid.start(grid.index(x1, cy, cz) + 1);
+          if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
+          std::uint32_t* out = part.run.data();
+          std::size_t found = 0;
+          for (std::uint32_t k = m0; k < m1; ++k) {
+            const std::uint32_t q = members[k];
+            const double cut = rm + cell_r_[k] + skin_;
+            const bool near = norm2(xm - cell_x_[k]) < cut * cut;
+            const bool fixed_q = moving_before_[k + 1] == moving_before_[k];
+            out[found] = q;
+            found += near & (q != m) & !(cell_moved_[k] & (q < m)) & !(fixed_m & fixed_q);
+          }
+          for (std::size_t f = 0; f < found; ++f)
+            part.found.push_back(m < out[f] ? std::pair{m, out[f]} : std::pair{out[f], m});
+        }
+      }
+    }
+    std::sort(part.found.begin(), part.found.end());
+  });
+  found_.swap(parts_[0].found);
+  for (std::size_t t = 1; t < teams; ++t) {
+    const std::size_t mid = found_.size();
+    found_.insert(found_.end(), parts_[t].found.begin(), parts_[t].found.end());
+    std::inplace_merge(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(mid), found_.end());
   }
-  std::sort(found_.begin(), found_.end());
+  found_start_.assign(n + 1, 0);
+  for (const auto& f : found_) ++found_start_[f.first + 1];
+  for (std::size_t i = 0; i < n; ++i) found_start_[i + 1] += found_start_[i];
 
   // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
   // with the members of a cell in index order, (rank, j) is the order of a row's pairs.
@@ -202,32 +271,29 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
   };
   std::vector<CellCoords>& cell = cells_;
   cell.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     int c[3];
     grid.coords(p.x[i], c);
     cell[i] = {c[0], c[1], c[2]};
-  }
-  start_.assign(n + 1, 0);
-  j_.clear();
-  std::vector<std::pair<int, std::uint32_t>>& row = row_;
-  for (std::size_t i = 0, f = 0; i < n; ++i) {
-    const std::size_t row_begin = j_.size();
+  });
+  fill_rows(n, [&](std::size_t i, std::vector<std::uint32_t>& out, RowPart& part) {
+    const std::size_t row_begin = out.size();
     if (!moved_[i])
       for (std::uint32_t o = old.start[i]; o < old.start[i + 1]; ++o)
-        if (!moved_[old.j[o]]) j_.push_back(old.j[o]);
-    while (f < found_.size() && found_[f].first == i) j_.push_back(found_[f++].second);
+        if (!moved_[old.j[o]]) out.push_back(old.j[o]);
+    for (std::uint32_t f = found_start_[i]; f < found_start_[i + 1]; ++f) out.push_back(found_[f].second);
+    std::vector<std::pair<int, std::uint32_t>>& row = part.row;
     row.clear();
     bool in_order = true;
-    for (std::size_t k = row_begin; k < j_.size(); ++k) {
-      row.push_back({walk_rank(cell[i], cell[j_[k]]), j_[k]});
+    for (std::size_t k = row_begin; k < out.size(); ++k) {
+      row.push_back({walk_rank(cell[i], cell[out[k]]), out[k]});
       in_order = in_order && (row.size() < 2 || row[row.size() - 2] < row.back());
     }
     if (!in_order) {
       std::sort(row.begin(), row.end());
-      for (std::size_t k = 0; k < row.size(); ++k) j_[row_begin + k] = row[k].second;
+      for (std::size_t k = 0; k < row.size(); ++k) out[row_begin + k] = row[k].second;
     }
-    start_[i + 1] = static_cast<std::uint32_t>(j_.size());
-  }
+  });
   return true;
 }
 
@@ -235,7 +301,7 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
 void NeighborList::carry_by_index(const OldLists& old) {
   const std::size_t w = width_;
   carried_from_.assign(j_.size(), kNotCarried);
-  for (std::size_t i = 0; i + 1 < old.start.size(); ++i) {
+  parallel_for(old.start.size() - 1, [&](std::size_t i) {
     const std::uint32_t o0 = old.start[i], o1 = old.start[i + 1];
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
       for (std::uint32_t o = o0; o < o1; ++o)
@@ -247,7 +313,7 @@ void NeighborList::carry_by_index(const OldLists& old) {
           carried_from_[k] = o;
           break;
         }
-  }
+  });
 }
 
 // After a permutation: histories saved by the id pair, turned when the owner changed sides.

@@ -29,7 +29,9 @@ class NeighborList {
   // carried over by id. With `partial`, when few particles have moved since the last build
   // (sleeping grains) and the indices are the same, only the moved ones are searched for
   // partners: the pairs of two unmoved particles are those they had. The list is the one a full
-  // build makes, pair for pair and in the same order (so the forces are summed alike).
+  // build makes, pair for pair and in the same order (so the forces are summed alike). Above
+  // kParallelMin particles the searches run on the threads OpenMP has, each over a run of rows
+  // laid end to end after: the list is the same on any number of threads.
   void build(const Particles& p, bool partial = false);
 
   std::size_t pairs() const { return j_.size(); }
@@ -89,6 +91,17 @@ class NeighborList {
     std::vector<Vec3> hist;
     std::vector<std::uint8_t> touch;
   };
+  // Per thread of a build: the rows it made, and its scratch.
+  struct RowPart {
+    std::vector<std::uint32_t> j;                   // its rows' partners, end to end
+    std::vector<std::uint32_t> run;                 // the searches: a run's partners
+    std::vector<std::pair<int, std::uint32_t>> row; // find_pairs_of_moved: a row's (walk rank, partner)
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // find_pairs_of_moved: its pairs
+    std::size_t begin = 0, end = 0;                 // its rows, or its share of the moved
+  };
+  template <class Row>
+  void fill_rows(std::size_t n, Row&& row);
+  void lay_out_in_cell_order(const Particles& p, const CellGrid& grid);
   void find_pairs(const Particles& p, const CellGrid& grid);
   bool find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old);
   void carry_by_index(const OldLists& old);
@@ -107,18 +120,20 @@ class NeighborList {
   bool saved_valid_ = false;
   std::size_t builds_ = 0;
   std::size_t partial_builds_ = 0;
+  std::vector<RowPart> parts_;                                 // scratch of a build, one per thread
   std::vector<std::uint8_t> moved_;                            // scratch of a partial build
+  std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
+  std::vector<std::uint32_t> found_start_;                     // scratch: owner i's in found_
   struct CellCoords {
     int x, y, z;
   };
   std::vector<CellCoords> cells_;                    // scratch: each particle's cell
   std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
   std::vector<double> cell_r_;                       // positions and radii in cell order
-  std::vector<std::uint32_t> row_found_;             // scratch of find_pairs: a run's partners
   std::vector<std::uint32_t> moving_before_;         // scratch of find_pairs: moving members before m
                                                      // (member m is fixed when it adds none)
-  std::vector<std::pair<int, std::uint32_t>> row_;   // scratch: a row's (walk rank, partner)
+  std::vector<std::uint8_t> cell_moved_;             // scratch of a partial build: moved_ in cell order
 };
 
 }  // namespace hscell::dem

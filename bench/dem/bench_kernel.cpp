@@ -7,6 +7,7 @@
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 
@@ -75,8 +76,43 @@ void step_pile(benchmark::State& state, bench::PileKind kind) {
 void BM_SettledPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::rough); }
 void BM_PlainPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::plain); }
 
+// One neighbour rebuild of the settled rough pile, full, or partial with its top fifth moved
+// (the awake surface layer of a sleeping pile as a batch lands): the rebuild's speed-up on
+// threads, and what the partial search saves.
+void BM_NeighborRebuild(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool partial = state.range(2) != 0;
+  const dem::World* pile = cached_pile(n, bench::PileKind::rough);
+  if (!pile) {
+    state.SkipWithError(("no pile: run bench/dem/make_pile.sh " + std::to_string(n)).c_str());
+    return;
+  }
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  dem::Particles moved = pile->particles();
+  std::vector<double> z;
+  for (const auto& x : moved.x) z.push_back(x.z);
+  std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() * 4 / 5), z.end());
+  const double top_fifth = z[z.size() * 4 / 5];
+  for (auto& x : moved.x)
+    if (x.z > top_fifth) x.z += 1e-3;
+  for (auto _ : state) {
+    state.PauseTiming();
+    dem::NeighborList nl = pile->neighbors();
+    state.ResumeTiming();
+    nl.build(moved, partial);
+    benchmark::DoNotOptimize(nl.pairs());
+    if (partial && nl.partial_builds() != 1) state.SkipWithError("the partial search was not taken");
+  }
+  state.counters["grains"] = static_cast<double>(moved.size());
+}
+
 }  // namespace
 
+BENCHMARK(BM_NeighborRebuild)
+    ->ArgsProduct({{3000, 40000}, {1, 2}, {0, 1}})
+    ->ArgNames({"N", "threads", "partial"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
 BENCHMARK(BM_PlainPileStep)
     ->ArgsProduct({{3000, 5000, 10000}, {1, 2}})
     ->ArgNames({"N", "threads"})

@@ -118,3 +118,60 @@ TEST(Threads, BalancedSplitCoversEveryItemOnceWithEqualCost) {
   EXPECT_EQ(balanced_split({}, 0, 2), 0u);
   EXPECT_EQ(balanced_split({0}, 1, 2), 0u);
 }
+
+// A rebuild on a team searches runs of rows (or of the moved grains) on each thread and lays
+// them end to end: the list, its owners, reverse index and carried histories are those of one
+// thread, full and partial, and the full list is every pair within the skin (brute force).
+TEST(Threads, OneAndTwoThreadsBuildTheSameNeighbourList) {
+  const std::size_t n = 2 * kParallelMin;
+  Particles p;
+  RandomStream rng(21);
+  for (std::size_t i = 0; i < n; ++i)
+    p.add({{rng.uniform(0, 40), rng.uniform(0, 6), rng.uniform(0, 35)}, {}, {}, rng.uniform(0.9, 1.1), 1.0});
+  for (std::size_t i = 0; i < n; i += 9) p.fixed[i] = 1;
+  omp_set_num_threads(1);
+  NeighborList first(0.3, 2);
+  first.build(p);
+  for (std::size_t k = 0; k < first.pairs(); k += 3) {
+    first.touching()[k] = 1;
+    first.history()[2 * k] = {double(k), 1.0, -2.0};
+    first.history()[2 * k + 1] = {0.5, double(k % 7), 3.0};
+  }
+  std::size_t brute = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double cut = p.radius[i] + p.radius[j] + 0.3;
+      brute += !(p.fixed[i] && p.fixed[j]) && norm2(p.x[i] - p.x[j]) < cut * cut;
+    }
+  ASSERT_EQ(first.pairs(), brute);
+  ASSERT_GT(brute, n);  // dense enough that rows are long
+  Particles moved = p;
+  for (std::size_t i = 0; i < n; i += 5) moved.x[i] += Vec3{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)};
+  std::vector<std::uint32_t> full_partner;
+  for (bool partial : {false, true}) {
+    NeighborList one = first, two = first;
+    omp_set_num_threads(1);
+    one.build(moved, partial);
+    omp_set_num_threads(2);
+    two.build(moved, partial);
+    omp_set_num_threads(1);
+    EXPECT_EQ(one.partial_builds(), partial ? 1u : 0u);
+    EXPECT_EQ(two.partial_builds(), one.partial_builds());
+    ASSERT_EQ(one.offsets(), two.offsets()) << partial;
+    ASSERT_EQ(one.partner(), two.partner()) << partial;
+    if (!partial) full_partner = one.partner();
+    else ASSERT_EQ(one.partner(), full_partner);  // searching only the moved finds what a full build does
+    ASSERT_EQ(one.owner(), two.owner()) << partial;
+    ASSERT_EQ(one.roffsets(), two.roffsets()) << partial;
+    ASSERT_EQ(one.rpair(), two.rpair()) << partial;
+    ASSERT_EQ(one.touching(), two.touching()) << partial;
+    ASSERT_EQ(one.carried_from(), two.carried_from()) << partial;
+    std::size_t carried = 0;
+    for (std::size_t k = 0; k < one.history().size(); ++k) {
+      ASSERT_EQ(one.history()[k].x, two.history()[k].x) << k;
+      ASSERT_EQ(one.history()[k].y, two.history()[k].y) << k;
+    }
+    for (auto t : two.touching()) carried += t;
+    EXPECT_GT(carried, first.pairs() / 4) << partial;
+  }
+}
