@@ -91,6 +91,22 @@ void NeighborList::build(const Particles& p, bool partial) {
 
 namespace {
 
+// Calls run(m0, m1) for each of the nine rows of three cells along x around x's cell (dz, then
+// dy): the grid's members m0..m1 of a row are contiguous, so a search streams them.
+template <class Run>
+void for_each_row_run(const CellGrid& grid, Vec3 x, Run&& run) {
+  int c[3];
+  grid.coords(x, c);
+  const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, grid.nx() - 1);
+  for (int cz = c[2] - 1; cz <= c[2] + 1; ++cz) {
+    if (cz < 0 || cz >= grid.nz()) continue;
+    for (int cy = c[1] - 1; cy <= c[1] + 1; ++cy) {
+      if (cy < 0 || cy >= grid.ny()) continue;
+      run(grid.start(grid.index(x0, cy, cz)), grid.start(grid.index(x1, cy, cz) + 1));
+    }
+  }
+}
+
 // A partial build pays when at most this share of the particles has moved.
 constexpr double kPartialShare = 0.5;
 
@@ -163,31 +179,23 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     const bool fixed_i = p.fixed[i];
-    int c[3];
-    grid.coords(xi, c);
-    const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, grid.nx() - 1);
-    for (int cz = c[2] - 1; cz <= c[2] + 1; ++cz) {
-      if (cz < 0 || cz >= grid.nz()) continue;
-      for (int cy = c[1] - 1; cy <= c[1] + 1; ++cy) {
-        if (cy < 0 || cy >= grid.ny()) continue;
-        const std::uint32_t m0 = grid.start(grid.index(x0, cy, cz)), m1 = grid.start(grid.index(x1, cy, cz) + 1);
-        // A fixed grain pairs only with moving ones: most of a rough bottom has none near.
-        if (fixed_i && moving_before_[m1] == moving_before_[m0]) continue;
-        // Branch-free: whether a member is a partner follows no pattern a predictor learns.
-        if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
-        std::uint32_t* out = part.run.data();
-        std::size_t found = 0;
-        for (std::uint32_t m = m0; m < m1; ++m) {
-          const std::uint32_t j = members[m];
-          const double cut = ri + cell_r_[m] + skin_;
-          const bool near = norm2(xi - cell_x_[m]) < cut * cut;
-          out[found] = j;
-          const bool fixed_m = moving_before_[m + 1] == moving_before_[m];
-          found += near & (j > i) & !(fixed_i & fixed_m);
-        }
-        row.insert(row.end(), out, out + found);
+    for_each_row_run(grid, xi, [&](std::uint32_t m0, std::uint32_t m1) {
+      // A fixed grain pairs only with moving ones: most of a rough bottom has none near.
+      if (fixed_i && moving_before_[m1] == moving_before_[m0]) return;
+      // Branch-free: whether a member is a partner follows no pattern a predictor learns.
+      if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
+      std::uint32_t* out = part.run.data();
+      std::size_t found = 0;
+      for (std::uint32_t m = m0; m < m1; ++m) {
+        const std::uint32_t j = members[m];
+        const double cut = ri + cell_r_[m] + skin_;
+        const bool near = norm2(xi - cell_x_[m]) < cut * cut;
+        out[found] = j;
+        const bool fixed_m = moving_before_[m + 1] == moving_before_[m];
+        found += near & (j > i) & !(fixed_i & fixed_m);
       }
-    }
+      row.insert(row.end(), out, out + found);
+    });
   });
 }
 
@@ -227,30 +235,20 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
       const Vec3 xm = p.x[m];
       const double rm = p.radius[m];
       const bool fixed_m = p.fixed[m];
-      int c[3];
-      grid.coords(xm, c);
-      const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, grid.nx() - 1);
-      for (int cz = c[2] - 1; cz <= c[2] + 1; ++cz) {
-        if (cz < 0 || cz >= grid.nz()) continue;
-        for (int cy = c[1] - 1; cy <= c[1] + 1; ++cy) {
-          if (cy < 0 || cy >= grid.ny()) continue;
-          // The three cells along x are one run of members, streamed as in find_pairs.
-          const std::uint32_t m0 = grid.start(grid.index(x0, cy, cz)), m1 = grid.start(grid.index(x1, cy, cz) + 1);
-          if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
-          std::uint32_t* out = part.run.data();
-          std::size_t found = 0;
-          for (std::uint32_t k = m0; k < m1; ++k) {
-            const std::uint32_t q = members[k];
-            const double cut = rm + cell_r_[k] + skin_;
-            const bool near = norm2(xm - cell_x_[k]) < cut * cut;
-            const bool fixed_q = moving_before_[k + 1] == moving_before_[k];
-            out[found] = q;
-            found += near & (q != m) & !(cell_moved_[k] & (q < m)) & !(fixed_m & fixed_q);
-          }
-          for (std::size_t f = 0; f < found; ++f)
-            part.found.push_back(m < out[f] ? std::pair{m, out[f]} : std::pair{out[f], m});
+      for_each_row_run(grid, xm, [&](std::uint32_t m0, std::uint32_t m1) {
+        if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
+        std::uint32_t* out = part.run.data();
+        std::size_t found = 0;
+        for (std::uint32_t k = m0; k < m1; ++k) {
+          const std::uint32_t q = members[k];
+          const double cut = rm + cell_r_[k] + skin_;
+          const bool near = norm2(xm - cell_x_[k]) < cut * cut;
+          const bool fixed_q = moving_before_[k + 1] == moving_before_[k];
+          out[found] = q;
+          found += near & (q != m) & !(cell_moved_[k] & (q < m)) & !(fixed_m & fixed_q);
         }
-      }
+        for (std::size_t f = 0; f < found; ++f) part.found.push_back(m < out[f] ? std::pair{m, out[f]} : std::pair{out[f], m});
+      });
     }
     std::sort(part.found.begin(), part.found.end());
   });
