@@ -152,10 +152,9 @@ void NeighborList::fill_rows(std::size_t n, Row&& row) {
   });
 }
 
-// Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
-// The members' positions and radii, and how many moving ones come before each, are first laid
-// out in cell order, so that the walk streams them; the three cells of a row along x are one
-// run of members (find_pairs' order: dz, then dy, then dx, members in index order).
+// The grid's members' positions and radii, and how many moving ones come before each, in cell
+// order, so that a search streams them (the three cells of a row along x are one run of
+// members: find_pairs' order is dz, then dy, then dx, members in index order).
 void NeighborList::lay_out_in_cell_order(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
   const std::vector<std::uint32_t>& members = grid.members();
@@ -171,6 +170,7 @@ void NeighborList::lay_out_in_cell_order(const Particles& p, const CellGrid& gri
   }
 }
 
+// Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
 void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
   const std::vector<std::uint32_t>& members = grid.members();
