@@ -199,24 +199,12 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
   });
 }
 
-// The same list from the last one: a pair of two particles that have not moved since (bit for
-// bit: asleep, or fixed) is there as it was; only the moved ones are searched for partners. The
-// order within each row is then find_pairs' walk in this grid (it may have shifted since: the
-// box of the particles did). False, and nothing done, when too many have moved for this to pay.
-bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old) {
-  const std::size_t n = p.size(), n_old = old.start.size() - 1;
-  moved_.assign(n, 1);
-  std::size_t count = n - n_old;
-  for (std::size_t i = 0; i < n_old; ++i) {
-    const Vec3 a = p.x[i], b = x_at_build_[i];
-    moved_[i] = !(a.x == b.x && a.y == b.y && a.z == b.z);
-    count += moved_[i];
-  }
-  if (static_cast<double>(count) > kPartialShare * static_cast<double>(n)) return false;
-
-  // The pairs with a moved member, once each (a pair of two moved ones from the lower's search),
-  // each thread searching a run of the moved and sorting what it found; the runs are merged. A
-  // team whenever the pile is large: a search of even a thousand moved grains is a millisecond.
+// found_: the pairs with a moved member, once each (a pair of two moved ones from the lower's
+// search), sorted, and found_start_ where each owner's begin. Each thread searches a run of the
+// moved and sorts what it found; the runs are merged. A team whenever the pile is large: a
+// search of even a thousand moved grains is a millisecond.
+void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& grid) {
+  const std::size_t n = p.size();
   moved_list_.clear();
   for (std::uint32_t m = 0; m < n; ++m)
     if (moved_[m]) moved_list_.push_back(m);
@@ -261,6 +249,24 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
   found_start_.assign(n + 1, 0);
   for (const auto& f : found_) ++found_start_[f.first + 1];
   for (std::size_t i = 0; i < n; ++i) found_start_[i + 1] += found_start_[i];
+}
+
+// The same list from the last one: a pair of two particles that have not moved since (bit for
+// bit: asleep, or fixed) is there as it was; only the moved ones are searched for partners. The
+// order within each row is then find_pairs' walk in this grid (it may have shifted since: the
+// box of the particles did). False, and nothing done, when too many have moved for this to pay.
+bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old) {
+  const std::size_t n = p.size(), n_old = old.start.size() - 1;
+  moved_.assign(n, 1);
+  std::size_t count = n - n_old;
+  for (std::size_t i = 0; i < n_old; ++i) {
+    const Vec3 a = p.x[i], b = x_at_build_[i];
+    moved_[i] = !(a.x == b.x && a.y == b.y && a.z == b.z);
+    count += moved_[i];
+  }
+  if (static_cast<double>(count) > kPartialShare * static_cast<double>(n)) return false;
+
+  find_pairs_with_a_moved(p, grid);
 
   // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
   // with the members of a cell in index order, (rank, j) is the order of a row's pairs.

@@ -103,6 +103,7 @@ class NeighborList {
   void fill_rows(std::size_t n, Row&& row);
   void lay_out_in_cell_order(const Particles& p, const CellGrid& grid);
   void find_pairs(const Particles& p, const CellGrid& grid);
+  void find_pairs_with_a_moved(const Particles& p, const CellGrid& grid);
   bool find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old);
   void carry_by_index(const OldLists& old);
   void carry_by_id(const Particles& p);
