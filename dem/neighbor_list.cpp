@@ -107,6 +107,26 @@ void for_each_row_run(const CellGrid& grid, Vec3 x, Run&& run) {
   }
 }
 
+// The members k in [m0, m1) (cell order) closer to x than r + cell_r[k] + skin for which
+// keep(k, member) holds, written to run.data()[0, count): both searches' inner loop. Branch-free:
+// whether a member is a partner follows no pattern a predictor learns.
+template <class Keep>
+std::size_t near_members(const std::vector<std::uint32_t>& members, const std::vector<Vec3>& cell_x,
+                         const std::vector<double>& cell_r, std::uint32_t m0, std::uint32_t m1, Vec3 x, double r,
+                         double skin, std::vector<std::uint32_t>& run, Keep&& keep) {
+  if (run.size() < m1 - m0) run.resize(2 * (m1 - m0));
+  std::uint32_t* out = run.data();
+  std::size_t found = 0;
+  for (std::uint32_t k = m0; k < m1; ++k) {
+    const std::uint32_t q = members[k];
+    const double cut = r + cell_r[k] + skin;
+    const bool near = norm2(x - cell_x[k]) < cut * cut;
+    out[found] = q;
+    found += near & keep(k, q);
+  }
+  return found;
+}
+
 // A partial build pays when at most this share of the particles has moved.
 constexpr double kPartialShare = 0.5;
 
@@ -182,19 +202,12 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
     for_each_row_run(grid, xi, [&](std::uint32_t m0, std::uint32_t m1) {
       // A fixed grain pairs only with moving ones: most of a rough bottom has none near.
       if (fixed_i && moving_before_[m1] == moving_before_[m0]) return;
-      // Branch-free: whether a member is a partner follows no pattern a predictor learns.
-      if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
-      std::uint32_t* out = part.run.data();
-      std::size_t found = 0;
-      for (std::uint32_t m = m0; m < m1; ++m) {
-        const std::uint32_t j = members[m];
-        const double cut = ri + cell_r_[m] + skin_;
-        const bool near = norm2(xi - cell_x_[m]) < cut * cut;
-        out[found] = j;
-        const bool fixed_m = moving_before_[m + 1] == moving_before_[m];
-        found += near & (j > i) & !(fixed_i & fixed_m);
-      }
-      row.insert(row.end(), out, out + found);
+      const std::size_t found =
+          near_members(members, cell_x_, cell_r_, m0, m1, xi, ri, skin_, part.run, [&](std::uint32_t m, std::uint32_t j) {
+            const bool fixed_m = moving_before_[m + 1] == moving_before_[m];
+            return (j > i) & !(fixed_i & fixed_m);
+          });
+      row.insert(row.end(), part.run.data(), part.run.data() + found);
     });
   });
 }
@@ -224,17 +237,12 @@ void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& g
       const double rm = p.radius[m];
       const bool fixed_m = p.fixed[m];
       for_each_row_run(grid, xm, [&](std::uint32_t m0, std::uint32_t m1) {
-        if (part.run.size() < m1 - m0) part.run.resize(2 * (m1 - m0));
-        std::uint32_t* out = part.run.data();
-        std::size_t found = 0;
-        for (std::uint32_t k = m0; k < m1; ++k) {
-          const std::uint32_t q = members[k];
-          const double cut = rm + cell_r_[k] + skin_;
-          const bool near = norm2(xm - cell_x_[k]) < cut * cut;
-          const bool fixed_q = moving_before_[k + 1] == moving_before_[k];
-          out[found] = q;
-          found += near & (q != m) & !(cell_moved_[k] & (q < m)) & !(fixed_m & fixed_q);
-        }
+        const std::size_t found =
+            near_members(members, cell_x_, cell_r_, m0, m1, xm, rm, skin_, part.run, [&](std::uint32_t k, std::uint32_t q) {
+              const bool fixed_q = moving_before_[k + 1] == moving_before_[k];
+              return (q != m) & !(cell_moved_[k] & (q < m)) & !(fixed_m & fixed_q);
+            });
+        const std::uint32_t* out = part.run.data();
         for (std::size_t f = 0; f < found; ++f) part.found.push_back(m < out[f] ? std::pair{m, out[f]} : std::pair{out[f], m});
       });
     }
