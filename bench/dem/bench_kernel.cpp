@@ -76,12 +76,14 @@ void step_pile(benchmark::State& state, bench::PileKind kind) {
 void BM_SettledPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::rough); }
 void BM_PlainPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::plain); }
 
-// One neighbour rebuild of the settled rough pile, full, or partial with its top fifth moved
-// (the awake surface layer of a sleeping pile as a batch lands): the rebuild's speed-up on
-// threads, and what the partial search saves.
+// One neighbour rebuild of the settled rough pile, full (partial:0), or partial with the top
+// `partial` percent of its grains moved (the awake surface layer of a sleeping pile as a batch
+// lands: about 7% on the 40 000-grain pile with sleep.force = 0.5, bench/README.md): the
+// rebuild's speed-up on threads, and what the partial search saves.
 void BM_NeighborRebuild(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const bool partial = state.range(2) != 0;
+  const std::int64_t pct = state.range(2);
+  const bool partial = pct != 0;
   const dem::World* pile = cached_pile(n, bench::PileKind::rough);
   if (!pile) {
     state.SkipWithError(("no pile: run bench/dem/make_pile.sh " + std::to_string(n)).c_str());
@@ -91,17 +93,23 @@ void BM_NeighborRebuild(benchmark::State& state) {
   dem::Particles moved = pile->particles();
   std::vector<double> z;
   for (const auto& x : moved.x) z.push_back(x.z);
-  std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() * 4 / 5), z.end());
-  const double top_fifth = z[z.size() * 4 / 5];
-  for (auto& x : moved.x)
-    if (x.z > top_fifth) x.z += 1e-3;
+  if (partial) {
+    const std::size_t below = z.size() * static_cast<std::size_t>(100 - pct) / 100;
+    std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(below), z.end());
+    const double top = z[below];
+    for (auto& x : moved.x)
+      if (x.z > top) x.z += 1e-3;
+  }
+  // As in a sleeping pour, the list rebuilt is a partial build's (one with nothing moved).
+  dem::NeighborList last = pile->neighbors();
+  last.build(pile->particles(), true);
   for (auto _ : state) {
     state.PauseTiming();
-    dem::NeighborList nl = pile->neighbors();
+    dem::NeighborList nl = last;
     state.ResumeTiming();
     nl.build(moved, partial);
     benchmark::DoNotOptimize(nl.pairs());
-    if (partial && nl.partial_builds() != 1) state.SkipWithError("the partial search was not taken");
+    if (partial && nl.partial_builds() != last.partial_builds() + 1) state.SkipWithError("the partial search was not taken");
   }
   state.counters["grains"] = static_cast<double>(moved.size());
 }
@@ -109,7 +117,7 @@ void BM_NeighborRebuild(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_NeighborRebuild)
-    ->ArgsProduct({{3000, 40000}, {1, 2}, {0, 1}})
+    ->ArgsProduct({{3000, 40000}, {1, 2}, {0, 7, 20}})
     ->ArgNames({"N", "threads", "partial"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);

@@ -1,8 +1,11 @@
 // Where a sleeping pour spends its time: pours a scene (file and key=value overrides, as
 // `hscell run`) and prints, every `every` tau of simulated time, how many grains sleep and are
-// frozen, the neighbour builds and the wall time per stage so far. Usage:
+// frozen, the neighbour builds and the wall time per stage so far, and why the awake grains are
+// awake: moving (faster than sleep.speed, or spinning), slow but pushed (net force or torque
+// above sleep.force), or slow and balanced (waiting out sleep.time). Usage:
 //   build/bench/dem/bench_dem_sleep_timeline SCENE.toml [key=value ...] [every=2]
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -34,12 +37,26 @@ int main(int argc, char** argv) {
   std::atomic<bool> stop{false};
   hscell::Progress quiet(hscell::Progress::Mode::quiet);
   double next = 0;
-  std::printf("t,grains,asleep,frozen,builds,partial_builds,integrate,neighbors,pair_forces,gather,walls\n");
+  std::printf("t,grains,asleep,frozen,awake_moving,awake_pushed,awake_balanced,builds,partial_builds,integrate,neighbors,"
+              "pair_forces,gather,walls\n");
+  const SleepConfig& cfg = s.sleep;
+  const double g = std::sqrt(norm2(s.gravity));
   auto line = [&](const World& x) {
     const StageTimers& t = x.timers();
-    std::printf("%.1f,%zu,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f\n", x.time(), x.particles().size(), x.sleep().sleeping(),
-                x.sleep().frozen_count(), x.neighbors().builds(), x.neighbors().partial_builds(), t.seconds(Stage::integrate), t.seconds(Stage::neighbors),
-                t.seconds(Stage::pair_forces), t.seconds(Stage::gather), t.seconds(Stage::walls));
+    const Particles& p = x.particles();
+    const std::uint8_t* asleep = x.sleep().asleep();
+    std::size_t moving = 0, pushed = 0, balanced = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.fixed[i] || (asleep && asleep[i])) continue;
+      const double r = p.radius[i], vs2 = cfg.speed * cfg.speed, fs = cfg.force * p.mass[i] * g;
+      if (norm2(p.v[i]) >= vs2 || norm2(p.omega[i]) * r * r >= vs2) ++moving;
+      else if (norm2(p.f[i]) >= fs * fs || norm2(p.torque[i]) >= fs * fs * r * r) ++pushed;
+      else ++balanced;
+    }
+    std::printf("%.1f,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f\n", x.time(), p.size(), x.sleep().sleeping(),
+                x.sleep().frozen_count(), moving, pushed, balanced, x.neighbors().builds(), x.neighbors().partial_builds(),
+                t.seconds(Stage::integrate), t.seconds(Stage::neighbors), t.seconds(Stage::pair_forces),
+                t.seconds(Stage::gather), t.seconds(Stage::walls));
     std::fflush(stdout);
   };
   pour.run(
