@@ -27,9 +27,10 @@ SleepConfig loose_sleep() {
 
 // A box 8 x 5 with frictional grains; walls frictionless when `slippery`, so that the floor
 // carries the whole weight at rest.
-World bed(std::size_t n, const SleepConfig& sleep, bool slippery, double mu_roll = 0.0) {
+World bed(std::size_t n, const SleepConfig& sleep, bool slippery, double mu_roll = 0.0, int sort_every = 0) {
   WorldConfig cfg;
   cfg.sleep = sleep;
+  cfg.sort_every = sort_every;
   cfg.pair.roll.mu = mu_roll;
   ContactParams wp;
   wp.roll.mu = mu_roll;
@@ -145,6 +146,34 @@ TEST(Sleep, FrozenForcesAreThoseOfAFullComputationThroughAnImpact) {
   // exactly the forces of its state.
   EXPECT_GT(woken, 20u);
   EXPECT_LT(least_frozen, 200u);
+  EXPECT_LT(worst, 1e-9);
+}
+
+// Sorting the arrays for locality (run.sort_every) while grains sleep: each sort thaws the pile,
+// which then freezes again, and through an impact what is frozen still holds exactly the forces
+// of its state.
+TEST(Sleep, SortingASleepingBedKeepsItsFrozenForcesExact) {
+  World w = bed(280, loose_sleep(), false, 0.0, 4);
+  for (int s = 0; s < 10000; ++s) w.step();
+  ASSERT_GT(w.sleep().frozen_count(), 200u);
+  RandomStream rng(11);
+  drop_grains(w, 36, 12.0, rng);
+  const std::size_t builds = w.neighbors().builds();
+  double worst = 0;
+  bool thawed = false;
+  std::size_t refrozen = 0;
+  for (int s = 0; s < 12000; ++s) {
+    w.step();
+    if (s % 10 == 0) worst = std::max(worst, frozen_mismatch(w));
+    if (w.sleep().frozen_count() == 0) thawed = true;
+    else if (thawed) refrozen = std::max(refrozen, w.sleep().frozen_count());
+  }
+  std::size_t elsewhere = 0;
+  for (std::size_t i = 0; i < w.particles().size(); ++i) elsewhere += w.particles().id[i] != i;
+  EXPECT_GT(w.neighbors().builds(), builds + 8);  // two sorts at least
+  EXPECT_GT(elsewhere, w.particles().size() / 2);  // the arrays were reordered
+  EXPECT_TRUE(thawed);
+  EXPECT_GT(refrozen, 250u);                        // the bed froze again after it woke
   EXPECT_LT(worst, 1e-9);
 }
 
