@@ -88,7 +88,6 @@ void Sleep::wake(const Particles& p, const NeighborList& nl) {
 
 void Sleep::doze(Particles& p, const NeighborList& nl) {
   if (!cfg_.enabled || held_) return;
-  const double vs2 = cfg_.speed * cfg_.speed;
   for (const std::uint32_t i : active_) {
     if (asleep_[i] == kDrowsy) {
       // This step's forces on it were computed with its speed zero.
@@ -96,10 +95,7 @@ void Sleep::doze(Particles& p, const NeighborList& nl) {
       pending_ = true;
     }
     if (asleep_[i] || p.fixed[i]) continue;
-    const double fs = cfg_.force * p.mass[i] * g_, r = p.radius[i];
-    const bool still = norm2(p.v[i]) < vs2 && norm2(p.omega[i]) * r * r < vs2 && norm2(p.f[i]) < fs * fs &&
-                       norm2(p.torque[i]) < fs * fs * r * r;
-    if (!still) {
+    if (stillness(p, i, cfg_, g_) != Stillness::still) {
       still_steps_[i] = 0;
       continue;
     }

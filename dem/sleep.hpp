@@ -18,6 +18,17 @@
 
 namespace hscell::dem {
 
+// Sleep's test of stillness, in its parts: a grain is moving (faster than cfg.speed, or spinning
+// faster, omega r), else pushed (net force above cfg.force m g, or torque above that times r),
+// else still. Tools that ask why grains are awake use the same test.
+enum class Stillness { moving, pushed, still };
+inline Stillness stillness(const Particles& p, std::size_t i, const SleepConfig& cfg, double g) {
+  const double vs2 = cfg.speed * cfg.speed, fs = cfg.force * p.mass[i] * g, r = p.radius[i];
+  if (!(norm2(p.v[i]) < vs2 && norm2(p.omega[i]) * r * r < vs2)) return Stillness::moving;
+  if (!(norm2(p.f[i]) < fs * fs && norm2(p.torque[i]) < fs * fs * r * r)) return Stillness::pushed;
+  return Stillness::still;
+}
+
 class Sleep {
  public:
   Sleep() = default;

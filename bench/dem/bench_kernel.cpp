@@ -91,9 +91,9 @@ void BM_NeighborRebuild(benchmark::State& state) {
   }
   omp_set_num_threads(static_cast<int>(state.range(1)));
   dem::Particles moved = pile->particles();
-  std::vector<double> z;
-  for (const auto& x : moved.x) z.push_back(x.z);
   if (partial) {
+    std::vector<double> z;
+    for (const auto& x : moved.x) z.push_back(x.z);
     const std::size_t below = z.size() * static_cast<std::size_t>(100 - pct) / 100;
     std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(below), z.end());
     const double top = z[below];

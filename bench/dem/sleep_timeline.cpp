@@ -15,6 +15,7 @@
 #include "dem/protocol/pour_protocol.hpp"
 #include "dem/scene_check.hpp"
 #include "dem/scene_world.hpp"
+#include "dem/sleep.hpp"
 
 using namespace hscell::dem;
 
@@ -39,7 +40,6 @@ int main(int argc, char** argv) {
   double next = 0;
   std::printf("t,grains,asleep,frozen,awake_moving,awake_pushed,awake_balanced,builds,partial_builds,integrate,neighbors,"
               "pair_forces,gather,walls\n");
-  const SleepConfig& cfg = s.sleep;
   const double g = std::sqrt(norm2(s.gravity));
   auto line = [&](const World& x) {
     const StageTimers& t = x.timers();
@@ -48,10 +48,11 @@ int main(int argc, char** argv) {
     std::size_t moving = 0, pushed = 0, balanced = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.fixed[i] || (asleep && asleep[i])) continue;
-      const double r = p.radius[i], vs2 = cfg.speed * cfg.speed, fs = cfg.force * p.mass[i] * g;
-      if (norm2(p.v[i]) >= vs2 || norm2(p.omega[i]) * r * r >= vs2) ++moving;
-      else if (norm2(p.f[i]) >= fs * fs || norm2(p.torque[i]) >= fs * fs * r * r) ++pushed;
-      else ++balanced;
+      switch (stillness(p, i, s.sleep, g)) {
+        case Stillness::moving: ++moving; break;
+        case Stillness::pushed: ++pushed; break;
+        case Stillness::still: ++balanced; break;
+      }
     }
     std::printf("%.1f,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f\n", x.time(), p.size(), x.sleep().sleeping(),
                 x.sleep().frozen_count(), moving, pushed, balanced, x.neighbors().builds(), x.neighbors().partial_builds(),
