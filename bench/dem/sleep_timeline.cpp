@@ -2,11 +2,13 @@
 // `hscell run`) and prints, every `every` tau of simulated time, how many grains sleep and are
 // frozen, the neighbour builds and the wall time per stage so far, and why the awake grains are
 // awake: moving (faster than sleep.speed, or spinning), slow but pushed (net force or torque
-// above sleep.force), or slow and balanced (waiting out sleep.time). Usage:
-//   build/bench/dem/bench_dem_sleep_timeline SCENE.toml [key=value ...] [every=2]
+// above sleep.force), or slow and balanced (waiting out sleep.time); with until=T it stops at
+// simulated time T (for A/B rounds of the same stretch, bench/dem/timeline_ab.sh). Usage:
+//   build/bench/dem/bench_dem_sleep_timeline SCENE.toml [key=value ...] [every=2] [until=T]
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "common/progress.hpp"
@@ -21,14 +23,15 @@ using namespace hscell::dem;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENE.toml [key=value ...] [every=2]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s SCENE.toml [key=value ...] [every=2] [until=T]\n", argv[0]);
     return 2;
   }
   Scene s = load_scene_file(argv[1]);
-  double every = 2.0;
+  double every = 2.0, until = std::numeric_limits<double>::infinity();
   for (int a = 2; a < argc; ++a) {
     const std::string kv = argv[a];
     if (kv.rfind("every=", 0) == 0) every = std::stod(kv.substr(6));
+    else if (kv.rfind("until=", 0) == 0) until = std::stod(kv.substr(6));
     else apply_override(s, kv);
   }
   resolve_defaults(s);
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
       },
       quiet, [&](const World& x, const PourProtocol&, bool, bool) {
         if (x.time() >= next) next = x.time() + every, line(x);
+        if (x.time() >= until) stop = true;
       });
   return 0;
 }
