@@ -36,11 +36,21 @@ void check_world(const World& w, const WatchdogLimits& limits) {
     ke += 0.5 * p.mass[i] * norm2(p.v[i]) + 0.5 * p.inertia(i) * norm2(p.omega[i]);
     potential -= p.mass[i] * dot(w.config().gravity, p.x[i]);
   }
+  // Overlaps are looked at for the grains not frozen (all, without sleeping): a frozen grain and
+  // its neighbours have not moved since its contacts were last computed (dem/sleep.hpp), and a
+  // grain too deep in another is not still enough to freeze.
+  const std::vector<std::uint32_t>* active = w.sleep().active();
+  const std::size_t looked_at = active ? active->size() : p.size();
+  auto grain = [&](std::size_t a) -> std::size_t { return active ? (*active)[a] : a; };
   const NeighborList& nl = w.neighbors();
-  if (nl.pairs() && nl.owner().size() == nl.pairs()) {
-    for (std::size_t k = 0; k < nl.pairs(); ++k) {
-      const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
-      if (!nl.touching()[k] || i >= p.size() || j >= p.size()) continue;
+  // Rows of the list's own particles (those added since its build have none yet).
+  const std::size_t rows = nl.owner().size() == nl.pairs() && !nl.offsets().empty() ? nl.offsets().size() - 1 : 0;
+  for (std::size_t a = 0; a < looked_at; ++a) {
+    const std::size_t i = grain(a);
+    if (i >= rows) continue;
+    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+      const std::uint32_t j = nl.partner()[k];
+      if (!nl.touching()[k] || j >= p.size()) continue;
       const double overlap = p.radius[i] + p.radius[j] - norm(p.x[i] - p.x[j]);
       const double d = 2 * std::min(p.radius[i], p.radius[j]);
       if (overlap > limits.max_overlap * d) {
@@ -53,7 +63,8 @@ void check_world(const World& w, const WatchdogLimits& limits) {
     }
   }
   for (const Wall& wall : w.walls())
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t a = 0; a < looked_at; ++a) {
+      const std::size_t i = grain(a);
       if (p.fixed[i] || !wall.covers(p.x[i])) continue;
       const double overlap = p.radius[i] - wall.gap(p.x[i]);
       if (overlap > limits.max_overlap * 2 * p.radius[i])

@@ -98,12 +98,13 @@ void PourProtocol::release_batch(World& world, int count) {
   ++batch_;
 }
 
-PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers) {
+PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers, bool locate) {
   Particles& p = world.particles();
   PileState st;
   const double floor = floor_height(s_);
-  st.in_pile = largest_contact_cluster(p, world.neighbors());
-  for (std::size_t i = 0; i < p.size(); ++i)
+  locate = locate || !s_.pour.rough_bottom;
+  if (locate) st.in_pile = largest_contact_cluster(p, world.neighbors());
+  for (std::size_t i = 0; i < st.in_pile.size(); ++i)
     if (st.in_pile[i]) {
       if (touches_bottom(p, i, floor)) st.foot = std::max(st.foot, p.x[i].x + p.radius[i]);
       st.top = std::max(st.top, p.x[i].z + p.radius[i]);
@@ -142,7 +143,7 @@ PourProtocol::PileState PourProtocol::inspect(World& world, bool remove_rollers)
   if (any) {
     world.remove_particles(remove);
     world.setup();
-    return inspect(world, false);
+    return inspect(world, false, locate);
   }
   return st;
 }
@@ -178,7 +179,7 @@ BatchRecord PourProtocol::measure(World& world, const std::atomic<bool>& stop, b
   // runs of this study (issue 15) measure it to their end (README "The bottom").
   if (s_.pour.rough_bottom) rec.forces.F_b = world.wall_loads()[kBottom].normal.z;
   const Particles& p = world.particles();
-  PileState st = inspect(world, false);
+  PileState st = inspect(world, false, true);
   std::vector<double> x, z, r;
   double weight = 0;
   std::size_t moving = 0;
@@ -259,7 +260,7 @@ PourAdvance PourProtocol::advance(World& world, const std::atomic<bool>& stop) {
   const double elapsed = world.time() - batch_t0_;
   if (rebase_energy_) limits_.max_energy = energy_ceiling(world), rebase_energy_ = false;
   check_world(world, limits_);
-  const PileState st = inspect(world, elapsed >= s_.pour.min_settle_time);
+  const PileState st = inspect(world, elapsed >= s_.pour.min_settle_time, false);
   const bool at_rest = elapsed >= s_.pour.min_settle_time && st.ke_per_grain < s_.pour.settle_ke;
   const bool interval_up = s_.pour.interval > 0 && !last && elapsed >= s_.pour.interval;
   if (!interval_up && !at_rest && elapsed < s_.pour.max_batch_time) return out;

@@ -90,6 +90,7 @@ class PourProtocol {
            const CheckpointCallback& on_checkpoint = {});
 
  private:
+  // foot, top and in_pile only when the look locates the pile (in_pile empty otherwise).
   struct PileState {
     std::vector<std::uint8_t> in_pile;  // largest contact cluster
     double foot = 0;                    // L of the cluster
@@ -98,7 +99,10 @@ class PourProtocol {
   };
   void step(World& world);  // one step of the world, then the step callback
   void release_batch(World& world, int count);
-  PileState inspect(World& world, bool remove_rollers);
+  // `locate`: find the pile (its largest contact cluster), which a measurement needs, and a look
+  // while the pile settles only for the flat plate's rollers: the cluster search visits every
+  // contact of the pile, at every look.
+  PileState inspect(World& world, bool remove_rollers, bool locate);
   BatchRecord measure(World& world, const std::atomic<bool>& stop, bool at_rest);
 
   Scene s_;
