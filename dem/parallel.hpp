@@ -35,6 +35,19 @@ void parallel_for(std::size_t n, F&& f) {
   parallel_for(n, n, f);
 }
 
+// f(a) for every a in [0, count), as parallel_for; true when any call returned true.
+template <class F>
+bool parallel_any(std::size_t count, F&& f) {
+  bool any = false;
+  if (!worth_a_team(count)) {
+    for (std::size_t a = 0; a < count; ++a) any = f(a) || any;
+    return any;
+  }
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (std::size_t a = 0; a < count; ++a) any = f(a) || any;
+  return any;
+}
+
 // body(me, team) on every thread of a team (or once, as thread 0 of 1, inline).
 template <class F>
 void parallel_team(std::size_t n, F&& body) {

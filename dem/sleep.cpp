@@ -1,4 +1,5 @@
 #include "dem/sleep.hpp"
+#include "dem/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -64,68 +65,94 @@ void Sleep::wake_all_and_hold() {
   held_ = true;
 }
 
+// Unfreezes i and its neighbours; those that were frozen are noted in thawed_.
 void Sleep::unfreeze_around(std::size_t i, const NeighborList& nl) {
-  frozen_[i] = 0;
-  for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) frozen_[nl.partner()[k]] = 0;
-  for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) frozen_[nl.owner()[nl.rpair()[m]]] = 0;
+  auto thaw = [&](std::uint32_t j) {
+    if (frozen_[j]) frozen_[j] = 0, thawed_.push_back(j);
+  };
+  thaw(static_cast<std::uint32_t>(i));
+  for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) thaw(nl.partner()[k]);
+  for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) thaw(nl.owner()[nl.rpair()[m]]);
 }
 
+// The test of every active sleeper runs on the team; the few that wake, and the neighbours they
+// unfreeze, are handled after, in index order (the active list then gains the thawed grains).
 void Sleep::wake(const Particles& p, const NeighborList& nl) {
   if (!cfg_.enabled) return;
-  bool woke = false;
-  for (const std::uint32_t i : active_) {
-    if (!asleep_[i]) continue;
+  auto pushed = [&](std::uint32_t i) {
+    if (!asleep_[i]) return false;
     const double fw = cfg_.wake_force * p.mass[i] * g_;
-    if (norm2(p.f[i]) > fw * fw || norm2(p.torque[i]) > fw * fw * p.radius[i] * p.radius[i]) {
-      asleep_[i] = kAwake;
-      still_steps_[i] = 0;
-      unfreeze_around(i, nl);
-      woke = true;
-    }
+    return norm2(p.f[i]) > fw * fw || norm2(p.torque[i]) > fw * fw * p.radius[i] * p.radius[i];
+  };
+  if (!parallel_any(active_.size(), [&](std::size_t a) { return pushed(active_[a]); })) return;
+  thawed_.clear();
+  for (const std::uint32_t i : active_) {
+    if (!pushed(i)) continue;
+    asleep_[i] = kAwake;
+    still_steps_[i] = 0;
+    unfreeze_around(i, nl);
   }
-  if (woke) list_active();
+  if (thawed_.empty()) return;
+  std::sort(thawed_.begin(), thawed_.end());
+  std::vector<std::uint32_t> merged(active_.size() + thawed_.size());
+  std::merge(active_.begin(), active_.end(), thawed_.begin(), thawed_.end(), merged.begin());
+  active_.swap(merged);
 }
 
+// Each grain's own state only, so on the team.
 void Sleep::doze(Particles& p, const NeighborList& nl) {
   if (!cfg_.enabled || held_) return;
-  for (const std::uint32_t i : active_) {
+  const bool changed = parallel_any(active_.size(), [&](std::size_t a) {
+    const std::uint32_t i = active_[a];
+    bool fell = false;
     if (asleep_[i] == kDrowsy) {
       // This step's forces on it were computed with its speed zero.
       asleep_[i] = kAsleep;
-      pending_ = true;
+      fell = true;
     }
-    if (asleep_[i] || p.fixed[i]) continue;
+    if (asleep_[i] || p.fixed[i]) return fell;
     if (stillness(p, i, cfg_, g_) != Stillness::still) {
       still_steps_[i] = 0;
-      continue;
+      return fell;
     }
-    if (++still_steps_[i] < still_needed_) continue;
+    if (++still_steps_[i] < still_needed_) return fell;
     asleep_[i] = kDrowsy;
     p.v[i] = {};
     p.omega[i] = {};
-    pending_ = true;
-  }
+    return true;
+  });
+  if (changed) pending_ = true;
   if (since_freeze_ < kRefreshSteps) ++since_freeze_;
-  if (pending_ && since_freeze_ >= kRefreshSteps) freeze(p, nl);
+  if (pending_ && since_freeze_ >= kRefreshSteps) freeze(p, nl, false);
 }
 
-void Sleep::freeze(const Particles& p, const NeighborList& nl) {
+// A grain is frozen when it and every neighbour are idle: fixed, or asleep since before this
+// step's forces (a drowsy grain's pairs still hold the damping of its last speed). Each grain's
+// flag from its own reads (its row and the reverse index), so on the team. On the same list a
+// frozen grain stays frozen (a neighbour that woke unfroze it), so only the active are looked
+// at; a new list is looked at whole.
+void Sleep::freeze(const Particles& p, const NeighborList& nl, bool whole) {
   since_freeze_ = 0;
   pending_ = false;
-  const std::size_t n = p.size();
-  // Idle: fixed, or asleep since before this step's forces (a drowsy grain's pairs still hold the
-  // damping of its last speed).
-  auto idle = [&](std::size_t i) -> std::uint8_t { return p.fixed[i] || asleep_[i] == kAsleep; };
-  for (std::size_t i = 0; i < n; ++i) frozen_[i] = idle(i);
+  auto idle = [&](std::size_t i) -> bool { return p.fixed[i] || asleep_[i] == kAsleep; };
   const auto& partner = nl.partner();
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool idle_i = idle(i);
-    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
-      const std::uint32_t j = partner[k];
-      if (!idle_i || !idle(j)) frozen_[i] = frozen_[j] = 0;
-    }
+  const auto& owner = nl.owner();
+  const auto& rpair = nl.rpair();
+  auto frozen_now = [&](std::size_t i) -> std::uint8_t {
+    if (!idle(i)) return 0;
+    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k)
+      if (!idle(partner[k])) return 0;
+    for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m)
+      if (!idle(owner[rpair[m]])) return 0;
+    return 1;
+  };
+  if (whole) {
+    parallel_for(p.size(), [&](std::size_t i) { frozen_[i] = frozen_now(i); });
+    return list_active();
   }
-  list_active();
+  parallel_for(active_.size(), [&](std::size_t a) { frozen_[active_[a]] = frozen_now(active_[a]); });
+  active_.erase(std::remove_if(active_.begin(), active_.end(), [&](std::uint32_t i) { return frozen_[i] != 0; }),
+                active_.end());
 }
 
 void Sleep::save(BinaryWriter& out) const {

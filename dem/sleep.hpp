@@ -60,7 +60,7 @@ class Sleep {
 
   // After a rebuild that carried the pair and wall forces over (same indices): the frozen set for
   // the new list, at once.
-  void renew(const Particles& p, const NeighborList& nl) { freeze(p, nl); }
+  void renew(const Particles& p, const NeighborList& nl) { freeze(p, nl, true); }
 
   // Every grain awake and computed, and none falls asleep while held (a pour's relaxation and
   // measurement, sleep.relax_time); released, they fall asleep again as they always do.
@@ -71,7 +71,7 @@ class Sleep {
   void load(BinaryReader& in, std::size_t n);
 
  private:
-  void freeze(const Particles& p, const NeighborList& nl);
+  void freeze(const Particles& p, const NeighborList& nl, bool whole);
   void unfreeze_around(std::size_t i, const NeighborList& nl);
   void list_active();
 
@@ -84,6 +84,7 @@ class Sleep {
   std::vector<std::uint8_t> asleep_, frozen_;
   std::vector<std::uint32_t> still_steps_;
   std::vector<std::uint32_t> active_;
+  std::vector<std::uint32_t> thawed_;  // scratch of wake: the grains it unfroze
 };
 
 }  // namespace hscell::dem
