@@ -178,6 +178,48 @@ TEST(Sleep, SortingASleepingBedKeepsItsFrozenForcesExact) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// What the stages loop over is what is not frozen, and what is frozen may be: at every step of an
+// impact on a sleeping bed (wake adds what it thaws to the active list, a refresh between
+// rebuilds looks only at the active grains), checked by brute force: the active list is the
+// non-frozen grains in index order, and a frozen grain and all its neighbours are idle (fixed,
+// or asleep since before the step's forces).
+TEST(Sleep, TheActiveListAndTheFrozenSetHoldThroughAnImpact) {
+  World w = bed(280, loose_sleep(), false);
+  RandomStream rng(15);
+  std::size_t frozen_before = 0, least_frozen = w.particles().size(), most_frozen_after = 0;
+  int least_seen = 0;
+  for (int s = 0; s < 22000; ++s) {
+    if (s == 10000) frozen_before = w.sleep().frozen_count(), drop_grains(w, 36, 12.0, rng);
+    w.step();
+    const Particles& p = w.particles();
+    const NeighborList& nl = w.neighbors();
+    const std::uint8_t* frozen = w.sleep().frozen();
+    const std::uint8_t* asleep = w.sleep().asleep();
+    auto idle = [&](std::size_t i) { return p.fixed[i] || asleep[i] == 1; };
+    std::vector<std::uint32_t> want;
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      if (!frozen[i]) {
+        want.push_back(i);
+        continue;
+      }
+      ASSERT_TRUE(idle(i)) << "grain " << i << " frozen but not idle, step " << s;
+      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k)
+        ASSERT_TRUE(idle(nl.partner()[k])) << "grain " << i << " frozen beside a moving grain, step " << s;
+      for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m)
+        ASSERT_TRUE(idle(nl.owner()[nl.rpair()[m]])) << "grain " << i << " frozen beside a moving grain, step " << s;
+    }
+    ASSERT_EQ(*w.sleep().active(), want) << "step " << s;
+    if (s < 10000) continue;
+    const std::size_t f = w.sleep().frozen_count();
+    if (f < least_frozen) least_frozen = f, least_seen = s;
+    if (least_seen && s > least_seen) most_frozen_after = std::max(most_frozen_after, f);
+  }
+  // The bed froze, the impact thawed it and it froze again: both ways of the bookkeeping were used.
+  EXPECT_GT(frozen_before, 200u);
+  EXPECT_LT(least_frozen, 100u);
+  EXPECT_GT(most_frozen_after, 250u);
+}
+
 // A sort while grains sleep puts the awake ones first, each part along the Morton curve: the
 // grains the stages step until the next sort lie together in the arrays. A sort moves no grain
 // (it comes after the drift, and the step's kick changes only speeds), so the order is checked
