@@ -453,7 +453,8 @@ void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, d
   assign_grains(p, walls);
   of_wall.resize(walls.size());
   carry_kept = carry_kept && kept.size() == walls.size();
-  for (std::size_t w = 0; w < walls.size(); ++w) {
+  // Each wall's list on its own: walls over the team.
+  parallel_for(walls.size(), p.size(), [&](std::size_t w) {
     const Wall& wall = walls[w];
     auto& list = of_wall[w];
     std::vector<std::uint32_t> old_list;
@@ -465,14 +466,14 @@ void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, d
       if (p.fixed[i]) continue;
       if (wall.reaches(p.x[i], p.radius[i], skin)) list.push_back(i);
     }
-    if (!carry) continue;
+    if (!carry) return;
     // Both lists are in index order: a merge.
     kept[w].assign(list.size(), Kept{});
     for (std::size_t m = 0, o = 0; m < list.size(); ++m) {
       while (o < old_list.size() && old_list[o] < list[m]) ++o;
       if (o < old_list.size() && old_list[o] == list[m]) kept[w][m] = old_kept[o];
     }
-  }
+  });
 }
 
 bool any_wall_friction(const std::vector<Wall>& walls) {

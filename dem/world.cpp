@@ -1,4 +1,5 @@
 #include "dem/world.hpp"
+#include "dem/parallel.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -85,15 +86,21 @@ void World::rebuild_neighbors() {
   if (!carried) return sleep_.thaw_all();
   const auto& from = nl_.carried_from();
   const bool rolling = !pair_buf_.roll.empty();
-  std::vector<Vec3> force(from.size()), torque(from.size()), roll(rolling ? from.size() : 0);
-  for (std::size_t k = 0; k < from.size(); ++k)
-    if (from[k] != NeighborList::kNotCarried && from[k] < pair_buf_.force.size()) {
-      force[k] = pair_buf_.force[from[k]], torque[k] = pair_buf_.torque[from[k]];
-      if (rolling) roll[k] = pair_buf_.roll[from[k]];
-    }
-  pair_buf_.force.swap(force);
-  pair_buf_.torque.swap(torque);
-  pair_buf_.roll.swap(roll);
+  // Into the buffers of the build before last (every pair is written: no need to clear them).
+  PairForceBuffer& next = carried_pair_buf_;
+  next.force.resize(from.size());
+  next.torque.resize(from.size());
+  next.roll.resize(rolling ? from.size() : 0);
+  const std::size_t old_pairs = pair_buf_.force.size();
+  parallel_for(from.size(), [&](std::size_t k) {
+    const bool kept = from[k] != NeighborList::kNotCarried && from[k] < old_pairs;
+    next.force[k] = kept ? pair_buf_.force[from[k]] : Vec3{};
+    next.torque[k] = kept ? pair_buf_.torque[from[k]] : Vec3{};
+    if (rolling) next.roll[k] = kept ? pair_buf_.roll[from[k]] : Vec3{};
+  });
+  pair_buf_.force.swap(next.force);
+  pair_buf_.torque.swap(next.torque);
+  pair_buf_.roll.swap(next.roll);
   sleep_.renew(p_, nl_);
 }
 

@@ -108,6 +108,7 @@ class World {
   PairKernel pair_kernel_;
   WallKernel wall_kernel_;
   PairForceBuffer pair_buf_;
+  PairForceBuffer carried_pair_buf_;  // scratch of a rebuild that carries frozen pair forces
   std::vector<WallLoad> loads_;
   StageTimers timers_;
   bool ready_ = false;
