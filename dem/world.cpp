@@ -62,15 +62,9 @@ void World::reorder(const std::vector<std::uint32_t>& order) {
 // Between the drift and the force computation: positions are new, forces are the last step's
 // (Verlet's second half kick uses only the new ones), every particle is started. The list is
 // rebuilt next, carrying histories by id.
-// With sleeping grains the awake ones come first, each part in curve order: the grains stepped
-// until the next sort are then together in memory instead of scattered through the sleeping pile
-// (the pair, gather and integration stages loop over them in index order).
 void World::sort_for_locality() {
   StageScope s(timers_, Stage::neighbors);
-  std::vector<std::uint32_t> order = nl_.cell_order(p_);
-  if (const std::uint8_t* asleep = sleep_.asleep())
-    std::stable_partition(order.begin(), order.end(), [&](std::uint32_t i) { return !asleep[i] && !p_.fixed[i]; });
-  permute_particles(order);
+  permute_particles(nl_.cell_order(p_));
 }
 
 void World::rebuild_neighbors() {

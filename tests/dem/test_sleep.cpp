@@ -3,7 +3,6 @@
 // state survives a checkpoint bit for bit; with sleeping off nothing changes.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -218,38 +217,6 @@ TEST(Sleep, TheActiveListAndTheFrozenSetHoldThroughAnImpact) {
   EXPECT_GT(frozen_before, 200u);
   EXPECT_LT(least_frozen, 100u);
   EXPECT_GT(most_frozen_after, 250u);
-}
-
-// A sort while grains sleep puts the awake ones first, each part along the Morton curve: the
-// grains the stages step until the next sort lie together in the arrays. A sort moves no grain
-// (it comes after the drift, and the step's kick changes only speeds), so the order is checked
-// against the curve of the positions after the step and the awake flags from before it.
-TEST(Sleep, SortingPutsTheAwakeGrainsFirstEachPartAlongTheCurve) {
-  World w = bed(280, loose_sleep(), false, 0.0, 1);
-  for (int s = 0; s < 10000; ++s) w.step();
-  ASSERT_GT(w.sleep().frozen_count(), 200u);
-  RandomStream rng(13);
-  drop_grains(w, 36, 12.0, rng);
-  int sorts = 0, mixed = 0;
-  for (int s = 0; s < 6000 && sorts < 20; ++s) {
-    const Particles& p = w.particles();
-    std::map<std::uint64_t, bool> awake;  // by id, at the sort
-    for (std::size_t i = 0; i < p.size(); ++i) awake[p.id[i]] = !p.fixed[i] && !w.sleep().asleep()[i];
-    const std::vector<std::uint64_t> ids_before = p.id;
-    w.step();
-    if (p.id == ids_before) continue;
-    ++sorts;
-    std::vector<std::uint32_t> want = w.neighbors().cell_order(p);
-    std::stable_partition(want.begin(), want.end(), [&](std::uint32_t i) { return awake[p.id[i]]; });
-    std::size_t misplaced = 0, awake_count = 0;
-    for (std::uint32_t k = 0; k < want.size(); ++k) misplaced += want[k] != k, awake_count += awake[p.id[k]];
-    ASSERT_EQ(misplaced, 0u) << "sort " << sorts << " at step " << s;
-    mixed += awake_count > 0 && awake_count < p.size();
-  }
-  EXPECT_EQ(sorts, 20);
-  // Sorts with both parts there (the impact wakes the whole bed in the end): the order was a
-  // partition, not the curve alone.
-  EXPECT_GE(mixed, 5);
 }
 
 // A rebuild that searches only the grains that moved gives the list a full build gives, pair
