@@ -10,9 +10,11 @@ namespace hscell::dem {
 
 // Largest overlap, as a fraction of the smaller diameter, that explicit particles may have with
 // each other or with a wall. Resting contacts overlap by F / k_n: 5e-4 d for one grain's weight,
-// up to 0.035 d at the walls of a settled 10 000-grain pile (k_n = 2000); more than 5% of a
-// diameter (README) is no pile but a mistake: a grain at 9.9% was launched with kinetic energy 0.17.
-inline constexpr double kMaxInitialOverlap = 0.05;
+// up to 0.035 d at the walls of a settled 10 000-grain pile and 0.055 d in force chains of a
+// settled 40 000-grain one (k_n = 2000; two of its 101 587 contacts above 0.05); more than 8% of
+// a diameter (README) is no pile but a mistake: a grain at 9.9% was launched with kinetic energy
+// 0.17.
+inline constexpr double kMaxInitialOverlap = 0.08;
 
 // Fills the defaults that depend on other keys (kt = 2/7 kn where unset).
 void resolve_defaults(Scene& s);

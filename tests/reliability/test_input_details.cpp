@@ -24,15 +24,16 @@ std::string two_grains(double distance) {
 
 }  // namespace
 
-// README: explicit particles overlapping by more than 5% of a diameter are an error; the code
-// took up to 10% (a grain at 9.9% was launched with kinetic energy 0.17).
-TEST_F(InputDetails, ParticlesOverlappingMoreThanFivePercentAreRefused) {
+// README: explicit particles overlapping by more than 8% of a diameter are an error; the code
+// took up to 10% (a grain at 9.9% was launched with kinetic energy 0.17). A settled 40 000-grain
+// pile holds contacts at 5.5% (its own final.data must load).
+TEST_F(InputDetails, ParticlesOverlappingMoreThanEightPercentAreRefused) {
   const fs::path out = dir_ / "out";
   auto r = run_hscell("run " + q(write("s.toml", two_grains(0.901))) + " --out " + q(out) + " --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("overlaps particle[1] by 0.099 of a diameter (at most 0.05 allowed)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("overlaps particle[1] by 0.099 of a diameter (at most 0.08 allowed)"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
-  r = run_hscell("run " + q(write("s.toml", two_grains(0.96))) + " --out " + q(out) + " --quiet");
+  r = run_hscell("run " + q(write("s.toml", two_grains(0.94))) + " --out " + q(out) + " --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
