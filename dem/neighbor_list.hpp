@@ -52,6 +52,16 @@ class NeighborList {
   std::uint32_t rend(std::size_t i) const { return rstart_[i + 1]; }
   const std::vector<std::uint32_t>& roffsets() const { return rstart_; }
   const std::vector<std::uint32_t>& rpair() const { return rpair_; }
+  // visit(j) for each neighbour j of i, its own pairs' partners and then the owners of the pairs
+  // in which it is the partner, while visit returns true; false if a visit stopped it.
+  template <class Visit>
+  bool for_each_neighbor(std::size_t i, Visit&& visit) const {
+    for (std::uint32_t k = begin(i); k < end(i); ++k)
+      if (!visit(j_[k])) return false;
+    for (std::uint32_t m = rbegin(i); m < rend(i); ++m)
+      if (!visit(i_[rpair_[m]])) return false;
+    return true;
+  }
 
   // History of pair k: history()[history_width() k + c], c < history_width(), each oriented
   // from j to i (as del = x_i - x_j, changing sign with it); zero when not touching. Slot 0 is

@@ -69,10 +69,10 @@ void Sleep::wake_all_and_hold() {
 void Sleep::unfreeze_around(std::size_t i, const NeighborList& nl) {
   auto thaw = [&](std::uint32_t j) {
     if (frozen_[j]) frozen_[j] = 0, thawed_.push_back(j);
+    return true;
   };
   thaw(static_cast<std::uint32_t>(i));
-  for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) thaw(nl.partner()[k]);
-  for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) thaw(nl.owner()[nl.rpair()[m]]);
+  nl.for_each_neighbor(i, thaw);
 }
 
 // The test of every active sleeper runs on the team; the few that wake, and the neighbours they
@@ -135,17 +135,7 @@ void Sleep::freeze(const Particles& p, const NeighborList& nl, bool whole) {
   since_freeze_ = 0;
   pending_ = false;
   auto idle = [&](std::size_t i) -> bool { return p.fixed[i] || asleep_[i] == kAsleep; };
-  const auto& partner = nl.partner();
-  const auto& owner = nl.owner();
-  const auto& rpair = nl.rpair();
-  auto frozen_now = [&](std::size_t i) -> std::uint8_t {
-    if (!idle(i)) return 0;
-    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k)
-      if (!idle(partner[k])) return 0;
-    for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m)
-      if (!idle(owner[rpair[m]])) return 0;
-    return 1;
-  };
+  auto frozen_now = [&](std::size_t i) -> std::uint8_t { return idle(i) && nl.for_each_neighbor(i, idle); };
   if (whole) {
     parallel_for(p.size(), [&](std::size_t i) { frozen_[i] = frozen_now(i); });
     return list_active();

@@ -40,13 +40,12 @@ void check_world(const World& w, const WatchdogLimits& limits) {
   // its neighbours have not moved since its contacts were last computed (dem/sleep.hpp), and a
   // grain too deep in another is not still enough to freeze.
   const std::vector<std::uint32_t>* active = w.sleep().active();
-  const std::size_t looked_at = active ? active->size() : p.size();
-  auto grain = [&](std::size_t a) -> std::size_t { return active ? (*active)[a] : a; };
+  const ParticleRange grain{active ? active->data() : nullptr, 0, active ? active->size() : p.size()};
   const NeighborList& nl = w.neighbors();
   // Rows of the list's own particles (those added since its build have none yet).
   const std::size_t rows = nl.owner().size() == nl.pairs() && !nl.offsets().empty() ? nl.offsets().size() - 1 : 0;
-  for (std::size_t a = 0; a < looked_at; ++a) {
-    const std::size_t i = grain(a);
+  for (std::size_t a = grain.lo; a < grain.hi; ++a) {
+    const std::size_t i = grain[a];
     if (i >= rows) continue;
     for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
       const std::uint32_t j = nl.partner()[k];
@@ -63,8 +62,8 @@ void check_world(const World& w, const WatchdogLimits& limits) {
     }
   }
   for (const Wall& wall : w.walls())
-    for (std::size_t a = 0; a < looked_at; ++a) {
-      const std::size_t i = grain(a);
+    for (std::size_t a = grain.lo; a < grain.hi; ++a) {
+      const std::size_t i = grain[a];
       if (p.fixed[i] || !wall.covers(p.x[i])) continue;
       const double overlap = p.radius[i] - wall.gap(p.x[i]);
       if (overlap > limits.max_overlap * 2 * p.radius[i])
