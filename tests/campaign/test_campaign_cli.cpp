@@ -86,20 +86,25 @@ class TinyStudy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     write_study(kRoot / "campaigns");
+    // Each test is a process of its own, in an order ctest picks from earlier runs' times: the
+    // first runs the study, the others resume it. The first's log is kept apart, as the one that
+    // shows each case started.
+    log_ = kRoot / (fs::exists(kRoot / "local") ? "resumed.log" : "first.log");
     const auto t0 = std::chrono::steady_clock::now();
     code_ = sh(kBin + " campaign " + (kRoot / "campaigns" / "study.toml").string() + " --scale tiny --out " +
                    (kRoot / "local").string() + " --jobs 2 --no-plot",
-               kRoot / "local.log");
+               log_);
     seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   static inline int code_ = -1;
   static inline double seconds_ = 0;
+  static inline fs::path log_;
 };
 
 }  // namespace
 
 TEST_F(TinyStudy, RunsEveryGroupAndWritesTables) {
-  ASSERT_EQ(code_, 0) << slurp(kRoot / "local.log");
+  ASSERT_EQ(code_, 0) << slurp(log_);
   EXPECT_LT(seconds_, 60.0);
   struct G {
     const char* name;
@@ -114,7 +119,7 @@ TEST_F(TinyStudy, RunsEveryGroupAndWritesTables) {
       cases += fs::exists(e.path() / "summary.json");
       // A case's progress can be followed in its log: a line per batch of its run.
       EXPECT_NE(slurp(e.path() / "log.txt").find("batch 3: N = 90"), std::string::npos) << e.path();
-      EXPECT_NE(slurp(kRoot / "local.log").find(e.path().filename().string() + " started, its progress in "),
+      EXPECT_NE(slurp(kRoot / "first.log").find(e.path().filename().string() + " started, its progress in "),
                 std::string::npos);
     }
     EXPECT_EQ(cases, g.cases) << g.name;
