@@ -96,10 +96,14 @@ StepArrays step_arrays(Particles& p, NeighborList& nl, PairForceBuffer& buf) {
           p.f.data(), p.torque.data()};
 }
 
-// The first pass: the pairs of the owners in `range` that touch, in pair order; the others'
-// history and forces cleared, and the owners' sums zeroed.
-void list_contacts(const StepArrays& arr, const NeighborList& nl, const ParticleRange& range,
-                   std::vector<std::uint32_t>& contacts) {
+// The first pass: the pairs of the owners in `range` that touch, in pair order, written to
+// contacts[0, count) (it grows as needed), and the owners' sums zeroed. A pair that does not
+// touch has its history and forces cleared. Once a list has had one such pass, a pair that does
+// not touch is clear already, so later passes write only where a pair begins or ends touching:
+// the test is then branch-free and the rare change a well-predicted branch (whether a pair
+// touches follows no pattern a predictor learns, and the stores of zeros were a third of it).
+std::size_t list_contacts(const StepArrays& arr, const NeighborList& nl, const ParticleRange& range, bool fresh_list,
+                          std::vector<std::uint32_t>& contacts) {
   const std::uint32_t* partner = arr.partner;
   Vec3* shear = arr.shear;
   std::uint8_t* touch = arr.touch;
@@ -109,36 +113,38 @@ void list_contacts(const StepArrays& arr, const NeighborList& nl, const Particle
   const double* rad = arr.rad;
   Vec3* f = arr.f;
   Vec3* t = arr.t;
-  contacts.clear();
+  std::size_t count = 0;
   for (std::size_t a = range.lo; a < range.hi; ++a) {
     const std::size_t i = range[a];
     const Vec3 xi = x[i];
     const double ri = rad[i];
     f[i] = {};
     t[i] = {};
-    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) {
+    const std::uint32_t k0 = nl.begin(i), k1 = nl.end(i);
+    if (contacts.size() < count + (k1 - k0)) contacts.resize(2 * (count + (k1 - k0)));
+    std::uint32_t* out = contacts.data();
+    for (std::uint32_t k = k0; k < k1; ++k) {
       const std::uint32_t j = partner[k];
       const double dx = xi.x - x[j].x, dy = xi.y - x[j].y, dz = xi.z - x[j].z;
       const double radsum = ri + rad[j];
-      if (dx * dx + dy * dy + dz * dz < radsum * radsum) {
-        touch[k] = 1;
-        contacts.push_back(k);
-      } else {
-        touch[k] = 0;
-        shear[k] = {};
-        force[k] = {};
-        torque[k] = {};
+      const bool touching = dx * dx + dy * dy + dz * dz < radsum * radsum;
+      out[count] = k;
+      count += touching;
+      if (fresh_list || touching != (touch[k] != 0)) {
+        touch[k] = touching;
+        if (!touching) shear[k] = force[k] = torque[k] = {};
       }
     }
   }
+  return count;
 }
 
 // The second pass: the branch-free law over blocks of contacts staged as structure of arrays
 // (gathering by index is slow, and not generated, on this CPU; contiguous lanes are not), each
 // contact's force summed onto its owner.
 template <class E>
-void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double dt,
-                       const std::vector<std::uint32_t>& contacts, ContactBlock& blk) {
+void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double dt, const std::uint32_t* contacts,
+                       std::size_t nc, ContactBlock& blk) {
   static_assert(E::kHistoryWidth == 1, "the block loop stages one history vector per contact");
   const std::uint32_t* partner = arr.partner;
   const std::uint32_t* owner = arr.owner;
@@ -153,7 +159,6 @@ void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double d
   const std::uint8_t* fixed = arr.fixed;
   Vec3* f = arr.f;
   Vec3* t = arr.t;
-  const std::size_t nc = contacts.size();
   for (std::size_t b0 = 0; b0 < nc; b0 += ContactBlock::kSize) {
     const std::size_t nb = std::min(ContactBlock::kSize, nc - b0);
     for (std::size_t m = 0; m < nb; ++m) {
@@ -206,8 +211,10 @@ template <class E>
 void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
                           PairForceBuffer& buf, std::size_t me, std::size_t team) {
   const StepArrays arr = step_arrays(p, nl, buf);
-  list_contacts(arr, nl, particle_range(nl.offsets(), ctx.active, me, team), buf.contacts[me]);
-  law_over_contacts<E>(arr, prm, ctx.dt, buf.contacts[me], *buf.blocks[me]);
+  const bool fresh_list = buf.cleared_list != nl.generation();
+  const std::size_t nc =
+      list_contacts(arr, nl, particle_range(nl.offsets(), ctx.active, me, team), fresh_list, buf.contacts[me]);
+  law_over_contacts<E>(arr, prm, ctx.dt, buf.contacts[me].data(), nc, *buf.blocks[me]);
 }
 
 template <class E>
@@ -216,6 +223,7 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   const std::size_t m = ctx.active ? ctx.active->size() : p.size();
   buf.reserve_threads(worth_a_team(m) ? static_cast<std::size_t>(omp_get_max_threads()) : 1);
   parallel_team(m, [&](std::size_t me, std::size_t team) { frictional_step_part<E>(p, nl, prm, ctx, buf, me, team); });
+  buf.cleared_list = nl.generation();
 }
 
 template <class E, bool Friction>

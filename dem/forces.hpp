@@ -31,6 +31,10 @@ struct PairForceBuffer {
   // allocation; reserve_threads(t) makes sure there are t of each, before a team starts.
   std::vector<std::vector<std::uint32_t>> contacts;
   std::vector<std::unique_ptr<ContactBlock>> blocks;
+  // The neighbour list (its generation()) on which the frictional step has cleared every pair
+  // that does not touch: from then on such a pair's history and forces are zero, and the step
+  // writes only where touching begins or ends. A copy has cleared none.
+  std::uint64_t cleared_list = NeighborList::kNoGeneration;
   void reserve_threads(std::size_t threads);
   PairForceBuffer() = default;
   PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque), roll(o.roll) {}

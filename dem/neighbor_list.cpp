@@ -64,6 +64,7 @@ void NeighborList::build(const Particles& p, bool partial) {
   }
   saved_valid_ = false;
   ++builds_;
+  ++generation_;
 
   double rmax = 0.0;
   for (double r : p.radius) rmax = std::max(rmax, r);
@@ -385,6 +386,7 @@ void NeighborList::load(BinaryReader& in) {
   in.vec(touch_);
   in.vec(x_at_build_);
   builds_ = in.pod<std::uint64_t>();
+  ++generation_;
   saved_valid_ = false;
   const std::size_t n = x_at_build_.size();
   if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || hist_.size() != j_.size() * width_ ||

@@ -39,6 +39,10 @@ class NeighborList {
   const std::vector<Vec3>& positions_at_build() const { return x_at_build_; }
   std::size_t builds() const { return builds_; }
   std::size_t partial_builds() const { return partial_builds_; }
+  // Changes whenever the pairs are laid out anew (each build and load; not saved), so that
+  // arrays kept per pair elsewhere know when they no longer match.
+  static constexpr std::uint64_t kNoGeneration = ~std::uint64_t{0};
+  std::uint64_t generation() const { return generation_; }
 
   // Pairs of particle i are k in [begin(i), end(i)), partner j_[k].
   std::uint32_t begin(std::size_t i) const { return start_[i]; }
@@ -131,6 +135,7 @@ class NeighborList {
   bool saved_valid_ = false;
   std::size_t builds_ = 0;
   std::size_t partial_builds_ = 0;
+  std::uint64_t generation_ = 0;
   std::vector<RowPart> parts_;                                 // scratch of a build, one per thread
   std::vector<std::uint8_t> moved_;                            // scratch of a partial build
   std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
