@@ -13,6 +13,10 @@ class CellGrid {
   // than particles (a stray grain far away must not cost memory).
   void fill(const std::vector<Vec3>& x, double cell_size);
 
+  // The lower corner of cell (0, 0, 0) and 1 / the cells' width: a particle's cell depends on
+  // these alone.
+  Vec3 origin() const { return lo_; }
+  double inverse_cell_size() const { return inv_size_; }
   int nx() const { return n_[0]; }
   int ny() const { return n_[1]; }
   int nz() const { return n_[2]; }

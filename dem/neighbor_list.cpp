@@ -70,24 +70,34 @@ void NeighborList::build(const Particles& p, bool partial) {
   for (double r : p.radius) rmax = std::max(rmax, r);
   CellGrid grid;
   grid.fill(p.x, 2.0 * rmax + skin_);
-  if (partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old))
-    ++partial_builds_;
-  else
-    find_pairs(p, grid);
+  const bool moved_only =
+      partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old);
+  if (moved_only) ++partial_builds_;
+  else find_pairs(p, grid);
+  grid_origin_ = grid.origin();
+  grid_inverse_size_ = grid.inverse_cell_size();
+  grid_cells_[0] = grid.nx(), grid_cells_[1] = grid.ny(), grid_cells_[2] = grid.nz();
+  grid_known_ = true;
   i_.resize(j_.size());
   parallel_for(p.size(), [&](std::size_t i) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
   });
 
-  hist_.assign(j_.size() * width_, Vec3{});
-  touch_.assign(j_.size(), 0);
-  carried_from_.clear();
-  if (by_index) carry_by_index(old);
-  else if (!saved_.empty()) carry_by_id(p);
+  hist_.resize(j_.size() * width_);
+  touch_.resize(j_.size());
+  if (by_index) {
+    carry_by_index(old, moved_only);
+  } else {
+    carried_from_.clear();
+    std::fill(hist_.begin(), hist_.end(), Vec3{});
+    std::fill(touch_.begin(), touch_.end(), 0);
+    if (!saved_.empty()) carry_by_id(p);
+  }
   saved_.clear();
   saved_hist_.clear();
   build_reverse_index(p.size());
-  x_at_build_ = p.x;
+  x_at_build_.resize(p.size());
+  parallel_for(p.size(), [&](std::size_t i) { x_at_build_[i] = p.x[i]; });
 }
 
 namespace {
@@ -133,19 +143,24 @@ constexpr double kPartialShare = 0.5;
 
 }  // namespace
 
-// start_ and j_ from row(i, out, part), which appends particle i's partners to out. On a team
-// each thread makes a run of rows into its own part; the parts are then laid end to end in
-// order of i, so that the list does not depend on the number of threads.
+// start_ and j_ (and carried_from_, with_from) from row(i, part), which appends particle i's
+// partners to part.j (and the index each had in the old list to part.from). On a team each
+// thread makes a run of rows into its own part; the parts are then laid end to end in order of
+// i, so that the list does not depend on the number of threads.
 template <class Row>
-void NeighborList::fill_rows(std::size_t n, Row&& row) {
+void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
   start_.assign(n + 1, 0);
   parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
   if (!worth_a_team(n)) {
-    j_.clear();
+    RowPart& part = parts_[0];
+    part.j.clear();
+    part.from.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      row(i, j_, parts_[0]);
-      start_[i + 1] = static_cast<std::uint32_t>(j_.size());
+      row(i, part);
+      start_[i + 1] = static_cast<std::uint32_t>(part.j.size());
     }
+    j_.swap(part.j);
+    if (with_from) carried_from_.swap(part.from);
     return;
   }
   std::size_t teams = 1;
@@ -155,8 +170,9 @@ void NeighborList::fill_rows(std::size_t n, Row&& row) {
     part.begin = n * me / team;
     part.end = n * (me + 1) / team;
     part.j.clear();
+    part.from.clear();
     for (std::size_t i = part.begin; i < part.end; ++i) {
-      row(i, part.j, part);
+      row(i, part);
       start_[i + 1] = static_cast<std::uint32_t>(part.j.size());  // within the part, for now
     }
   });
@@ -168,8 +184,11 @@ void NeighborList::fill_rows(std::size_t n, Row&& row) {
     base += static_cast<std::uint32_t>(part.j.size());
   }
   j_.resize(base);
+  if (with_from) carried_from_.resize(base);
   parallel_for(teams, n, [&](std::size_t t) {
-    std::copy(parts_[t].j.begin(), parts_[t].j.end(), j_.begin() + static_cast<std::ptrdiff_t>(parts_[t].begin));
+    const auto at = static_cast<std::ptrdiff_t>(parts_[t].begin);
+    std::copy(parts_[t].j.begin(), parts_[t].j.end(), j_.begin() + at);
+    if (with_from) std::copy(parts_[t].from.begin(), parts_[t].from.end(), carried_from_.begin() + at);
   });
 }
 
@@ -182,13 +201,12 @@ void NeighborList::lay_out_in_cell_order(const Particles& p, const CellGrid& gri
   cell_x_.resize(n);
   cell_r_.resize(n);
   moving_before_.resize(n + 1);
+  parallel_for(n, [&](std::size_t m) {
+    cell_x_[m] = p.x[members[m]];
+    cell_r_[m] = p.radius[members[m]];
+  });
   moving_before_[0] = 0;
-  for (std::size_t m = 0; m < n; ++m) {
-    const std::uint32_t j = members[m];
-    cell_x_[m] = p.x[j];
-    cell_r_[m] = p.radius[j];
-    moving_before_[m + 1] = moving_before_[m] + !p.fixed[j];
-  }
+  for (std::size_t m = 0; m < n; ++m) moving_before_[m + 1] = moving_before_[m] + !p.fixed[members[m]];
 }
 
 // Every pair (i < j, not both fixed) closer than their radii and the skin, from a cell grid.
@@ -196,7 +214,7 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
   const std::vector<std::uint32_t>& members = grid.members();
   lay_out_in_cell_order(p, grid);
-  fill_rows(n, [&](std::size_t i, std::vector<std::uint32_t>& row, RowPart& part) {
+  fill_rows(n, false, [&](std::size_t i, RowPart& part) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     const bool fixed_i = p.fixed[i];
@@ -208,7 +226,7 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
             const bool fixed_m = moving_before_[m + 1] == moving_before_[m];
             return (j > i) & !(fixed_i & fixed_m);
           });
-      row.insert(row.end(), part.run.data(), part.run.data() + found);
+      part.j.insert(part.j.end(), part.run.data(), part.run.data() + found);
     });
   });
 }
@@ -219,13 +237,10 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
 // search of even a thousand moved grains is a millisecond.
 void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
-  moved_list_.clear();
-  for (std::uint32_t m = 0; m < n; ++m)
-    if (moved_[m]) moved_list_.push_back(m);
   lay_out_in_cell_order(p, grid);
   const std::vector<std::uint32_t>& members = grid.members();
   cell_moved_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) cell_moved_[k] = moved_[members[k]];
+  parallel_for(n, [&](std::size_t k) { cell_moved_[k] = moved_[members[k]]; });
   parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
   std::size_t teams = 1;
   parallel_team(n, [&](std::size_t me, std::size_t team) {
@@ -262,70 +277,97 @@ void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& g
 
 // The same list from the last one: a pair of two particles that have not moved since (bit for
 // bit: asleep, or fixed) is there as it was; only the moved ones are searched for partners. The
-// order within each row is then find_pairs' walk in this grid (it may have shifted since: the
-// box of the particles did). False, and nothing done, when too many have moved for this to pay.
+// order within each row is then find_pairs' walk in this grid: a row that gained a pair is put
+// in that order, and so is every row when the grid has shifted since (the box of the particles
+// did); a row that only kept pairs in the same grid has the order it had. Each pair's index in
+// the old list goes to carried_from_. False, and nothing done, when too many have moved for this
+// to pay.
 bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old) {
   const std::size_t n = p.size(), n_old = old.start.size() - 1;
-  moved_.assign(n, 1);
-  std::size_t count = n - n_old;
-  for (std::size_t i = 0; i < n_old; ++i) {
+  moved_.resize(n);
+  parallel_for(n, [&](std::size_t i) {
+    if (i >= n_old) return void(moved_[i] = 1);
     const Vec3 a = p.x[i], b = x_at_build_[i];
     moved_[i] = !(a.x == b.x && a.y == b.y && a.z == b.z);
-    count += moved_[i];
-  }
-  if (static_cast<double>(count) > kPartialShare * static_cast<double>(n)) return false;
+  });
+  moved_list_.clear();
+  for (std::uint32_t m = 0; m < n; ++m)
+    if (moved_[m]) moved_list_.push_back(m);
+  if (static_cast<double>(moved_list_.size()) > kPartialShare * static_cast<double>(n)) return false;
 
   find_pairs_with_a_moved(p, grid);
 
+  const bool same_grid = grid_known_ && grid.inverse_cell_size() == grid_inverse_size_ &&
+                         grid.origin().x == grid_origin_.x && grid.origin().y == grid_origin_.y &&
+                         grid.origin().z == grid_origin_.z && grid.nx() == grid_cells_[0] &&
+                         grid.ny() == grid_cells_[1] && grid.nz() == grid_cells_[2];
   // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
   // with the members of a cell in index order, (rank, j) is the order of a row's pairs.
-  auto walk_rank = [](CellCoords a, CellCoords b) {
-    return ((b.z - a.z + 1) * 3 + (b.y - a.y + 1)) * 3 + (b.x - a.x + 1);
+  auto walk_rank = [&](const int a[3], std::uint32_t j) {
+    int b[3];
+    grid.coords(p.x[j], b);
+    return ((b[2] - a[2] + 1) * 3 + (b[1] - a[1] + 1)) * 3 + (b[0] - a[0] + 1);
   };
-  std::vector<CellCoords>& cell = cells_;
-  cell.resize(n);
-  parallel_for(n, [&](std::size_t i) {
-    int c[3];
-    grid.coords(p.x[i], c);
-    cell[i] = {c[0], c[1], c[2]};
-  });
-  fill_rows(n, [&](std::size_t i, std::vector<std::uint32_t>& out, RowPart& part) {
+  auto old_index = [&](std::size_t i, std::uint32_t j) {
+    if (i < n_old)
+      for (std::uint32_t o = old.start[i]; o < old.start[i + 1]; ++o)
+        if (old.j[o] == j) return o;
+    return kNotCarried;
+  };
+  fill_rows(n, true, [&](std::size_t i, RowPart& part) {
+    std::vector<std::uint32_t>& out = part.j;
+    std::vector<std::uint32_t>& from = part.from;
     const std::size_t row_begin = out.size();
     if (!moved_[i])
       for (std::uint32_t o = old.start[i]; o < old.start[i + 1]; ++o)
-        if (!moved_[old.j[o]]) out.push_back(old.j[o]);
-    for (std::uint32_t f = found_start_[i]; f < found_start_[i + 1]; ++f) out.push_back(found_[f].second);
-    std::vector<std::pair<int, std::uint32_t>>& row = part.row;
+        if (!moved_[old.j[o]]) out.push_back(old.j[o]), from.push_back(o);
+    const bool gained = found_start_[i] < found_start_[i + 1];
+    for (std::uint32_t f = found_start_[i]; f < found_start_[i + 1]; ++f) {
+      out.push_back(found_[f].second);
+      from.push_back(old_index(i, found_[f].second));
+    }
+    if (same_grid && !gained) return;
+    int ci[3];
+    grid.coords(p.x[i], ci);
+    std::vector<RankedPair>& row = part.row;
     row.clear();
     bool in_order = true;
     for (std::size_t k = row_begin; k < out.size(); ++k) {
-      row.push_back({walk_rank(cell[i], cell[out[k]]), out[k]});
+      row.push_back({walk_rank(ci, out[k]), out[k], from[k]});
       in_order = in_order && (row.size() < 2 || row[row.size() - 2] < row.back());
     }
     if (!in_order) {
       std::sort(row.begin(), row.end());
-      for (std::size_t k = 0; k < row.size(); ++k) out[row_begin + k] = row[k].second;
+      for (std::size_t k = 0; k < row.size(); ++k) out[row_begin + k] = row[k].j, from[row_begin + k] = row[k].from;
     }
   });
   return true;
 }
 
-// Same indices as the last build: a pair's history is in its owner's old list.
-void NeighborList::carry_by_index(const OldLists& old) {
-  const std::size_t w = width_;
-  carried_from_.assign(j_.size(), kNotCarried);
-  parallel_for(old.start.size() - 1, [&](std::size_t i) {
-    const std::uint32_t o0 = old.start[i], o1 = old.start[i + 1];
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k)
-      for (std::uint32_t o = o0; o < o1; ++o)
-        if (old.j[o] == j_[k]) {
-          if (old.touch[o]) {
-            for (std::size_t c = 0; c < w; ++c) hist_[w * k + c] = old.hist[w * o + c];
-            touch_[k] = 1;
+// Same indices as the last build: a pair's history is in its owner's old list, at carried_from_
+// when a partial build found it there (origins_known), else searched for. Every pair is written.
+void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
+  const std::size_t w = width_, n_old = old.start.size() - 1;
+  carried_from_.resize(j_.size());
+  parallel_for(start_.size() - 1, [&](std::size_t i) {
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      std::uint32_t o = kNotCarried;
+      if (origins_known) {
+        o = carried_from_[k];
+      } else if (i < n_old) {
+        for (std::uint32_t q = old.start[i]; q < old.start[i + 1]; ++q)
+          if (old.j[q] == j_[k]) {
+            o = q;
+            break;
           }
-          carried_from_[k] = o;
-          break;
-        }
+        carried_from_[k] = o;
+      } else {
+        carried_from_[k] = o;
+      }
+      const bool touching = o != kNotCarried && old.touch[o];
+      for (std::size_t c = 0; c < w; ++c) hist_[w * k + c] = touching ? old.hist[w * o + c] : Vec3{};
+      touch_[k] = touching;
+    }
   });
 }
 
@@ -387,6 +429,7 @@ void NeighborList::load(BinaryReader& in) {
   in.vec(x_at_build_);
   builds_ = in.pod<std::uint64_t>();
   ++generation_;
+  grid_known_ = false;
   saved_valid_ = false;
   const std::size_t n = x_at_build_.size();
   if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || hist_.size() != j_.size() * width_ ||

@@ -105,21 +105,28 @@ class NeighborList {
     std::vector<Vec3> hist;
     std::vector<std::uint8_t> touch;
   };
+  // A pair of a row in find_pairs_of_moved, ordered as find_pairs' walk lists them.
+  struct RankedPair {
+    int rank;                 // where the partner's cell comes in the walk
+    std::uint32_t j, from;    // partner, index in the old list
+    bool operator<(const RankedPair& o) const { return rank != o.rank ? rank < o.rank : j < o.j; }
+  };
   // Per thread of a build: the rows it made, and its scratch.
   struct RowPart {
     std::vector<std::uint32_t> j;                   // its rows' partners, end to end
+    std::vector<std::uint32_t> from;                // find_pairs_of_moved: their indices in the old list
     std::vector<std::uint32_t> run;                 // the searches: a run's partners
-    std::vector<std::pair<int, std::uint32_t>> row; // find_pairs_of_moved: a row's (walk rank, partner)
+    std::vector<RankedPair> row;                    // find_pairs_of_moved: a row
     std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // find_pairs_of_moved: its pairs
     std::size_t begin = 0, end = 0;                 // its rows, or its share of the moved
   };
   template <class Row>
-  void fill_rows(std::size_t n, Row&& row);
+  void fill_rows(std::size_t n, bool with_from, Row&& row);
   void lay_out_in_cell_order(const Particles& p, const CellGrid& grid);
   void find_pairs(const Particles& p, const CellGrid& grid);
   void find_pairs_with_a_moved(const Particles& p, const CellGrid& grid);
   bool find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old);
-  void carry_by_index(const OldLists& old);
+  void carry_by_index(const OldLists& old, bool origins_known);
   void carry_by_id(const Particles& p);
   void build_reverse_index(std::size_t n);
 
@@ -141,10 +148,12 @@ class NeighborList {
   std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
   std::vector<std::uint32_t> found_start_;                     // scratch: owner i's in found_
-  struct CellCoords {
-    int x, y, z;
-  };
-  std::vector<CellCoords> cells_;                    // scratch: each particle's cell
+  // The grid of the last build: a partial build in the same grid (every particle's cell the same,
+  // clamping included) keeps the order of a row it only removes pairs from.
+  Vec3 grid_origin_{};
+  double grid_inverse_size_ = 0.0;
+  int grid_cells_[3] = {0, 0, 0};
+  bool grid_known_ = false;
   std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
   std::vector<double> cell_r_;                       // positions and radii in cell order
   std::vector<std::uint32_t> moving_before_;         // scratch of find_pairs: moving members before m
