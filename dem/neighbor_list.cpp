@@ -89,8 +89,10 @@ void NeighborList::build(const Particles& p, bool partial) {
     carry_by_index(old, moved_only);
   } else {
     carried_from_.clear();
-    std::fill(hist_.begin(), hist_.end(), Vec3{});
-    std::fill(touch_.begin(), touch_.end(), 0);
+    parallel_for(j_.size(), [&](std::size_t k) {
+      for (std::size_t c = 0; c < width_; ++c) hist_[width_ * k + c] = Vec3{};
+      touch_[k] = 0;
+    });
     if (!saved_.empty()) carry_by_id(p);
   }
   saved_.clear();
@@ -290,9 +292,7 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
     const Vec3 a = p.x[i], b = x_at_build_[i];
     moved_[i] = !(a.x == b.x && a.y == b.y && a.z == b.z);
   });
-  moved_list_.clear();
-  for (std::uint32_t m = 0; m < n; ++m)
-    if (moved_[m]) moved_list_.push_back(m);
+  parallel_select(n, moved_list_, [&](std::size_t m) { return moved_[m] != 0; });
   if (static_cast<double>(moved_list_.size()) > kPartialShare * static_cast<double>(n)) return false;
 
   find_pairs_with_a_moved(p, grid);
@@ -374,7 +374,7 @@ void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
 // After a permutation: histories saved by the id pair, turned when the owner changed sides.
 void NeighborList::carry_by_id(const Particles& p) {
   const std::size_t w = width_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  parallel_for(p.size(), [&](std::size_t i) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
       std::uint64_t a = p.id[i], b = p.id[j_[k]];
       bool flip = a > b;
@@ -390,17 +390,47 @@ void NeighborList::carry_by_id(const Particles& p) {
         touch_[k] = 1;
       }
     }
-  }
+  });
 }
 
-// For each particle, the pairs in which it is the partner.
+// For each particle, the pairs in which it is the partner, in pair order. On a team each thread
+// counts a run of the pairs by partner; a particle's slots are then the first part's, the
+// second's, ..., so the index is the same on any number of threads.
 void NeighborList::build_reverse_index(std::size_t n) {
   rstart_.assign(n + 1, 0);
-  for (std::uint32_t j : j_) ++rstart_[j + 1];
-  for (std::size_t i = 0; i < n; ++i) rstart_[i + 1] += rstart_[i];
   rpair_.resize(j_.size());
-  std::vector<std::uint32_t> fill(rstart_.begin(), rstart_.end() - 1);
-  for (std::uint32_t k = 0; k < j_.size(); ++k) rpair_[fill[j_[k]]++] = k;
+  parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
+  if (!worth_a_team(n)) {
+    for (std::uint32_t j : j_) ++rstart_[j + 1];
+    for (std::size_t i = 0; i < n; ++i) rstart_[i + 1] += rstart_[i];
+    std::vector<std::uint32_t>& fill = parts_[0].slot;
+    fill.assign(rstart_.begin(), rstart_.end() - 1);
+    for (std::uint32_t k = 0; k < j_.size(); ++k) rpair_[fill[j_[k]]++] = k;
+    return;
+  }
+  const std::size_t pairs = j_.size();
+  std::size_t teams = 1;
+  parallel_team(n, [&](std::size_t me, std::size_t team) {
+    if (me == 0) teams = team;
+    std::vector<std::uint32_t>& count = parts_[me].slot;
+    count.assign(n, 0);
+    for (std::size_t k = pairs * me / team, e = pairs * (me + 1) / team; k < e; ++k) ++count[j_[k]];
+  });
+  parallel_for(n, [&](std::size_t j) {
+    std::uint32_t before = 0;
+    for (std::size_t t = 0; t < teams; ++t) {
+      const std::uint32_t c = parts_[t].slot[j];
+      parts_[t].slot[j] = before;  // now part t's first slot for j, after rstart_[j]
+      before += c;
+    }
+    rstart_[j + 1] = before;
+  });
+  for (std::size_t i = 0; i < n; ++i) rstart_[i + 1] += rstart_[i];
+  parallel_for(teams, n, [&](std::size_t t) {
+    std::vector<std::uint32_t>& slot = parts_[t].slot;
+    for (std::size_t k = pairs * t / teams, e = pairs * (t + 1) / teams; k < e; ++k)
+      rpair_[rstart_[j_[k]] + slot[j_[k]]++] = static_cast<std::uint32_t>(k);
+  });
 }
 
 void NeighborList::save(BinaryWriter& out) const {

@@ -117,6 +117,7 @@ class NeighborList {
     std::vector<std::uint32_t> from;                // find_pairs_of_moved: their indices in the old list
     std::vector<std::uint32_t> run;                 // the searches: a run's partners
     std::vector<RankedPair> row;                    // find_pairs_of_moved: a row
+    std::vector<std::uint32_t> slot;                // build_reverse_index: its pairs per partner
     std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // find_pairs_of_moved: its pairs
     std::size_t begin = 0, end = 0;                 // its rows, or its share of the moved
   };

@@ -56,6 +56,34 @@ void parallel_team(std::size_t n, F&& body) {
   body(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()));
 }
 
+// The indices i in [0, n) for which keep(i) holds, in increasing order, written to out. On a
+// team each thread counts, then lists, a run of them, laid end to end: the same list on any
+// number of threads (keep is called twice for each i there, so it must not change anything).
+template <class Keep>
+void parallel_select(std::size_t n, std::vector<std::uint32_t>& out, Keep&& keep) {
+  out.clear();
+  if (!worth_a_team(n)) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (keep(i)) out.push_back(static_cast<std::uint32_t>(i));
+    return;
+  }
+  std::vector<std::size_t> before(static_cast<std::size_t>(omp_get_max_threads()) + 1, 0);
+  std::size_t teams = 1;
+  parallel_team(n, [&](std::size_t me, std::size_t team) {
+    if (me == 0) teams = team;
+    std::size_t count = 0;
+    for (std::size_t i = n * me / team, e = n * (me + 1) / team; i < e; ++i) count += keep(i) ? 1 : 0;
+    before[me + 1] = count;
+  });
+  for (std::size_t t = 0; t < teams; ++t) before[t + 1] += before[t];
+  out.resize(before[teams]);
+  parallel_for(teams, n, [&](std::size_t t) {
+    std::size_t at = before[t];
+    for (std::size_t i = n * t / teams, e = n * (t + 1) / teams; i < e; ++i)
+      if (keep(i)) out[at++] = static_cast<std::uint32_t>(i);
+  });
+}
+
 // Where part `part` of `parts` begins when items 0..n-1 are cut into runs of equal cost, item i
 // costing 1 + offsets[i+1] - offsets[i] (offsets: n + 1 prefix sums of, e.g., its pairs). A
 // static split by count is unbalanced in a pour: the deep, old grains have many contacts, a

@@ -34,9 +34,7 @@ void Sleep::resize(std::size_t n) {
 }
 
 void Sleep::list_active() {
-  active_.clear();
-  for (std::size_t i = 0; i < frozen_.size(); ++i)
-    if (!frozen_[i]) active_.push_back(static_cast<std::uint32_t>(i));
+  parallel_select(frozen_.size(), active_, [&](std::size_t i) { return frozen_[i] == 0; });
 }
 
 void Sleep::permute(const std::vector<std::uint32_t>& order) {

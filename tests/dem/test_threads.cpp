@@ -119,6 +119,23 @@ TEST(Threads, BalancedSplitCoversEveryItemOnceWithEqualCost) {
   EXPECT_EQ(balanced_split({0}, 1, 2), 0u);
 }
 
+TEST(Threads, ParallelSelectListsWhatALoopListsOnAnyTeam) {
+  // Above kParallelMin items, so that two threads make a team; an irregular pattern with runs.
+  const std::size_t n = 3 * kParallelMin + 17;
+  std::vector<std::uint8_t> flag(n);
+  for (std::size_t i = 0; i < n; ++i) flag[i] = (i * 7919 % 13 < 4) || (i > n / 2 && i < n / 2 + 300);
+  std::vector<std::uint32_t> loop;
+  for (std::size_t i = 0; i < n; ++i)
+    if (flag[i]) loop.push_back(static_cast<std::uint32_t>(i));
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    std::vector<std::uint32_t> out = {99, 98};  // what was there is replaced
+    parallel_select(n, out, [&](std::size_t i) { return flag[i] != 0; });
+    EXPECT_EQ(out, loop) << threads << " threads";
+  }
+  omp_set_num_threads(1);
+}
+
 // A rebuild on a team searches runs of rows (or of the moved grains) on each thread and lays
 // them end to end: the list, its owners, reverse index and carried histories are those of one
 // thread, full and partial, and the full list is every pair within the skin (brute force).
