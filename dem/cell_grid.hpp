@@ -13,10 +13,20 @@ class CellGrid {
   // than particles (a stray grain far away must not cost memory).
   void fill(const std::vector<Vec3>& x, double cell_size);
 
-  // The lower corner of cell (0, 0, 0) and 1 / the cells' width: a particle's cell depends on
-  // these alone.
-  Vec3 origin() const { return lo_; }
-  double inverse_cell_size() const { return inv_size_; }
+  // What a particle's cell depends on: the lower corner of cell (0, 0, 0), 1 / the cells' width
+  // and their counts (coords clamps to them). Two grids of the same shape put a point in the
+  // same cell.
+  struct Shape {
+    Vec3 origin;
+    double inverse_size = 0.0;
+    int cells[3] = {0, 0, 0};
+    bool operator==(const Shape& o) const {
+      return origin.x == o.origin.x && origin.y == o.origin.y && origin.z == o.origin.z &&
+             inverse_size == o.inverse_size && cells[0] == o.cells[0] && cells[1] == o.cells[1] &&
+             cells[2] == o.cells[2];
+    }
+  };
+  Shape shape() const { return {lo_, inv_size_, {n_[0], n_[1], n_[2]}}; }
   int nx() const { return n_[0]; }
   int ny() const { return n_[1]; }
   int nz() const { return n_[2]; }

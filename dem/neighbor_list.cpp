@@ -74,10 +74,7 @@ void NeighborList::build(const Particles& p, bool partial) {
       partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old);
   if (moved_only) ++partial_builds_;
   else find_pairs(p, grid);
-  grid_origin_ = grid.origin();
-  grid_inverse_size_ = grid.inverse_cell_size();
-  grid_cells_[0] = grid.nx(), grid_cells_[1] = grid.ny(), grid_cells_[2] = grid.nz();
-  grid_known_ = true;
+  last_grid_ = grid.shape();
   i_.resize(j_.size());
   parallel_for(p.size(), [&](std::size_t i) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
@@ -89,11 +86,7 @@ void NeighborList::build(const Particles& p, bool partial) {
     carry_by_index(old, moved_only);
   } else {
     carried_from_.clear();
-    parallel_for(j_.size(), [&](std::size_t k) {
-      for (std::size_t c = 0; c < width_; ++c) hist_[width_ * k + c] = Vec3{};
-      touch_[k] = 0;
-    });
-    if (!saved_.empty()) carry_by_id(p);
+    carry_by_id(p);
   }
   saved_.clear();
   saved_hist_.clear();
@@ -297,22 +290,13 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
 
   find_pairs_with_a_moved(p, grid);
 
-  const bool same_grid = grid_known_ && grid.inverse_cell_size() == grid_inverse_size_ &&
-                         grid.origin().x == grid_origin_.x && grid.origin().y == grid_origin_.y &&
-                         grid.origin().z == grid_origin_.z && grid.nx() == grid_cells_[0] &&
-                         grid.ny() == grid_cells_[1] && grid.nz() == grid_cells_[2];
+  const bool same_grid = last_grid_ && *last_grid_ == grid.shape();
   // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
   // with the members of a cell in index order, (rank, j) is the order of a row's pairs.
   auto walk_rank = [&](const int a[3], std::uint32_t j) {
     int b[3];
     grid.coords(p.x[j], b);
     return ((b[2] - a[2] + 1) * 3 + (b[1] - a[1] + 1)) * 3 + (b[0] - a[0] + 1);
-  };
-  auto old_index = [&](std::size_t i, std::uint32_t j) {
-    if (i < n_old)
-      for (std::uint32_t o = old.start[i]; o < old.start[i + 1]; ++o)
-        if (old.j[o] == j) return o;
-    return kNotCarried;
   };
   fill_rows(n, true, [&](std::size_t i, RowPart& part) {
     std::vector<std::uint32_t>& out = part.j;
@@ -324,7 +308,7 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
     const bool gained = found_start_[i] < found_start_[i + 1];
     for (std::uint32_t f = found_start_[i]; f < found_start_[i + 1]; ++f) {
       out.push_back(found_[f].second);
-      from.push_back(old_index(i, found_[f].second));
+      from.push_back(old.index_of(i, found_[f].second));
     }
     if (same_grid && !gained) return;
     int ci[3];
@@ -347,23 +331,11 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
 // Same indices as the last build: a pair's history is in its owner's old list, at carried_from_
 // when a partial build found it there (origins_known), else searched for. Every pair is written.
 void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
-  const std::size_t w = width_, n_old = old.start.size() - 1;
+  const std::size_t w = width_;
   carried_from_.resize(j_.size());
   parallel_for(start_.size() - 1, [&](std::size_t i) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      std::uint32_t o = kNotCarried;
-      if (origins_known) {
-        o = carried_from_[k];
-      } else if (i < n_old) {
-        for (std::uint32_t q = old.start[i]; q < old.start[i + 1]; ++q)
-          if (old.j[q] == j_[k]) {
-            o = q;
-            break;
-          }
-        carried_from_[k] = o;
-      } else {
-        carried_from_[k] = o;
-      }
+      const std::uint32_t o = origins_known ? carried_from_[k] : (carried_from_[k] = old.index_of(i, j_[k]));
       const bool touching = o != kNotCarried && old.touch[o];
       for (std::size_t c = 0; c < w; ++c) hist_[w * k + c] = touching ? old.hist[w * o + c] : Vec3{};
       touch_[k] = touching;
@@ -371,7 +343,8 @@ void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
   });
 }
 
-// After a permutation: histories saved by the id pair, turned when the owner changed sides.
+// After a permutation (or with nothing saved): histories saved by the id pair, turned when the
+// owner changed sides; every other pair cleared.
 void NeighborList::carry_by_id(const Particles& p) {
   const std::size_t w = width_;
   parallel_for(p.size(), [&](std::size_t i) {
@@ -382,13 +355,12 @@ void NeighborList::carry_by_id(const Particles& p) {
       auto it = std::lower_bound(saved_.begin(), saved_.end(), key, [](const SavedContact& u, const SavedContact& v) {
         return u.lo != v.lo ? u.lo < v.lo : u.hi < v.hi;
       });
-      if (it != saved_.end() && it->lo == key.lo && it->hi == key.hi) {
-        for (std::size_t c = 0; c < w; ++c) {
-          const Vec3 h = saved_hist_[it->at + c];
-          hist_[w * k + c] = flip ? -h : h;
-        }
-        touch_[k] = 1;
+      const bool found = it != saved_.end() && it->lo == key.lo && it->hi == key.hi;
+      for (std::size_t c = 0; c < w; ++c) {
+        const Vec3 h = found ? saved_hist_[it->at + c] : Vec3{};
+        hist_[w * k + c] = found && flip ? -h : h;
       }
+      touch_[k] = found;
     }
   });
 }
@@ -459,7 +431,7 @@ void NeighborList::load(BinaryReader& in) {
   in.vec(x_at_build_);
   builds_ = in.pod<std::uint64_t>();
   ++generation_;
-  grid_known_ = false;
+  last_grid_.reset();
   saved_valid_ = false;
   const std::size_t n = x_at_build_.size();
   if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || hist_.size() != j_.size() * width_ ||

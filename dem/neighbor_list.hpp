@@ -4,6 +4,7 @@
 // many as the contact evaluator's kHistoryWidth. The history is keyed by the pair's stable
 // ids, so it survives rebuilds, sorting and removal of particles.
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -104,6 +105,13 @@ class NeighborList {
     std::vector<std::uint32_t> start, j;
     std::vector<Vec3> hist;
     std::vector<std::uint8_t> touch;
+    // Where pair (i, j) was in these lists, or kNotCarried (i may be new since).
+    std::uint32_t index_of(std::size_t i, std::uint32_t j) const {
+      if (i + 1 < start.size())
+        for (std::uint32_t o = start[i]; o < start[i + 1]; ++o)
+          if (this->j[o] == j) return o;
+      return kNotCarried;
+    }
   };
   // A pair of a row in find_pairs_of_moved, ordered as find_pairs' walk lists them.
   struct RankedPair {
@@ -149,12 +157,9 @@ class NeighborList {
   std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
   std::vector<std::uint32_t> found_start_;                     // scratch: owner i's in found_
-  // The grid of the last build: a partial build in the same grid (every particle's cell the same,
-  // clamping included) keeps the order of a row it only removes pairs from.
-  Vec3 grid_origin_{};
-  double grid_inverse_size_ = 0.0;
-  int grid_cells_[3] = {0, 0, 0};
-  bool grid_known_ = false;
+  // The grid of the last build (none after a load): a partial build in a grid of the same shape
+  // keeps the order of a row it only removes pairs from.
+  std::optional<CellGrid::Shape> last_grid_;
   std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
   std::vector<double> cell_r_;                       // positions and radii in cell order
   std::vector<std::uint32_t> moving_before_;         // scratch of find_pairs: moving members before m
