@@ -250,21 +250,14 @@ void add_grain_wall_load(const Particles& p, const Wall& wall, const std::vector
   }
 }
 
-// Wall loads are summed per fixed chunk of particles and the chunks then in order, so the sums
+// Wall loads are summed per fixed chunk of candidates and the chunks then in order, so the sums
 // do not depend on the number of threads.
 constexpr std::size_t kWallChunk = 512;
 
-// A frozen grain's wall force, kept from when it froze, still counts in the wall's load.
-inline void add_kept_wall_force(const WallCandidates::Kept* kept, WallCandidates::Kept* rec, std::size_t c, WallLoad& L) {
-  L.normal += kept[c].normal;
-  L.tangential += kept[c].tangential;
-  L.contacts += kept[c].touching;
-  if (rec) rec[c] = kept[c];
-}
-
-// The stepping wall contacts of a chunk, staged as the pair kernel stages its contacts and run
-// through the same branch-free law (a wall is a partner of infinite mass at rest: R_eff = r_i).
-// Lanes are flushed in candidate order, so forces and loads are summed as one by one.
+// The stepping wall contacts of a run of candidates, staged as the pair kernel stages its
+// contacts and run through the same branch-free law (a wall is a partner of infinite mass at
+// rest: R_eff = r_i). Each candidate's force on the wall goes to `kept`, the loads are summed
+// from there.
 struct WallBlock {
   static constexpr std::size_t kSize = 64;
   alignas(64) double dx[kSize], dy[kSize], dz[kSize], rsq[kSize], r[kSize];
@@ -277,8 +270,7 @@ struct WallBlock {
 
 template <class E>
 void flush_wall_block(Particles& p, const Wall& wall, double dt, const std::vector<std::uint32_t>& list,
-                      Vec3* hist_w, WallCandidates::Kept* kept, WallCandidates::Kept* rec, WallBlock& blk,
-                      WallLoad& L) {
+                      Vec3* hist_w, WallCandidates::Kept* kept, WallBlock& blk) {
   const std::size_t nb = blk.lanes;
   const ContactParams& prm = wall.params;
 #pragma omp simd
@@ -293,34 +285,25 @@ void flush_wall_block(Particles& p, const Wall& wall, double dt, const std::vect
     p.f[i] += force;
     p.torque[i] -= Vec3{blk.tx[m], blk.ty[m], blk.tz[m]} * blk.r[m];
     const Vec3 fn = wall.normal * dot(force, wall.normal);
-    L.normal += fn;
-    L.tangential += force - fn;
-    ++L.contacts;
-    if (kept) kept[c] = {fn, force - fn, 1};
-    if (rec) rec[c] = {fn, force - fn, 1};
+    kept[c] = {fn, force - fn, 1};
   }
   blk.lanes = 0;
 }
 
-// One chunk of a wall's candidates, [from, to), stepped with friction through the block law.
+// Candidates [from, to) of a wall, stepped with friction through the block law.
 template <class E>
-void wall_chunk_blocks(Particles& p, const Wall& wall, const std::vector<std::uint32_t>& list, std::size_t from,
-                       std::size_t to, Vec3* hist_w, WallCandidates::Kept* kept, WallCandidates::Kept* rec,
-                       const StepContext& ctx, WallLoad& L) {
+void wall_run_blocks(Particles& p, const Wall& wall, const std::vector<std::uint32_t>& list, std::size_t from,
+                     std::size_t to, Vec3* hist_w, WallCandidates::Kept* kept, const StepContext& ctx) {
   static_assert(E::kHistoryWidth == 1, "the block loop stages one history vector per contact");
   WallBlock blk;
   for (std::size_t c = from; c < to; ++c) {
     const std::uint32_t i = list[c];
-    if (kept && ctx.frozen[i]) {
-      if (blk.lanes) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, rec, blk, L);
-      add_kept_wall_force(kept, rec, c, L);
-      continue;
-    }
+    if (ctx.frozen && ctx.frozen[i]) continue;  // its kept force still counts
     const double ri = p.radius[i];
     const double h = wall.gap(p.x[i]);
     if (!(h < ri && wall.covers(p.x[i]))) {
       hist_w[i] = {};
-      if (kept) kept[c] = {};
+      kept[c] = {};
       continue;
     }
     const std::size_t m = blk.lanes++;
@@ -340,81 +323,124 @@ void wall_chunk_blocks(Particles& p, const Wall& wall, const std::vector<std::ui
     blk.ux[m] = hist_w[i].x;
     blk.uy[m] = hist_w[i].y;
     blk.uz[m] = hist_w[i].z;
-    if (blk.lanes == WallBlock::kSize) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, rec, blk, L);
+    if (blk.lanes == WallBlock::kSize) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, blk);
   }
-  if (blk.lanes) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, rec, blk, L);
+  if (blk.lanes) flush_wall_block<E>(p, wall, ctx.dt, list, hist_w, kept, blk);
 }
 
+// Candidates [from, to) of a wall, one at a time (the set-up evaluation, no friction, evaluators
+// without a block loop).
+template <class E, bool Friction>
+void wall_run_scalar(Particles& p, const Wall& wall, const std::vector<std::uint32_t>& list, std::size_t from,
+                     std::size_t to, Vec3* hist_w, WallCandidates::Kept* kept, const StepContext& ctx) {
+  constexpr std::size_t W = E::kHistoryWidth;
+  for (std::size_t c = from; c < to; ++c) {
+    const std::uint32_t i = list[c];
+    if (ctx.frozen && ctx.frozen[i]) continue;
+    const double ri = p.radius[i];
+    Vec3* history = hist_w + W * i;
+    const double h = wall.gap(p.x[i]);
+    if (!(h < ri && wall.covers(p.x[i]))) {
+      for (std::size_t s = 0; s < W; ++s) history[s] = {};
+      kept[c] = {};
+      continue;
+    }
+    ContactGeometry g{wall.normal * h, h * h, ri, ri};
+    ContactKinematics kin{p.v[i], p.omega[i] * ri, p.mass[i]};
+    if constexpr (E::kRolling) kin.wdiff = p.omega[i], kin.irot = rolling_inertia(p, i);
+    ContactResult r = E::template evaluate<Friction>(wall.params, ctx.dt, ctx.update_history, g, kin, history);
+    p.f[i] += r.force;
+    p.torque[i] -= r.torque * ri;
+    if constexpr (E::kRolling) p.torque[i] += r.roll;
+    const Vec3 fn = wall.normal * dot(r.force, wall.normal);
+    kept[c] = {fn, r.force - fn, 1};
+  }
+}
+
+// The particle indices [lo, hi) that part `me` of `team` steps: the force stages' split
+// (particle_range over ctx.split and ctx.active), widened to cover every index, frozen ones too.
+std::pair<std::uint32_t, std::uint32_t> team_indices(std::size_t n, const StepContext& ctx, std::size_t me,
+                                                     std::size_t team) {
+  auto bound = [&](std::size_t t) -> std::size_t {
+    if (t == 0) return 0;
+    if (t >= team) return n;
+    if (ctx.active) {
+      const std::size_t m = ctx.active->size(), a = m * t / team;
+      return a < m ? (*ctx.active)[a] : n;
+    }
+    if (ctx.split && ctx.split->size() == n + 1) return balanced_split(*ctx.split, t, team);
+    return n * t / team;
+  };
+  return {static_cast<std::uint32_t>(bound(me)), static_cast<std::uint32_t>(bound(me + 1))};
+}
+
+// The summed loads of a wall's candidates [chunk c0, c1) from their kept forces.
+void sum_wall_chunks(const WallCandidates::Kept* kept, std::size_t n, std::size_t c0, std::size_t c1, WallLoad* partial) {
+  for (std::size_t c = c0; c < c1; ++c) {
+    WallLoad& L = partial[c];
+    L = {};
+    for (std::size_t m = c * kWallChunk, e = std::min(n, (c + 1) * kWallChunk); m < e; ++m) {
+      if (!kept[m].touching) continue;
+      L.normal += kept[m].normal;
+      L.tangential += kept[m].tangential;
+      ++L.contacts;
+    }
+  }
+}
+
+// Walls on the team of the other stages, each thread over the candidates it steps (the lists are
+// in index order), so that a grain's data stay on its core. Each grain adds its wall forces in
+// wall order whatever the split (the same sums as a loop over grains and then walls). The loads
+// are then summed from each candidate's kept force, per fixed chunk and chunks in order.
 template <class E, bool Friction>
 void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& cand, WallHistory& hist,
                  const StepContext& ctx, std::vector<WallLoad>& loads) {
-  const std::size_t nw = walls.size();
-  loads.assign(nw, WallLoad{});
-  // Walls one after the other, so that each grain adds its wall forces in wall order whatever
-  // the candidate lists (the same sums as a loop over grains and then walls).
+  const std::size_t nw = walls.size(), n = p.size();
+  cand.kept.resize(nw);
+  std::vector<std::size_t>& first_chunk = cand.first_chunk;
+  first_chunk.assign(nw + 1, 0);
   for (std::size_t w = 0; w < nw; ++w) {
-    const Wall& wall = walls[w];
-    const std::vector<std::uint32_t>& list = cand.of_wall[w];
-    const std::size_t n = list.size();
-    const std::size_t chunks = (n + kWallChunk - 1) / kWallChunk;
-    cand.partial.assign(chunks, WallLoad{});
-    constexpr std::size_t W = E::kHistoryWidth;
-    Vec3* hist_w = hist.shear[w].data();
-    WallCandidates::Kept* kept = nullptr;
-    if (ctx.frozen) {
-      cand.kept.resize(nw);
-      cand.kept[w].resize(n);  // sized here after a build that did not carry them: nothing is frozen then
-      kept = cand.kept[w].data();
-    }
-    WallCandidates::Kept* rec = nullptr;
-    if (cand.recording) {
-      cand.record.resize(nw);
-      cand.record[w].assign(n, WallCandidates::Kept{});
-      rec = cand.record[w].data();
-    }
-    // A team for many candidates; the chunks are the split, so the sums do not depend on it.
-    parallel_for(chunks, n, [&](std::size_t c) {
-      WallLoad& L = cand.partial[c];
-      const std::size_t end = std::min(n, (c + 1) * kWallChunk);
-      if constexpr (Friction && E::kBlockLoop) {
-        if (ctx.update_history) return wall_chunk_blocks<E>(p, wall, list, c * kWallChunk, end, hist_w, kept, rec, ctx, L);
-      }
-      for (std::size_t m = c * kWallChunk; m < end; ++m) {
-        const std::uint32_t i = list[m];
-        if (kept && ctx.frozen[i]) {
-          add_kept_wall_force(kept, rec, m, L);
-          continue;
-        }
-        const double ri = p.radius[i];
-        Vec3* history = hist_w + W * i;
-        const double h = wall.gap(p.x[i]);
-        if (!(h < ri && wall.covers(p.x[i]))) {
-          for (std::size_t s = 0; s < W; ++s) history[s] = {};
-          if (kept) kept[m] = {};
-          continue;
-        }
-        ContactGeometry g{wall.normal * h, h * h, ri, ri};
-        ContactKinematics kin{p.v[i], p.omega[i] * ri, p.mass[i]};
-        if constexpr (E::kRolling) kin.wdiff = p.omega[i], kin.irot = rolling_inertia(p, i);
-        ContactResult r = E::template evaluate<Friction>(wall.params, ctx.dt, ctx.update_history, g, kin, history);
-        p.f[i] += r.force;
-        p.torque[i] -= r.torque * ri;
-        if constexpr (E::kRolling) p.torque[i] += r.roll;
-        const Vec3 fn = wall.normal * dot(r.force, wall.normal);
-        L.normal += fn;
-        L.tangential += r.force - fn;
-        ++L.contacts;
-        if (kept) kept[m] = {fn, r.force - fn, 1};
-        if (rec) rec[m] = {fn, r.force - fn, 1};
-      }
-    });
-    for (const WallLoad& L : cand.partial) {
-      loads[w].normal += L.normal;
-      loads[w].tangential += L.tangential;
-      loads[w].contacts += L.contacts;
-    }
-    if (w < cand.grains_of.size()) add_grain_wall_load(p, wall, cand.grains_of[w], loads[w]);
+    const std::size_t size = cand.of_wall[w].size();
+    cand.kept[w].resize(size);  // sized here after a build that did not carry them: nothing is frozen then
+    first_chunk[w + 1] = first_chunk[w] + (size + kWallChunk - 1) / kWallChunk;
   }
+  cand.partial.resize(first_chunk[nw]);
+  parallel_team(ctx.active ? ctx.active->size() : n, [&](std::size_t me, std::size_t team) {
+    const auto [lo, hi] = team_indices(n, ctx, me, team);
+    for (std::size_t w = 0; w < nw; ++w) {
+      const std::vector<std::uint32_t>& list = cand.of_wall[w];
+      const auto from = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), lo) - list.begin());
+      const auto to = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), hi) - list.begin());
+      Vec3* hist_w = hist.shear[w].data();
+      WallCandidates::Kept* kept = cand.kept[w].data();
+      if constexpr (Friction && E::kBlockLoop) {
+        if (ctx.update_history) {
+          wall_run_blocks<E>(p, walls[w], list, from, to, hist_w, kept, ctx);
+          continue;
+        }
+      }
+      wall_run_scalar<E, Friction>(p, walls[w], list, from, to, hist_w, kept, ctx);
+    }
+#pragma omp barrier
+    // The chunks that begin among this part's candidates.
+    for (std::size_t w = 0; w < nw; ++w) {
+      const std::vector<std::uint32_t>& list = cand.of_wall[w];
+      const auto from = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), lo) - list.begin());
+      const auto to = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), hi) - list.begin());
+      sum_wall_chunks(cand.kept[w].data(), list.size(), (from + kWallChunk - 1) / kWallChunk,
+                      (to + kWallChunk - 1) / kWallChunk, cand.partial.data() + first_chunk[w]);
+    }
+  });
+  loads.assign(nw, WallLoad{});
+  for (std::size_t w = 0; w < nw; ++w) {
+    for (std::size_t c = first_chunk[w]; c < first_chunk[w + 1]; ++c) {
+      loads[w].normal += cand.partial[c].normal;
+      loads[w].tangential += cand.partial[c].tangential;
+      loads[w].contacts += cand.partial[c].contacts;
+    }
+    if (w < cand.grains_of.size()) add_grain_wall_load(p, walls[w], cand.grains_of[w], loads[w]);
+  }
+  if (cand.recording) cand.record = cand.kept;
 }
 
 }  // namespace
@@ -511,23 +537,16 @@ WallKernel select_wall_kernel(ContactModel model, const std::vector<Wall>& walls
   });
 }
 
-ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>* active,
-                             std::size_t part, std::size_t parts) {
-  if (!active) return {nullptr, balanced_split(offsets, part, parts), balanced_split(offsets, part + 1, parts)};
-  const std::size_t m = active->size();
-  return {active->data(), m * part / parts, m * (part + 1) / parts};
-}
-
 namespace {
 
 // With Rolling, each pair's rolling torque too: +roll on its owner, -roll on its partner.
 template <bool Rolling>
-void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
+void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
                   const std::vector<std::uint32_t>* active) {
   const std::size_t n = active ? active->size() : p.size();
   const auto& rpair = nl.rpair();
   parallel_team(n, [&](std::size_t me, std::size_t team) {
-    const ParticleRange range = particle_range(nl.roffsets(), active, me, team);
+    const ParticleRange range = particle_range(nl.offsets(), active, me, team);
     for (std::size_t a = range.lo; a < range.hi; ++a) {
       const std::size_t i = range[a];
       Vec3 f = p.f[i], t = p.torque[i];  // the sums over i's own pairs, from the pair kernel
@@ -544,24 +563,17 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
         for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) roll -= buf.roll[rpair[m]];
         p.torque[i] += roll;
       }
+      if (!p.fixed[i]) p.f[i] += g * p.mass[i];
     }
   });
 }
 
 }  // namespace
 
-void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
                         const std::vector<std::uint32_t>* active) {
-  if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, active);
-  gather_pairs<false>(p, nl, buf, active);
-}
-
-void add_gravity(Particles& p, Vec3 g, const std::vector<std::uint32_t>* active) {
-  const std::size_t n = active ? active->size() : p.size();
-  parallel_for(n, [&](std::size_t a) {
-    const std::size_t i = active ? (*active)[a] : a;
-    if (!p.fixed[i]) p.f[i] += g * p.mass[i];
-  });
+  if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, g, active);
+  gather_pairs<false>(p, nl, buf, g, active);
 }
 
 }  // namespace hscell::dem

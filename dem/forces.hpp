@@ -59,19 +59,22 @@ struct WallHistory {
 // the skin of it at the rebuild (no grain moves more than half the skin between rebuilds).
 struct WallCandidates {
   std::vector<std::vector<std::uint32_t>> of_wall;
-  // With frozen grains: each candidate's last wall force, which a frozen grain keeps and the
-  // wall's load still counts.
+  // Each candidate's last wall force (zero where it does not touch), from which the wall's load
+  // is summed; a frozen grain keeps its own.
   struct Kept {
     Vec3 normal, tangential;
     std::uint64_t touching = 0;  // 0 or 1 (no padding: checkpoints store it as bytes)
   };
   std::vector<std::vector<Kept>> kept;
   // Output only (contact files, dem/io/contact_list.hpp): with `recording` set, each step's wall
-  // kernel leaves every candidate's wall force of that step here, as `kept` holds it. Off, the
-  // kernel writes nothing; never saved in checkpoints (each step makes it anew).
+  // kernel copies `kept` here. Off, it writes nothing; never saved in checkpoints (each step
+  // makes it anew).
   bool recording = false;
   std::vector<std::vector<Kept>> record;
-  mutable std::vector<WallLoad> partial;  // scratch for the per-chunk sums, kept to avoid allocation
+  // Scratch of the wall kernel, kept to avoid allocation: the per-chunk sums, and where each
+  // wall's chunks begin among them.
+  std::vector<WallLoad> partial;
+  std::vector<std::size_t> first_chunk;
   // The fixed grains of each grain wall (Wall::carries_grains), in index order; empty for others.
   std::vector<std::vector<std::uint32_t>> grains_of;
   // `carry_kept`: particles have kept their indices since the last build, so each candidate's
@@ -84,6 +87,9 @@ struct WallCandidates {
 struct StepContext {
   double dt;
   bool update_history;
+  // The split of the particles over a team that every stage uses (a neighbour list's offsets,
+  // dem/parallel.hpp's particle_range); null or stale (another size): equal counts.
+  const std::vector<std::uint32_t>* split = nullptr;
   // Particles whose forces and pairs are kept as they are (dem/sleep.hpp), and the others in
   // index order, which the stages loop over; null: none frozen, every particle computed.
   const std::uint8_t* frozen = nullptr;
@@ -105,20 +111,8 @@ bool any_wall_friction(const std::vector<Wall>& walls);
 bool any_wall_rolling(const std::vector<Wall>& walls);
 
 // Completes f and torque of every particle (of `active` ones, if given) with the pairs in which
-// it is the partner.
-void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf,
+// it is the partner, and adds gravity g m to each moving one.
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
                         const std::vector<std::uint32_t>* active = nullptr);
-
-void add_gravity(Particles& p, Vec3 g, const std::vector<std::uint32_t>* active = nullptr);
-
-// Part `part` of `parts` of the particles a stage loops over: a run of indices into `active`
-// (equal counts), or of particles with equal shares of the pairs (`offsets`) when all are active.
-struct ParticleRange {
-  const std::uint32_t* index;  // null: a = i
-  std::size_t lo, hi;
-  std::size_t operator[](std::size_t a) const { return index ? index[a] : a; }
-};
-ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>* active,
-                             std::size_t part, std::size_t parts);
 
 }  // namespace hscell::dem

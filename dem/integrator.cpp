@@ -25,15 +25,25 @@ inline void half_spin(Particles& p, std::size_t i, double dtfrotate) {
   p.omega[i].z += dtirotate * p.torque[i].z;
 }
 
+// Part `me` of `team` of the particles (of `asleep.active`, if given): the force stages' split
+// when the split matches the particles (it is the last build's: not so after an insertion).
+ParticleRange team_part(const Particles& p, Asleep asleep, std::size_t me, std::size_t team) {
+  if (asleep.active || (asleep.split && asleep.split->size() == p.size() + 1))
+    return particle_range(asleep.split ? *asleep.split : std::vector<std::uint32_t>{}, asleep.active, me, team);
+  return {nullptr, p.size() * me / team, p.size() * (me + 1) / team};
+}
+
 // Calls f(i) for every particle that moves (not fixed, not asleep), over `asleep.active` if given.
 template <class F>
 void for_each_moving(const Particles& p, Asleep asleep, F f) {
-  const std::uint32_t* act = asleep.active ? asleep.active->data() : nullptr;
-  const std::size_t m = act ? asleep.active->size() : p.size();
-  parallel_for(m, [&](std::size_t a) {
-    const std::size_t i = act ? act[a] : a;
-    if (p.fixed[i] || (asleep.flag && asleep.flag[i])) return;
-    f(i);
+  const std::size_t m = asleep.active ? asleep.active->size() : p.size();
+  parallel_team(m, [&](std::size_t me, std::size_t team) {
+    const ParticleRange part = team_part(p, asleep, me, team);
+    for (std::size_t a = part.lo; a < part.hi; ++a) {
+      const std::size_t i = part[a];
+      if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
+      f(i);
+    }
   });
 }
 
@@ -41,7 +51,7 @@ void for_each_moving(const Particles& p, Asleep asleep, F f) {
 // that the compiler vectorises: the same operations as half_kick and half_spin, a fixed grain's
 // values kept by a select instead of a branch. With `drift` the positions move by dt v too.
 template <bool Drift>
-void verlet_half_all(Particles& p, double dtf, double dtfrotate, double dt) {
+void verlet_half_all(Particles& p, Asleep split, double dtf, double dtfrotate, double dt) {
   const std::size_t n = p.size();
   parallel_team(n, [&](std::size_t me, std::size_t team) {
     double* x = &p.x.data()->x;
@@ -52,7 +62,8 @@ void verlet_half_all(Particles& p, double dtf, double dtfrotate, double dt) {
     const double* mass = p.mass.data();
     const double* rad = p.radius.data();
     const std::uint8_t* fixed = p.fixed.data();
-    const std::size_t lo = n * me / team, hi = n * (me + 1) / team;
+    const ParticleRange part = team_part(p, split, me, team);
+    const std::size_t lo = part.lo, hi = part.hi;
 #pragma omp simd
     for (std::size_t i = lo; i < hi; ++i) {
       const bool moves = !fixed[i];
@@ -118,7 +129,7 @@ void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-    if (!asleep.flag && !asleep.active) return verlet_half_all<true>(p, dtf, dtfrotate, dt);
+    if (!asleep.flag && !asleep.active) return verlet_half_all<true>(p, asleep, dtf, dtfrotate, dt);
     for_each_moving(p, asleep, [&](std::size_t i) {
       half_kick(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
@@ -147,7 +158,7 @@ void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-    if (!asleep.flag && !asleep.active) return verlet_half_all<false>(p, dtf, dtfrotate, dt);
+    if (!asleep.flag && !asleep.active) return verlet_half_all<false>(p, asleep, dtf, dtfrotate, dt);
     for_each_moving(p, asleep, [&](std::size_t i) {
       half_kick(p, i, dtf);
       half_spin(p, i, dtfrotate);

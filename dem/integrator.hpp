@@ -14,9 +14,12 @@ enum class IntegratorKind { verlet, gear3 };
 
 // Sleeping grains (dem/sleep.hpp; Verlet only) stay where they are, as fixed ones do: only the
 // `active` particles are looked at, and those flagged asleep left alone. Default: none.
+// `split`: the force stages' team split (a neighbour list's offsets, dem/parallel.hpp's
+// particle_range), so that each thread integrates the particles whose forces it computed.
 struct Asleep {
   const std::uint8_t* flag = nullptr;
   const std::vector<std::uint32_t>* active = nullptr;
+  const std::vector<std::uint32_t>* split = nullptr;
 };
 
 class Integrator {

@@ -1,6 +1,7 @@
 #include "dem/neighbor_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 #include "dem/cell_grid.hpp"
@@ -10,19 +11,22 @@ namespace hscell::dem {
 
 bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving,
                                  const std::uint8_t* exempt) const {
-  if (x_at_build_.size() != p.size()) return true;
+  if (x_at_build_.size() != p.size() || start_.size() != p.size() + 1) return true;
   const double limit2 = 0.25 * skin_ * skin_;
-  auto moved_too_far = [&](std::size_t i) {
-    return !(exempt && exempt[i]) && norm2(p.x[i] - x_at_build_[i]) > limit2;
-  };
-  if (moving) {
-    for (const std::uint32_t i : *moving)
-      if (moved_too_far(i)) return true;
-    return false;
-  }
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (moved_too_far(i)) return true;
-  return false;
+  // On the team, each thread over the particles it steps (it has just moved them: their
+  // positions are in its cache).
+  std::atomic<bool> far{false};
+  const std::size_t m = moving ? moving->size() : p.size();
+  parallel_team(m, [&](std::size_t me, std::size_t team) {
+    const ParticleRange part = particle_range(start_, moving, me, team);
+    bool any = false;
+    for (std::size_t a = part.lo; a < part.hi && !any; ++a) {
+      const std::size_t i = part[a];
+      any = !(exempt && exempt[i]) && norm2(p.x[i] - x_at_build_[i]) > limit2;
+    }
+    if (any) far.store(true, std::memory_order_relaxed);
+  });
+  return far.load(std::memory_order_relaxed);
 }
 
 void NeighborList::save_history(const Particles& p) {

@@ -104,4 +104,22 @@ inline std::size_t balanced_split(const std::vector<std::uint32_t>& offsets, std
   return lo;
 }
 
+// Part `part` of `parts` of the particles a stage loops over: a run of indices into `active`
+// (equal counts), or of particles with equal shares of the pairs (`offsets`, a neighbour list's
+// begin(i)) when all are active. Every stage of a step splits its particles this way, on the
+// same list: a particle's data then stay in the cache of the core that works on them. Handed
+// from core to core between stages, a cache line costs ~190 ns here (a round trip of 380 ns
+// between the two cores, measured), and a step touches thousands.
+struct ParticleRange {
+  const std::uint32_t* index;  // null: a = i
+  std::size_t lo, hi;
+  std::size_t operator[](std::size_t a) const { return index ? index[a] : a; }
+};
+inline ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>* active,
+                                    std::size_t part, std::size_t parts) {
+  if (!active) return {nullptr, balanced_split(offsets, part, parts), balanced_split(offsets, part + 1, parts)};
+  const std::size_t m = active->size();
+  return {active->data(), m * part / parts, m * (part + 1) / parts};
+}
+
 }  // namespace hscell::dem

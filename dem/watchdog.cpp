@@ -1,4 +1,5 @@
 #include "dem/watchdog.hpp"
+#include "dem/parallel.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -99,15 +99,14 @@ void World::rebuild_neighbors() {
 }
 
 void World::compute_forces(bool update_history) {
-  StepContext ctx{cfg_.dt, update_history, sleep_.frozen(), sleep_.active()};
+  StepContext ctx{cfg_.dt, update_history, &nl_.offsets(), sleep_.frozen(), sleep_.active()};
   {
     StageScope s(timers_, Stage::pair_forces);
     pair_kernel_(p_, nl_, cfg_.pair, ctx, pair_buf_);
   }
   {
     StageScope s(timers_, Stage::gather);
-    gather_pair_forces(p_, nl_, pair_buf_, ctx.active);
-    add_gravity(p_, cfg_.gravity, ctx.active);
+    gather_pair_forces(p_, nl_, pair_buf_, cfg_.gravity, ctx.active);
   }
   StageScope s(timers_, Stage::walls);
   wall_kernel_(p_, walls_, wall_candidates_, wall_hist_, ctx, loads_);
@@ -130,7 +129,7 @@ void World::step() {
   if (!ready_) setup();
   {
     StageScope s(timers_, Stage::integrate);
-    integrator_.before_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active()});
+    integrator_.before_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active(), &nl_.offsets()});
   }
   bool rebuild;
   {
@@ -146,7 +145,7 @@ void World::step() {
   {
     StageScope s(timers_, Stage::integrate);
     sleep_.wake(p_, nl_);
-    integrator_.after_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active()});
+    integrator_.after_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active(), &nl_.offsets()});
     sleep_.doze(p_, nl_);
   }
   ++step_;
