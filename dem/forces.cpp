@@ -210,6 +210,9 @@ void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double d
 template <class E>
 void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
                           PairForceBuffer& buf, std::size_t me, std::size_t team) {
+  // A thread's staging block is made by that thread: made by the main thread for the other one,
+  // the other's staging ran 1.5 times slower (measured on the plain 10 003-grain pile).
+  if (!buf.blocks[me]) buf.blocks[me] = std::make_unique<ContactBlock>();
   const StepArrays arr = step_arrays(p, nl, buf);
   const bool fresh_list = buf.cleared_list != nl.generation();
   const std::size_t nc =
@@ -447,7 +450,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
 
 void PairForceBuffer::reserve_threads(std::size_t threads) {
   if (contacts.size() < threads) contacts.resize(threads);
-  while (blocks.size() < threads) blocks.push_back(std::make_unique<ContactBlock>());
+  if (blocks.size() < threads) blocks.resize(threads);  // each made by its thread, on first use
 }
 
 void WallHistory::resize(std::size_t walls, std::size_t particles) {

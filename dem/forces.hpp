@@ -28,7 +28,8 @@ struct PairForceBuffer {
   std::vector<Vec3> torque;  // n x F_t (see dem/contact/contact.hpp)
   std::vector<Vec3> roll;    // rolling torque on the first particle (empty without rolling)
   // Per-thread lists of the pairs in contact and staging blocks, kept between steps to avoid
-  // allocation; reserve_threads(t) makes sure there are t of each, before a team starts.
+  // allocation; reserve_threads(t) makes sure there are t of each (a block is made by its thread
+  // on first use), before a team starts.
   std::vector<std::vector<std::uint32_t>> contacts;
   std::vector<std::unique_ptr<ContactBlock>> blocks;
   // The neighbour list (its generation()) on which the frictional step has cleared every pair
