@@ -20,10 +20,11 @@ class CellGrid {
     Vec3 origin;
     double inverse_size = 0.0;
     int cells[3] = {0, 0, 0};
-    bool operator==(const Shape& o) const {
-      return origin.x == o.origin.x && origin.y == o.origin.y && origin.z == o.origin.z &&
-             inverse_size == o.inverse_size && cells[0] == o.cells[0] && cells[1] == o.cells[1] &&
-             cells[2] == o.cells[2];
+    // The same cell coordinates for every point inside both grids: the counts only clamp, and
+    // a grid holds every point it was filled with (a pour's grid grows and shrinks in height
+    // with the batch in the air, over the same cells).
+    bool places_alike(const Shape& o) const {
+      return origin.x == o.origin.x && origin.y == o.origin.y && origin.z == o.origin.z && inverse_size == o.inverse_size;
     }
   };
   Shape shape() const { return {lo_, inv_size_, {n_[0], n_[1], n_[2]}}; }

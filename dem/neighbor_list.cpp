@@ -277,8 +277,9 @@ void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& g
 // The same list from the last one: a pair of two particles that have not moved since (bit for
 // bit: asleep, or fixed) is there as it was; only the moved ones are searched for partners. The
 // order within each row is then find_pairs' walk in this grid: a row that gained a pair is put
-// in that order, and so is every row when the grid has shifted since (the box of the particles
-// did); a row that only kept pairs in the same grid has the order it had. Each pair's index in
+// in that order, and so is every row when the grid has shifted since (the lower corner of the
+// particles' box did, or the cells' size); a row that only kept pairs in a grid that places
+// points alike (only its height changed, with a batch in the air) has the order it had. Each pair's index in
 // the old list goes to carried_from_. False, and nothing done, when too many have moved for this
 // to pay.
 bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old) {
@@ -294,7 +295,7 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
 
   find_pairs_with_a_moved(p, grid);
 
-  const bool same_grid = last_grid_ && *last_grid_ == grid.shape();
+  const bool same_grid = last_grid_ && last_grid_->places_alike(grid.shape());
   // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
   // with the members of a cell in index order, (rank, j) is the order of a row's pairs.
   auto walk_rank = [&](const int a[3], std::uint32_t j) {
