@@ -29,9 +29,22 @@ bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint
   return far.load(std::memory_order_relaxed);
 }
 
+void NeighborList::permute(const std::vector<std::uint32_t>& order) {
+  if (saved_valid_) return;  // carried by ids: they travel with the particles
+  const std::size_t listed = start_.empty() ? 0 : start_.size() - 1;
+  std::vector<std::uint32_t> before(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::uint32_t o = order[k];
+    before[k] = permuted_ ? (o < index_before_.size() ? index_before_[o] : kNotCarried) : (o < listed ? o : kNotCarried);
+  }
+  index_before_.swap(before);
+  permuted_ = true;
+}
+
 void NeighborList::save_history(const Particles& p) {
-  // After a first permutation the list's indices are stale: what was saved then still holds.
-  if (saved_valid_) return;
+  // After a first permutation the list's indices are stale: what was saved (or the indices the
+  // particles had) still holds.
+  if (saved_valid_ || permuted_) return;
   save_history_from(p);
   saved_valid_ = true;
 }
@@ -56,9 +69,10 @@ void NeighborList::build(const Particles& p, bool partial) {
   // With the same indices as at the last build (particles only appended since), a pair is under
   // the same owner before and after, so its history is found in the owner's old list; after a
   // permutation, by ids.
-  const bool by_index = !saved_valid_ && !start_.empty() && start_.size() <= p.size() + 1;
+  const bool by_index = !saved_valid_ && !permuted_ && !start_.empty() && start_.size() <= p.size() + 1;
+  const bool through_permutation = permuted_ && !saved_valid_;
   OldLists old;
-  if (by_index) {
+  if (by_index || through_permutation) {
     old.start.swap(start_);
     old.j.swap(j_);
     old.hist.swap(hist_);
@@ -67,6 +81,7 @@ void NeighborList::build(const Particles& p, bool partial) {
     save_history_from(p);
   }
   saved_valid_ = false;
+  permuted_ = false;
   ++builds_;
   ++generation_;
 
@@ -90,8 +105,10 @@ void NeighborList::build(const Particles& p, bool partial) {
     carry_by_index(old, moved_only);
   } else {
     carried_from_.clear();
-    carry_by_id(p);
+    if (through_permutation) carry_through_permutation(old);
+    else carry_by_id(p);
   }
+  index_before_.clear();
   saved_.clear();
   saved_hist_.clear();
   build_reverse_index(p.size());
@@ -370,6 +387,30 @@ void NeighborList::carry_by_id(const Particles& p) {
   });
 }
 
+// After permutations: pair (i, j) was pair (a, b) of the old lists, a and b the indices i and j
+// had, under the lower of them; its history turns when the owner changed sides. Every pair is
+// written (the same values carry_by_id finds).
+void NeighborList::carry_through_permutation(const OldLists& old) {
+  const std::size_t w = width_;
+  const std::size_t known = index_before_.size();
+  parallel_for(start_.size() - 1, [&](std::size_t i) {
+    const std::uint32_t a = i < known ? index_before_[i] : kNotCarried;
+    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+      const std::uint32_t j = j_[k];
+      const std::uint32_t b = j < known ? index_before_[j] : kNotCarried;
+      const bool both = a != kNotCarried && b != kNotCarried;
+      const std::uint32_t o = both ? old.index_of(std::min(a, b), std::max(a, b)) : kNotCarried;
+      const bool touching = o != kNotCarried && old.touch[o];
+      const bool flip = a > b;
+      for (std::size_t c = 0; c < w; ++c) {
+        const Vec3 h = touching ? old.hist[w * o + c] : Vec3{};
+        hist_[w * k + c] = touching && flip ? -h : h;
+      }
+      touch_[k] = touching;
+    }
+  });
+}
+
 // For each particle, the pairs in which it is the partner, in pair order. On a team each thread
 // counts a run of the pairs by partner; a particle's slots are then the first part's, the
 // second's, ..., so the index is the same on any number of threads.
@@ -411,7 +452,7 @@ void NeighborList::build_reverse_index(std::size_t n) {
 }
 
 void NeighborList::save(BinaryWriter& out) const {
-  if (saved_valid_) throw std::logic_error("NeighborList::save between a permutation and a rebuild");
+  if (saved_valid_ || permuted_) throw std::logic_error("NeighborList::save between a permutation and a rebuild");
   out.pod(skin_);
   out.vec(start_);
   out.vec(i_);
@@ -438,6 +479,8 @@ void NeighborList::load(BinaryReader& in) {
   ++generation_;
   last_grid_.reset();
   saved_valid_ = false;
+  permuted_ = false;
+  index_before_.clear();
   const std::size_t n = x_at_build_.size();
   if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || hist_.size() != j_.size() * width_ ||
       touch_.size() != j_.size() || rpair_.size() != j_.size() || (n && start_[n] != j_.size()))

@@ -80,9 +80,14 @@ class NeighborList {
   std::vector<std::uint8_t>& touching() { return touch_; }
   const std::vector<std::uint8_t>& touching() const { return touch_; }
 
-  // Called before the particles are permuted (sorted, or lost grains removed): the list is
-  // stale afterwards and must be rebuilt, but histories travel with ids. Several permutations
-  // may follow one another before the rebuild.
+  // Called as the particles are permuted (sorted, or lost grains removed; order[k] is the index
+  // particle k had, a subset drops the others): the list is stale until the next build, which
+  // finds each pair's history in its old owner's row through the indices the particles had.
+  // Several permutations may follow one another before the build.
+  void permute(const std::vector<std::uint32_t>& order);
+  // The same carried by ids instead (called before the particles are permuted): saves every
+  // touching pair's history by its two ids, sorted, for the build to look up. Slower (a sort and
+  // a search per pair), the reference the tests hold permute() to.
   void save_history(const Particles& p);
 
   // Exact binary image (the list itself, not what rebuilds it: a rebuild could list the pairs in
@@ -137,6 +142,7 @@ class NeighborList {
   bool find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old);
   void carry_by_index(const OldLists& old, bool origins_known);
   void carry_by_id(const Particles& p);
+  void carry_through_permutation(const OldLists& old);
   void build_reverse_index(std::size_t n);
 
   double skin_;
@@ -149,6 +155,9 @@ class NeighborList {
   std::vector<SavedContact> saved_;
   std::vector<Vec3> saved_hist_;
   bool saved_valid_ = false;
+  // Since permute(): each particle's index in the lists, kNotCarried for one they do not know.
+  std::vector<std::uint32_t> index_before_;
+  bool permuted_ = false;
   std::size_t builds_ = 0;
   std::size_t partial_builds_ = 0;
   std::uint64_t generation_ = 0;

@@ -46,7 +46,7 @@ void World::remove_particles(const std::vector<std::uint8_t>& remove) {
 }
 
 void World::permute_particles(const std::vector<std::uint32_t>& order) {
-  nl_.save_history(p_);
+  nl_.permute(order);
   p_.permute(order);
   wall_hist_.permute(order);
   integrator_.permute(order);
@@ -61,7 +61,7 @@ void World::reorder(const std::vector<std::uint32_t>& order) {
 
 // Between the drift and the force computation: positions are new, forces are the last step's
 // (Verlet's second half kick uses only the new ones), every particle is started. The list is
-// rebuilt next, carrying histories by id.
+// rebuilt next, carrying histories through the permutation.
 void World::sort_for_locality() {
   StageScope s(timers_, Stage::neighbors);
   permute_particles(nl_.cell_order(p_));

@@ -1,6 +1,8 @@
 // The Verlet list against brute force, and contact histories across rebuilds and reordering.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <random>
 #include <map>
@@ -181,6 +183,46 @@ TEST(NeighborList, HistoryCarriedByIndexEqualsHistoryCarriedById) {
     }
     EXPECT_GT(carried, 30u) << appended;
   }
+}
+
+// After permutations (a lost grain removed, then the rest reversed, as a pour removes and
+// sorts) and grains appended, the histories found through the indices the particles had must be
+// exactly those found by their ids, signs turned where the owner changed sides.
+TEST(NeighborList, HistoryCarriedThroughPermutationsEqualsHistoryCarriedById) {
+  WorldConfig cfg;
+  World w(cfg, box_walls(2.5));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
+  for (int s = 0; s < 3000; ++s) w.step();
+  Particles p = w.particles();
+  NeighborList through = w.neighbors(), by_id = w.neighbors();
+  std::vector<std::uint32_t> keep;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    if (i != 7) keep.push_back(i);
+  by_id.save_history(p);
+  through.permute(keep);
+  p.permute(keep);
+  std::vector<std::uint32_t> reversed(p.size());
+  for (std::uint32_t i = 0; i < reversed.size(); ++i) reversed[i] = static_cast<std::uint32_t>(reversed.size() - 1 - i);
+  by_id.save_history(p);
+  through.permute(reversed);
+  p.permute(reversed);
+  for (int a = 0; a < 3; ++a) p.add({{0.3 * a, 0.0, 9.0}, {}, {}, 1.0, 1.0});
+  through.build(p);
+  by_id.build(p);
+  ASSERT_EQ(through.partner(), by_id.partner());
+  EXPECT_TRUE(through.carried_from().empty());  // the pair forces are not carried: all computed anew
+  std::size_t carried = 0, nonzero = 0;
+  for (std::size_t k = 0; k < by_id.pairs(); ++k) {
+    ASSERT_EQ(through.touching()[k], by_id.touching()[k]) << k;
+    for (std::size_t c = 0; c < 3; ++c) ASSERT_EQ((&through.history()[k].x)[c], (&by_id.history()[k].x)[c]) << k;
+    ASSERT_EQ(std::signbit(through.history()[k].x), std::signbit(by_id.history()[k].x)) << k;
+    carried += by_id.touching()[k];
+    nonzero += by_id.touching()[k] && by_id.history()[k].x != 0.0;
+  }
+  EXPECT_GT(carried, 30u);
+  EXPECT_GT(nonzero, 30u);
 }
 
 // Sorting along the Morton curve at rebuilds changes only where each grain sits in memory: a
