@@ -4,6 +4,7 @@
 #include <atomic>
 #include <stdexcept>
 
+#include "dem/carry.hpp"
 #include "dem/cell_grid.hpp"
 #include "dem/parallel.hpp"
 
@@ -351,18 +352,17 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
 }
 
 // Same indices as the last build: a pair's history is in its owner's old list, at carried_from_
-// when a partial build found it there (origins_known), else searched for. Every pair is written.
+// when a partial build found it there (origins_known), else searched for. Every pair is written:
+// copied whole, since a pair that does not touch has a zero history (each step clears it).
 void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
-  const std::size_t w = width_;
   carried_from_.resize(j_.size());
-  parallel_for(start_.size() - 1, [&](std::size_t i) {
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
-      const std::uint32_t o = origins_known ? carried_from_[k] : (carried_from_[k] = old.index_of(i, j_[k]));
-      const bool touching = o != kNotCarried && old.touch[o];
-      for (std::size_t c = 0; c < w; ++c) hist_[w * k + c] = touching ? old.hist[w * o + c] : Vec3{};
-      touch_[k] = touching;
-    }
-  });
+  if (!origins_known)
+    parallel_for(start_.size() - 1, [&](std::size_t i) {
+      for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) carried_from_[k] = old.index_of(i, j_[k]);
+    });
+  const std::size_t old_pairs = old.touch.size();
+  copy_carried(carried_from_.data(), j_.size(), old.hist.data(), old_pairs, hist_.data(), width_);
+  copy_carried(carried_from_.data(), j_.size(), old.touch.data(), old_pairs, touch_.data(), 1);
 }
 
 // After a permutation (or with nothing saved): histories saved by the id pair, turned when the

@@ -1,4 +1,5 @@
 #include "dem/world.hpp"
+#include "dem/carry.hpp"
 #include "dem/parallel.hpp"
 
 #include <algorithm>
@@ -86,12 +87,9 @@ void World::rebuild_neighbors() {
   next.torque.resize(from.size());
   next.roll.resize(rolling ? from.size() : 0);
   const std::size_t old_pairs = pair_buf_.force.size();
-  parallel_for(from.size(), [&](std::size_t k) {
-    const bool kept = from[k] != NeighborList::kNotCarried && from[k] < old_pairs;
-    next.force[k] = kept ? pair_buf_.force[from[k]] : Vec3{};
-    next.torque[k] = kept ? pair_buf_.torque[from[k]] : Vec3{};
-    if (rolling) next.roll[k] = kept ? pair_buf_.roll[from[k]] : Vec3{};
-  });
+  copy_carried(from.data(), from.size(), pair_buf_.force.data(), old_pairs, next.force.data(), 1);
+  copy_carried(from.data(), from.size(), pair_buf_.torque.data(), old_pairs, next.torque.data(), 1);
+  if (rolling) copy_carried(from.data(), from.size(), pair_buf_.roll.data(), old_pairs, next.roll.data(), 1);
   pair_buf_.force.swap(next.force);
   pair_buf_.torque.swap(next.torque);
   pair_buf_.roll.swap(next.roll);
