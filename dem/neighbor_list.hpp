@@ -1,8 +1,8 @@
 #pragma once
 // Verlet list with a skin over a cell grid: a half list (each pair once, under the lower index)
 // in CSR form, with each pair's contact history beside it: history_width() Vec3s per pair, as
-// many as the contact evaluator's kHistoryWidth. The history is keyed by the pair's stable
-// ids, so it survives rebuilds, sorting and removal of particles.
+// many as the contact evaluator's kHistoryWidth. The history survives rebuilds (found in the
+// owner's old row), sorting and removal of particles (through the indices they had, permute()).
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -27,7 +27,7 @@ class NeighborList {
                      const std::uint8_t* exempt = nullptr) const;
 
   // Rebuilds the list for the current positions. Histories of pairs that were touching are
-  // carried over by id. With `partial`, when few particles have moved since the last build
+  // carried over. With `partial`, when few particles have moved since the last build
   // (sleeping grains) and the indices are the same, only the moved ones are searched for
   // partners: the pairs of two unmoved particles are those they had. The list is the one a full
   // build makes, pair for pair and in the same order (so the forces are summed alike). Above
@@ -74,7 +74,7 @@ class NeighborList {
   std::vector<Vec3>& history() { return hist_; }
   const std::vector<Vec3>& history() const { return hist_; }
   // For each pair of the last build, the index it had in the list before, or kNotCarried; empty
-  // when the last build followed a permutation (histories were then carried by id).
+  // when the last build followed a permutation (histories were then carried through it).
   static constexpr std::uint32_t kNotCarried = 0xffffffffu;
   const std::vector<std::uint32_t>& carried_from() const { return carried_from_; }
   std::vector<std::uint8_t>& touching() { return touch_; }

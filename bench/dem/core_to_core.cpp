@@ -1,0 +1,55 @@
+// What it costs to hand a cache line from one core to the other: two threads take turns
+// writing one atomic counter, each waiting for the other's write, and the time per round trip
+// is printed (each thread pinned to one core when there are two). On this machine ~380 ns:
+// a line of particle data that one stage writes on one core and the next reads on the other
+// costs ~190 ns, which is why every stage of a step splits the particles alike
+// (dem/parallel.hpp, particle_range). Usage: build/bench/dem/bench_dem_core_to_core [ROUNDS]
+#include <pthread.h>
+#include <sched.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+
+namespace {
+
+void pin(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof set, &set);  // best effort: unpinned if refused
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long rounds = argc > 1 ? std::atol(argv[1]) : 1000000;
+  if (rounds <= 0) {
+    std::fprintf(stderr, "usage: %s [ROUNDS > 0]\n", argv[0]);
+    return 2;
+  }
+  alignas(64) std::atomic<long> turn{0};
+  const bool two_cores = std::thread::hardware_concurrency() >= 2;
+  std::thread other([&] {
+    if (two_cores) pin(1);
+    for (long r = 0; r < rounds; ++r) {
+      while (turn.load(std::memory_order_acquire) != 2 * r + 1) {
+      }
+      turn.store(2 * r + 2, std::memory_order_release);
+    }
+  });
+  if (two_cores) pin(0);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long r = 0; r < rounds; ++r) {
+    turn.store(2 * r + 1, std::memory_order_release);
+    while (turn.load(std::memory_order_acquire) != 2 * r + 2) {
+    }
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  other.join();
+  std::printf("round trip between cores %s: %.0f ns (%ld rounds)\n", two_cores ? "0 and 1" : "(one core)",
+              1e9 * s / static_cast<double>(rounds), rounds);
+  return 0;
+}
