@@ -410,10 +410,14 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
   cand.partial.resize(first_chunk[nw]);
   parallel_team(ctx.active ? ctx.active->size() : n, [&](std::size_t me, std::size_t team) {
     const auto [lo, hi] = team_indices(n, ctx, me, team);
+    // This part's run of a wall's candidates.
+    auto own_run = [&](const std::vector<std::uint32_t>& list) {
+      return std::pair{static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), lo) - list.begin()),
+                       static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), hi) - list.begin())};
+    };
     for (std::size_t w = 0; w < nw; ++w) {
       const std::vector<std::uint32_t>& list = cand.of_wall[w];
-      const auto from = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), lo) - list.begin());
-      const auto to = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), hi) - list.begin());
+      const auto [from, to] = own_run(list);
       Vec3* hist_w = hist.shear[w].data();
       WallCandidates::Kept* kept = cand.kept[w].data();
       if constexpr (Friction && E::kBlockLoop) {
@@ -428,8 +432,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
     // The chunks that begin among this part's candidates.
     for (std::size_t w = 0; w < nw; ++w) {
       const std::vector<std::uint32_t>& list = cand.of_wall[w];
-      const auto from = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), lo) - list.begin());
-      const auto to = static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), hi) - list.begin());
+      const auto [from, to] = own_run(list);
       sum_wall_chunks(cand.kept[w].data(), list.size(), (from + kWallChunk - 1) / kWallChunk,
                       (to + kWallChunk - 1) / kWallChunk, cand.partial.data() + first_chunk[w]);
     }

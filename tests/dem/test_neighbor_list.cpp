@@ -54,6 +54,30 @@ std::vector<Wall> box_walls(double b) {
           {"y1", {0, b, 0}, {0, -1, 0}, INFINITY, {}}};
 }
 
+// A small heap of 60 grains settled in a box (many sheared contacts).
+World settled_heap(unsigned seed, int steps) {
+  WorldConfig cfg;
+  World w(cfg, box_walls(2.5));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
+  for (int s = 0; s < steps; ++s) w.step();
+  return w;
+}
+
+// Orders for Particles::permute: every index but `gone`; all of them backwards.
+std::vector<std::uint32_t> all_but(std::size_t n, std::uint32_t gone) {
+  std::vector<std::uint32_t> keep;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (i != gone) keep.push_back(i);
+  return keep;
+}
+std::vector<std::uint32_t> backwards(std::size_t n) {
+  std::vector<std::uint32_t> order(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(n - 1 - i);
+  return order;
+}
+
 }  // namespace
 
 TEST(NeighborList, EqualsBruteForceDenseAndDilute) {
@@ -100,16 +124,10 @@ TEST(NeighborList, NeverMissesAContactOverManyStepsAndRebuilds) {
   EXPECT_GT(checked_builds, 20u);
 }
 
-// Histories are keyed by ids: sorting the arrays and removing particles must leave every
-// surviving contact's history as it was (and its orientation right).
+// Sorting the arrays and removing particles (the list told of each permutation, as World does)
+// must leave every surviving contact's history as it was, and its orientation right.
 TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
-  WorldConfig cfg;
-  const double b = 2.5;
-  World w(cfg, box_walls(b));
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
-  for (int s = 0; s < 4000; ++s) w.step();  // a small settled heap with many sheared contacts
+  World w = settled_heap(9, 4000);
 
   auto histories = [](const Particles& p, const NeighborList& nl) {
     std::map<IdPair, Vec3> h;
@@ -129,14 +147,11 @@ TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
   // Drop one particle, then reverse the order of the rest (two permutations before the
   // rebuild, as a pour does when it removes lost grains and sorts), then rebuild.
   const std::uint64_t gone = p.id[7];
-  std::vector<std::uint32_t> keep;
-  for (std::uint32_t i = 0; i < p.size(); ++i)
-    if (i != 7) keep.push_back(i);
-  nl.save_history(p);
+  const std::vector<std::uint32_t> keep = all_but(p.size(), 7);
+  nl.permute(keep);
   p.permute(keep);
-  std::vector<std::uint32_t> reversed(p.size());
-  for (std::uint32_t i = 0; i < reversed.size(); ++i) reversed[i] = static_cast<std::uint32_t>(reversed.size() - 1 - i);
-  nl.save_history(p);
+  const std::vector<std::uint32_t> reversed = backwards(p.size());
+  nl.permute(reversed);
   p.permute(reversed);
   nl.build(p);
   ASSERT_EQ(p.id[0], w.particles().id.back());
@@ -159,12 +174,9 @@ TEST(NeighborList, HistorySurvivesRebuildReorderAndRemoval) {
 // Without a permutation since the last build the histories are carried by index, within each
 // owner's old list; they must be exactly those carried by id, also with grains appended.
 TEST(NeighborList, HistoryCarriedByIndexEqualsHistoryCarriedById) {
-  WorldConfig cfg;
-  World w(cfg, box_walls(2.5));
+  World w = settled_heap(4, 3000);
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1, 1);
-  for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
-  for (int s = 0; s < 3000; ++s) w.step();
   for (int appended : {0, 5}) {
     Particles p = w.particles();
     for (int a = 0; a < appended; ++a) p.add({{0.3 * a, 0.0, 9.0}, {}, {}, 1.0, 1.0});
@@ -189,22 +201,14 @@ TEST(NeighborList, HistoryCarriedByIndexEqualsHistoryCarriedById) {
 // sorts) and grains appended, the histories found through the indices the particles had must be
 // exactly those found by their ids, signs turned where the owner changed sides.
 TEST(NeighborList, HistoryCarriedThroughPermutationsEqualsHistoryCarriedById) {
-  WorldConfig cfg;
-  World w(cfg, box_walls(2.5));
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int i = 0; i < 60; ++i) w.add_particle({{2.0 * u(rng), 2.0 * u(rng), 1 + 0.5 * i * 0.3}, {}, {}, 1.0, 1.0});
-  for (int s = 0; s < 3000; ++s) w.step();
+  World w = settled_heap(5, 3000);
   Particles p = w.particles();
   NeighborList through = w.neighbors(), by_id = w.neighbors();
-  std::vector<std::uint32_t> keep;
-  for (std::uint32_t i = 0; i < p.size(); ++i)
-    if (i != 7) keep.push_back(i);
+  const std::vector<std::uint32_t> keep = all_but(p.size(), 7);
   by_id.save_history(p);
   through.permute(keep);
   p.permute(keep);
-  std::vector<std::uint32_t> reversed(p.size());
-  for (std::uint32_t i = 0; i < reversed.size(); ++i) reversed[i] = static_cast<std::uint32_t>(reversed.size() - 1 - i);
+  const std::vector<std::uint32_t> reversed = backwards(p.size());
   by_id.save_history(p);
   through.permute(reversed);
   p.permute(reversed);
