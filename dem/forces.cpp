@@ -409,7 +409,8 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
   }
   cand.partial.resize(first_chunk[nw]);
   parallel_team(ctx.active ? ctx.active->size() : n, [&](std::size_t me, std::size_t team) {
-    const auto [lo, hi] = team_indices(n, ctx, me, team);
+    const std::pair<std::uint32_t, std::uint32_t> bounds = team_indices(n, ctx, me, team);
+    const std::uint32_t lo = bounds.first, hi = bounds.second;  // named, not bound: clang 14 captures no bindings
     // This part's run of a wall's candidates.
     auto own_run = [&](const std::vector<std::uint32_t>& list) {
       return std::pair{static_cast<std::size_t>(std::lower_bound(list.begin(), list.end(), lo) - list.begin()),
