@@ -51,7 +51,7 @@ void for_each_moving(const Particles& p, Asleep asleep, F f) {
 // that the compiler vectorises: the same operations as half_kick and half_spin, a fixed grain's
 // values kept by a select instead of a branch. With `drift` the positions move by dt v too.
 template <bool Drift>
-void verlet_half_all(Particles& p, Asleep split, double dtf, double dtfrotate, double dt) {
+void verlet_half_all(Particles& p, Asleep asleep, double dtf, double dtfrotate, double dt) {
   const std::size_t n = p.size();
   parallel_team(n, [&](std::size_t me, std::size_t team) {
     double* x = &p.x.data()->x;
@@ -62,7 +62,7 @@ void verlet_half_all(Particles& p, Asleep split, double dtf, double dtfrotate, d
     const double* mass = p.mass.data();
     const double* rad = p.radius.data();
     const std::uint8_t* fixed = p.fixed.data();
-    const ParticleRange part = team_part(p, split, me, team);
+    const ParticleRange part = team_part(p, asleep, me, team);  // no one asleep: only the split
     const std::size_t lo = part.lo, hi = part.hi;
 #pragma omp simd
     for (std::size_t i = lo; i < hi; ++i) {
