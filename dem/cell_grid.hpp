@@ -13,21 +13,18 @@ class CellGrid {
   // than particles (a stray grain far away must not cost memory).
   void fill(const std::vector<Vec3>& x, double cell_size);
 
-  // What a particle's cell depends on: the lower corner of cell (0, 0, 0), 1 / the cells' width
-  // and their counts (coords clamps to them). Two grids of the same shape put a point in the
-  // same cell.
-  struct Shape {
+  // Where a grid's cells lie: the lower corner of cell (0, 0, 0) and 1 / the cells' width.
+  // Two grids of the same lattice give every point inside both the same cell coordinates (the
+  // counts only clamp, and a grid holds every point it was filled with: a pour's grid grows and
+  // shrinks in height with the batch in the air, over the same cells).
+  struct Lattice {
     Vec3 origin;
     double inverse_size = 0.0;
-    int cells[3] = {0, 0, 0};
-    // The same cell coordinates for every point inside both grids: the counts only clamp, and
-    // a grid holds every point it was filled with (a pour's grid grows and shrinks in height
-    // with the batch in the air, over the same cells).
-    bool places_alike(const Shape& o) const {
+    bool operator==(const Lattice& o) const {
       return origin.x == o.origin.x && origin.y == o.origin.y && origin.z == o.origin.z && inverse_size == o.inverse_size;
     }
   };
-  Shape shape() const { return {lo_, inv_size_, {n_[0], n_[1], n_[2]}}; }
+  Lattice lattice() const { return {lo_, inv_size_}; }
   int nx() const { return n_[0]; }
   int ny() const { return n_[1]; }
   int nz() const { return n_[2]; }

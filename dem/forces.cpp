@@ -367,12 +367,9 @@ std::pair<std::uint32_t, std::uint32_t> team_indices(std::size_t n, const StepCo
   auto bound = [&](std::size_t t) -> std::size_t {
     if (t == 0) return 0;
     if (t >= team) return n;
-    if (ctx.active) {
-      const std::size_t m = ctx.active->size(), a = m * t / team;
-      return a < m ? (*ctx.active)[a] : n;
-    }
-    if (ctx.split && ctx.split->size() == n + 1) return balanced_split(*ctx.split, t, team);
-    return n * t / team;
+    const ParticleRange part = particle_range(ctx.split, ctx.active, n, t, team);
+    if (!ctx.active) return part.lo;
+    return part.lo < ctx.active->size() ? part[part.lo] : n;  // a frozen grain goes with the run after it
   };
   return {static_cast<std::uint32_t>(bound(me)), static_cast<std::uint32_t>(bound(me + 1))};
 }

@@ -25,12 +25,10 @@ inline void half_spin(Particles& p, std::size_t i, double dtfrotate) {
   p.omega[i].z += dtirotate * p.torque[i].z;
 }
 
-// Part `me` of `team` of the particles (of `asleep.active`, if given): the force stages' split
-// when the split matches the particles (it is the last build's: not so after an insertion).
+// Part `me` of `team` of the particles (of `asleep.active`, if given), split as the force stages
+// split them.
 ParticleRange team_part(const Particles& p, Asleep asleep, std::size_t me, std::size_t team) {
-  if (asleep.active || (asleep.split && asleep.split->size() == p.size() + 1))
-    return particle_range(asleep.split ? *asleep.split : std::vector<std::uint32_t>{}, asleep.active, me, team);
-  return {nullptr, p.size() * me / team, p.size() * (me + 1) / team};
+  return particle_range(asleep.split, asleep.active, p.size(), me, team);
 }
 
 // Calls f(i) for every particle that moves (not fixed, not asleep), over `asleep.active` if given.

@@ -94,7 +94,7 @@ void NeighborList::build(const Particles& p, bool partial) {
       partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old);
   if (moved_only) ++partial_builds_;
   else find_pairs(p, grid);
-  last_grid_ = grid.shape();
+  last_grid_ = grid.lattice();
   i_.resize(j_.size());
   parallel_for(p.size(), [&](std::size_t i) {
     for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
@@ -296,8 +296,8 @@ void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& g
 // bit: asleep, or fixed) is there as it was; only the moved ones are searched for partners. The
 // order within each row is then find_pairs' walk in this grid: a row that gained a pair is put
 // in that order, and so is every row when the grid has shifted since (the lower corner of the
-// particles' box did, or the cells' size); a row that only kept pairs in a grid that places
-// points alike (only its height changed, with a batch in the air) has the order it had. Each pair's index in
+// particles' box did, or the cells' size); a row that only kept pairs on the same lattice of
+// cells (only the height changed, with a batch in the air) has the order it had. Each pair's index in
 // the old list goes to carried_from_. False, and nothing done, when too many have moved for this
 // to pay.
 bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old) {
@@ -313,7 +313,7 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
 
   find_pairs_with_a_moved(p, grid);
 
-  const bool same_grid = last_grid_ && last_grid_->places_alike(grid.shape());
+  const bool same_grid = last_grid_ && *last_grid_ == grid.lattice();
   // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
   // with the members of a cell in index order, (rank, j) is the order of a row's pairs.
   auto walk_rank = [&](const int a[3], std::uint32_t j) {

@@ -166,9 +166,9 @@ class NeighborList {
   std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
   std::vector<std::uint32_t> found_start_;                     // scratch: owner i's in found_
-  // The grid of the last build (none after a load): a partial build in a grid that places points
-  // alike (CellGrid::Shape::places_alike) keeps the order of a row it only removes pairs from.
-  std::optional<CellGrid::Shape> last_grid_;
+  // The lattice of the last build's grid (none after a load): a partial build on the same
+  // lattice (CellGrid::Lattice) keeps the order of a row it only removes pairs from.
+  std::optional<CellGrid::Lattice> last_grid_;
   std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
   std::vector<double> cell_r_;                       // positions and radii in cell order
   std::vector<std::uint32_t> moving_before_;         // scratch of find_pairs: moving members before m

@@ -115,11 +115,21 @@ struct ParticleRange {
   std::size_t lo, hi;
   std::size_t operator[](std::size_t a) const { return index ? index[a] : a; }
 };
+// For `n` particles, with `offsets` that may be absent or another list's (the last build's,
+// before the particles just inserted are listed): then equal counts.
+inline ParticleRange particle_range(const std::vector<std::uint32_t>* offsets, const std::vector<std::uint32_t>* active,
+                                    std::size_t n, std::size_t part, std::size_t parts) {
+  if (active) {
+    const std::size_t m = active->size();
+    return {active->data(), m * part / parts, m * (part + 1) / parts};
+  }
+  if (offsets && offsets->size() == n + 1)
+    return {nullptr, balanced_split(*offsets, part, parts), balanced_split(*offsets, part + 1, parts)};
+  return {nullptr, n * part / parts, n * (part + 1) / parts};
+}
 inline ParticleRange particle_range(const std::vector<std::uint32_t>& offsets, const std::vector<std::uint32_t>* active,
                                     std::size_t part, std::size_t parts) {
-  if (!active) return {nullptr, balanced_split(offsets, part, parts), balanced_split(offsets, part + 1, parts)};
-  const std::size_t m = active->size();
-  return {active->data(), m * part / parts, m * (part + 1) / parts};
+  return particle_range(&offsets, active, offsets.empty() ? 0 : offsets.size() - 1, part, parts);
 }
 
 }  // namespace hscell::dem
