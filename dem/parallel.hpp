@@ -56,6 +56,30 @@ void parallel_team(std::size_t n, F&& body) {
   body(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()));
 }
 
+// The indices a in [0, count) for which keep(a) holds, in increasing order, written to out, when
+// few are expected: one region (one look at each a), each thread collecting a run into its own
+// scratch vector, the runs then laid end to end.
+template <class Keep>
+void parallel_collect(std::size_t count, std::vector<std::uint32_t>& out, std::vector<std::vector<std::uint32_t>>& scratch,
+                      Keep&& keep) {
+  out.clear();
+  if (!worth_a_team(count)) {
+    for (std::size_t a = 0; a < count; ++a)
+      if (keep(a)) out.push_back(static_cast<std::uint32_t>(a));
+    return;
+  }
+  if (scratch.size() < static_cast<std::size_t>(omp_get_max_threads())) scratch.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  std::size_t teams = 1;
+  parallel_team(count, [&](std::size_t me, std::size_t team) {
+    if (me == 0) teams = team;
+    std::vector<std::uint32_t>& mine = scratch[me];
+    mine.clear();
+    for (std::size_t a = count * me / team, e = count * (me + 1) / team; a < e; ++a)
+      if (keep(a)) mine.push_back(static_cast<std::uint32_t>(a));
+  });
+  for (std::size_t t = 0; t < teams; ++t) out.insert(out.end(), scratch[t].begin(), scratch[t].end());
+}
+
 // The indices i in [0, n) for which keep(i) holds, in increasing order, written to out. On a
 // team each thread counts, then lists, a run of them, laid end to end: the same list on any
 // number of threads (keep is called twice for each i there, so it must not change anything).

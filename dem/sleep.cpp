@@ -27,10 +27,14 @@ std::size_t Sleep::frozen_count() const { return static_cast<std::size_t>(std::c
 
 void Sleep::resize(std::size_t n) {
   if (!cfg_.enabled) return;
+  const std::size_t before = frozen_.size();
   asleep_.resize(n, 0);
   frozen_.resize(n, 0);
   still_steps_.resize(n, 0);
-  list_active();
+  if (n < before) return list_active();
+  // Grains added one at a time (a pour's batch, a pile read from a file) come unfrozen, after
+  // every index listed: appended, not listed anew (that made reading a pile of N grains cost N^2).
+  for (std::size_t i = before; i < n; ++i) active_.push_back(static_cast<std::uint32_t>(i));
 }
 
 void Sleep::list_active() {
@@ -82,19 +86,21 @@ void Sleep::wake(const Particles& p, const NeighborList& nl) {
     const double fw = cfg_.wake_force * p.mass[i] * g_;
     return norm2(p.f[i]) > fw * fw || norm2(p.torque[i]) > fw * fw * p.radius[i] * p.radius[i];
   };
-  if (!parallel_any(active_.size(), [&](std::size_t a) { return pushed(active_[a]); })) return;
+  parallel_collect(active_.size(), pushed_, pushed_parts_, [&](std::size_t a) { return pushed(active_[a]); });
+  if (pushed_.empty()) return;
   thawed_.clear();
-  for (const std::uint32_t i : active_) {
-    if (!pushed(i)) continue;
+  // In index order, as the active list is (a wake changes no other grain's test).
+  for (const std::uint32_t a : pushed_) {
+    const std::uint32_t i = active_[a];
     asleep_[i] = kAwake;
     still_steps_[i] = 0;
     unfreeze_around(i, nl);
   }
   if (thawed_.empty()) return;
   std::sort(thawed_.begin(), thawed_.end());
-  std::vector<std::uint32_t> merged(active_.size() + thawed_.size());
-  std::merge(active_.begin(), active_.end(), thawed_.begin(), thawed_.end(), merged.begin());
-  active_.swap(merged);
+  merged_.resize(active_.size() + thawed_.size());
+  std::merge(active_.begin(), active_.end(), thawed_.begin(), thawed_.end(), merged_.begin());
+  active_.swap(merged_);
 }
 
 // Each grain's own state only, so on the team.

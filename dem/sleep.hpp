@@ -85,6 +85,9 @@ class Sleep {
   std::vector<std::uint32_t> still_steps_;
   std::vector<std::uint32_t> active_;
   std::vector<std::uint32_t> thawed_;  // scratch of wake: the grains it unfroze
+  std::vector<std::uint32_t> pushed_;  // scratch of wake: places in active_ of the sleepers pushed awake
+  std::vector<std::vector<std::uint32_t>> pushed_parts_;
+  std::vector<std::uint32_t> merged_;  // scratch of wake: the active list with the thawed grains  // ... each thread's, before they are laid end to end
 };
 
 }  // namespace hscell::dem

@@ -119,19 +119,30 @@ TEST(Threads, BalancedSplitCoversEveryItemOnceWithEqualCost) {
   EXPECT_EQ(balanced_split({0}, 1, 2), 0u);
 }
 
-TEST(Threads, ParallelSelectListsWhatALoopListsOnAnyTeam) {
-  // Above kParallelMin items, so that two threads make a team; an irregular pattern with runs.
+TEST(Threads, ParallelSelectAndCollectListWhatALoopListsOnAnyTeam) {
+  // Above kParallelMin items, so that two threads make a team; an irregular pattern with runs,
+  // and a sparse one (collect's case: the few sleepers pushed awake in a step).
   const std::size_t n = 3 * kParallelMin + 17;
-  std::vector<std::uint8_t> flag(n);
-  for (std::size_t i = 0; i < n; ++i) flag[i] = (i * 7919 % 13 < 4) || (i > n / 2 && i < n / 2 + 300);
-  std::vector<std::uint32_t> loop;
-  for (std::size_t i = 0; i < n; ++i)
-    if (flag[i]) loop.push_back(static_cast<std::uint32_t>(i));
-  for (int threads : {1, 2, 3}) {
-    omp_set_num_threads(threads);
-    std::vector<std::uint32_t> out = {99, 98};  // what was there is replaced
-    parallel_select(n, out, [&](std::size_t i) { return flag[i] != 0; });
-    EXPECT_EQ(out, loop) << threads << " threads";
+  std::vector<std::uint8_t> dense(n), sparse(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    dense[i] = (i * 7919 % 13 < 4) || (i > n / 2 && i < n / 2 + 300);
+    sparse[i] = i * 104729 % 997 == 3 || i == n - 1;
+  }
+  std::vector<std::vector<std::uint32_t>> scratch;
+  for (const std::vector<std::uint8_t>* flag : {&dense, &sparse}) {
+    std::vector<std::uint32_t> loop;
+    for (std::size_t i = 0; i < n; ++i)
+      if ((*flag)[i]) loop.push_back(static_cast<std::uint32_t>(i));
+    ASSERT_GT(loop.size(), 5u);
+    for (int threads : {1, 2, 3}) {
+      omp_set_num_threads(threads);
+      std::vector<std::uint32_t> out = {99, 98};  // what was there is replaced
+      parallel_select(n, out, [&](std::size_t i) { return (*flag)[i] != 0; });
+      EXPECT_EQ(out, loop) << threads << " threads, select";
+      out = {99, 98};
+      parallel_collect(n, out, scratch, [&](std::size_t i) { return (*flag)[i] != 0; });
+      EXPECT_EQ(out, loop) << threads << " threads, collect";
+    }
   }
   omp_set_num_threads(1);
 }
