@@ -10,21 +10,6 @@ constexpr double kInertiaFactor = 0.4;  // solid sphere, as nve/sphere
 constexpr double g0 = 1.0 / 6.0, g1 = 5.0 / 6.0, g2 = 1.0, g3 = 1.0 / 3.0;
 constexpr double h0 = 5.0 / 12.0, h1 = 1.0, h2 = 0.5;
 
-// nve/sphere's half steps of v and omega, in its order of operations.
-inline void half_kick(Particles& p, std::size_t i, double dtf) {
-  const double dtfm = dtf / p.mass[i];
-  p.v[i].x += dtfm * p.f[i].x;
-  p.v[i].y += dtfm * p.f[i].y;
-  p.v[i].z += dtfm * p.f[i].z;
-}
-
-inline void half_spin(Particles& p, std::size_t i, double dtfrotate) {
-  const double dtirotate = dtfrotate / (p.radius[i] * p.radius[i] * p.mass[i]);
-  p.omega[i].x += dtirotate * p.torque[i].x;
-  p.omega[i].y += dtirotate * p.torque[i].y;
-  p.omega[i].z += dtirotate * p.torque[i].z;
-}
-
 // Part `me` of `team` of the particles (of `asleep.active`, if given), split as the force stages
 // split them.
 ParticleRange team_part(const Particles& p, Asleep asleep, std::size_t me, std::size_t team) {
@@ -46,7 +31,7 @@ void for_each_moving(const Particles& p, Asleep asleep, F f) {
 }
 
 // Verlet's half steps over every particle (no sleepers), in flat loops over the coordinates
-// that the compiler vectorises: the same operations as half_kick and half_spin, a fixed grain's
+// that the compiler vectorises: the same operations as verlet_half_kick, a fixed grain's
 // values kept by a select instead of a branch. With `drift` the positions move by dt v too.
 template <bool Drift>
 void verlet_half_all(Particles& p, Asleep asleep, double dtf, double dtfrotate, double dt) {
@@ -129,11 +114,11 @@ void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
     const double dtfrotate = dtf / kInertiaFactor;
     if (!asleep.flag && !asleep.active) return verlet_half_all<true>(p, asleep, dtf, dtfrotate, dt);
     for_each_moving(p, asleep, [&](std::size_t i) {
-      half_kick(p, i, dtf);
+      verlet_half_velocity(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
       p.x[i].y += dt * p.v[i].y;
       p.x[i].z += dt * p.v[i].z;
-      half_spin(p, i, dtfrotate);
+      verlet_half_spin(p, i, dtf);
     });
     return;
   }
@@ -157,10 +142,7 @@ void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
     if (!asleep.flag && !asleep.active) return verlet_half_all<false>(p, asleep, dtf, dtfrotate, dt);
-    for_each_moving(p, asleep, [&](std::size_t i) {
-      half_kick(p, i, dtf);
-      half_spin(p, i, dtfrotate);
-    });
+    for_each_moving(p, asleep, [&](std::size_t i) { verlet_half_kick(p, i, dtf); });
     return;
   }
   parallel_for(n, [&](std::size_t i) {

@@ -11,9 +11,6 @@ namespace {
 // sleeper not yet frozen is merely computed.
 constexpr std::uint32_t kRefreshSteps = 25;
 
-// asleep_: a grain just put to sleep is drowsy for one step, then asleep.
-constexpr std::uint8_t kAwake = 0, kAsleep = 1, kDrowsy = 2;
-
 }  // namespace
 
 Sleep::Sleep(const SleepConfig& cfg, double g, double dt)
@@ -103,28 +100,7 @@ void Sleep::wake(const Particles& p, const NeighborList& nl) {
   active_.swap(merged_);
 }
 
-// Each grain's own state only, so on the team.
-void Sleep::doze(Particles& p, const NeighborList& nl) {
-  if (!cfg_.enabled || held_) return;
-  const bool changed = parallel_any(active_.size(), [&](std::size_t a) {
-    const std::uint32_t i = active_[a];
-    bool fell = false;
-    if (asleep_[i] == kDrowsy) {
-      // This step's forces on it were computed with its speed zero.
-      asleep_[i] = kAsleep;
-      fell = true;
-    }
-    if (asleep_[i] || p.fixed[i]) return fell;
-    if (stillness(p, i, cfg_, g_) != Stillness::still) {
-      still_steps_[i] = 0;
-      return fell;
-    }
-    if (++still_steps_[i] < still_needed_) return fell;
-    asleep_[i] = kDrowsy;
-    p.v[i] = {};
-    p.omega[i] = {};
-    return true;
-  });
+void Sleep::after_doze(Particles& p, const NeighborList& nl, bool changed) {
   if (changed) pending_ = true;
   if (since_freeze_ < kRefreshSteps) ++since_freeze_;
   if (pending_ && since_freeze_ >= kRefreshSteps) freeze(p, nl, false);

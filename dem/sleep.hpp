@@ -13,6 +13,7 @@
 
 #include "common/binary_io.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/parallel.hpp"
 #include "dem/particles.hpp"
 #include "dem/sleep_config.hpp"
 
@@ -56,7 +57,14 @@ class Sleep {
   // At the end of a step: still grains count towards sleep, those still long enough fall asleep
   // (speed zeroed). The frozen set is renewed after a new list, and while grains fall asleep
   // every few steps (it only grows then, and a sleeper not yet frozen is merely computed).
-  void doze(Particles& p, const NeighborList& nl);
+  // With `first`, first(i) is called for each active grain just before its test, on the thread
+  // that tests it, also while held (Verlet's second half kick: the active grains are then gone
+  // over once; a grain's test reads only what its own kick wrote). Only with sleeping on.
+  template <class First>
+  void doze(Particles& p, const NeighborList& nl, First&& first);
+  void doze(Particles& p, const NeighborList& nl) {
+    if (cfg_.enabled && !held_) doze(p, nl, [](std::size_t) {});
+  }
 
   // After a rebuild that carried the pair and wall forces over (same indices): the frozen set for
   // the new list, at once.
@@ -71,7 +79,13 @@ class Sleep {
   void load(BinaryReader& in, std::size_t n);
 
  private:
+  // asleep_: a grain just put to sleep is drowsy for one step, then asleep.
+  static constexpr std::uint8_t kAwake = 0, kAsleep = 1, kDrowsy = 2;
   void freeze(const Particles& p, const NeighborList& nl, bool whole);
+  // doze's test of one grain (its own state only); true when it fell asleep or became drowsy.
+  bool doze_one(Particles& p, std::uint32_t i);
+  // doze's bookkeeping after the tests: the frozen set renewed when due.
+  void after_doze(Particles& p, const NeighborList& nl, bool changed);
   void unfreeze_around(std::size_t i, const NeighborList& nl);
   void list_active();
 
@@ -86,8 +100,39 @@ class Sleep {
   std::vector<std::uint32_t> active_;
   std::vector<std::uint32_t> thawed_;  // scratch of wake: the grains it unfroze
   std::vector<std::uint32_t> pushed_;  // scratch of wake: places in active_ of the sleepers pushed awake
-  std::vector<std::vector<std::uint32_t>> pushed_parts_;
-  std::vector<std::uint32_t> merged_;  // scratch of wake: the active list with the thawed grains  // ... each thread's, before they are laid end to end
+  std::vector<std::vector<std::uint32_t>> pushed_parts_;  // ... each thread's, before they are laid end to end
+  std::vector<std::uint32_t> merged_;                     // scratch of wake: the active list with the thawed grains
 };
+
+// Each grain's own state only, so on the team.
+inline bool Sleep::doze_one(Particles& p, std::uint32_t i) {
+  bool fell = false;
+  if (asleep_[i] == kDrowsy) {
+    // This step's forces on it were computed with its speed zero.
+    asleep_[i] = kAsleep;
+    fell = true;
+  }
+  if (asleep_[i] || p.fixed[i]) return fell;
+  if (stillness(p, i, cfg_, g_) != Stillness::still) {
+    still_steps_[i] = 0;
+    return fell;
+  }
+  if (++still_steps_[i] < still_needed_) return fell;
+  asleep_[i] = kDrowsy;
+  p.v[i] = {};
+  p.omega[i] = {};
+  return true;
+}
+
+template <class First>
+void Sleep::doze(Particles& p, const NeighborList& nl, First&& first) {
+  const bool test = cfg_.enabled && !held_;
+  const bool changed = parallel_any(active_.size(), [&](std::size_t a) {
+    const std::uint32_t i = active_[a];
+    first(i);
+    return test && doze_one(p, i);
+  });
+  if (test) after_doze(p, nl, changed);
+}
 
 }  // namespace hscell::dem

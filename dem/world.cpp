@@ -143,8 +143,17 @@ void World::step() {
   {
     StageScope s(timers_, Stage::integrate);
     sleep_.wake(p_, nl_);
-    integrator_.after_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active(), &nl_.offsets()});
-    sleep_.doze(p_, nl_);
+    if (sleep_.enabled()) {
+      // Verlet's second half kick (sleeping needs Verlet) and the doze in one pass over the
+      // active grains: scattered through the arrays, they cost a pass each in cache misses.
+      const std::uint8_t* asleep = sleep_.asleep();
+      const double dtf = 0.5 * cfg_.dt;
+      sleep_.doze(p_, nl_, [&](std::size_t i) {
+        if (!p_.fixed[i] && !asleep[i]) verlet_half_kick(p_, i, dtf);
+      });
+    } else {
+      integrator_.after_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active(), &nl_.offsets()});
+    }
   }
   ++step_;
   particle_steps_ += p_.size();
