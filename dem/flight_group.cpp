@@ -73,7 +73,10 @@ void FlightGroup::form(const Particles& p, const std::vector<Vec3>& x, const std
 
 bool FlightGroup::needs_rebuild(const Particles& p, const NeighborList& nl,
                                 const std::vector<std::uint32_t>* moving) const {
-  if (nl.needs_rebuild(p, moving, members_.empty() ? nullptr : member_.data())) return true;
+  return nl.needs_rebuild(p, moving, exempt()) || group_needs_rebuild(p, nl);
+}
+
+bool FlightGroup::group_needs_rebuild(const Particles& p, const NeighborList& nl) const {
   if (members_.empty()) return false;
   const std::vector<Vec3>& x = nl.positions_at_build();
   const double half = 0.5 * nl.skin(), limit2 = half * half;

@@ -26,6 +26,10 @@ class FlightGroup {
   // group), or the group moved too far. `moving`: the particles that can have moved (if given).
   // Without a group, LAMMPS's test alone.
   bool needs_rebuild(const Particles& p, const NeighborList& nl, const std::vector<std::uint32_t>* moving) const;
+  // Its two parts: the members, whom LAMMPS's test leaves out (null without a group), and the
+  // group's own test (after LAMMPS's, on a list that is not stale).
+  const std::uint8_t* exempt() const { return members_.empty() ? nullptr : member_.data(); }
+  bool group_needs_rebuild(const Particles& p, const NeighborList& nl) const;
   std::size_t size() const { return members_.size(); }
 
  private:

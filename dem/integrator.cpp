@@ -1,6 +1,8 @@
 #include "dem/integrator.hpp"
 #include "dem/parallel.hpp"
 
+#include <atomic>
+
 namespace hscell::dem {
 namespace {
 
@@ -16,26 +18,33 @@ ParticleRange team_part(const Particles& p, Asleep asleep, std::size_t me, std::
   return particle_range(asleep.split, asleep.active, p.size(), me, team);
 }
 
-// Calls f(i) for every particle that moves (not fixed, not asleep), over `asleep.active` if given.
+// Calls f(i) for every particle that moves (not fixed, not asleep), over `asleep.active` if given;
+// with a watch, true when one of them, moved or not, is far (RebuildWatch).
 template <class F>
-void for_each_moving(const Particles& p, Asleep asleep, F f) {
+bool for_each_moving(const Particles& p, Asleep asleep, const RebuildWatch* watch, F f) {
   const std::size_t m = asleep.active ? asleep.active->size() : p.size();
+  std::atomic<bool> far{false};
   parallel_team(m, [&](std::size_t me, std::size_t team) {
     const ParticleRange part = team_part(p, asleep, me, team);
+    bool any = false;
     for (std::size_t a = part.lo; a < part.hi; ++a) {
       const std::size_t i = part[a];
-      if (p.fixed[i] || (asleep.flag && asleep.flag[i])) continue;
-      f(i);
+      if (!(p.fixed[i] || (asleep.flag && asleep.flag[i]))) f(i);
+      any = any || (watch && watch->far(p, i));
     }
+    if (any) far.store(true, std::memory_order_relaxed);
   });
+  return far.load(std::memory_order_relaxed);
 }
 
 // Verlet's half steps over every particle (no sleepers), in flat loops over the coordinates
 // that the compiler vectorises: the same operations as verlet_half_kick, a fixed grain's
 // values kept by a select instead of a branch. With `drift` the positions move by dt v too.
 template <bool Drift>
-void verlet_half_all(Particles& p, Asleep asleep, double dtf, double dtfrotate, double dt) {
+bool verlet_half_all(Particles& p, Asleep asleep, double dtf, double dtfrotate, double dt,
+                     const RebuildWatch* watch = nullptr) {
   const std::size_t n = p.size();
+  std::atomic<bool> far{false};
   parallel_team(n, [&](std::size_t me, std::size_t team) {
     double* x = &p.x.data()->x;
     double* v = &p.v.data()->x;
@@ -60,7 +69,13 @@ void verlet_half_all(Particles& p, Asleep asleep, double dtf, double dtfrotate, 
         w[3 * i + c] = moves ? wc : w[3 * i + c];
       }
     }
+    if (!watch) return;
+    // The positions just written are in this core's cache.
+    bool any = false;
+    for (std::size_t i = lo; i < hi && !any; ++i) any = watch->far(p, i);
+    if (any) far.store(true, std::memory_order_relaxed);
   });
+  return far.load(std::memory_order_relaxed);
 }
 
 }  // namespace
@@ -107,20 +122,19 @@ void Integrator::start(const Particles& p, double dt, std::size_t from) {
   }
 }
 
-void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
+bool Integrator::before_forces(Particles& p, double dt, Asleep asleep, const RebuildWatch* watch) {
   const std::size_t n = p.size();
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-    if (!asleep.flag && !asleep.active) return verlet_half_all<true>(p, asleep, dtf, dtfrotate, dt);
-    for_each_moving(p, asleep, [&](std::size_t i) {
+    if (!asleep.flag && !asleep.active) return verlet_half_all<true>(p, asleep, dtf, dtfrotate, dt, watch);
+    return for_each_moving(p, asleep, watch, [&](std::size_t i) {
       verlet_half_velocity(p, i, dtf);
       p.x[i].x += dt * p.v[i].x;
       p.x[i].y += dt * p.v[i].y;
       p.x[i].z += dt * p.v[i].z;
       verlet_half_spin(p, i, dtf);
     });
-    return;
   }
   resize(n);
   parallel_for(n, [&](std::size_t i) {
@@ -134,6 +148,7 @@ void Integrator::before_forces(Particles& p, double dt, Asleep asleep) {
     w1_[i] += w2_[i] * 2.0;
     p.omega[i] = w0;
   });
+  return watch && parallel_any(n, [&](std::size_t i) { return watch->far(p, i); });
 }
 
 void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
@@ -141,8 +156,11 @@ void Integrator::after_forces(Particles& p, double dt, Asleep asleep) {
   if (kind_ == IntegratorKind::verlet) {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / kInertiaFactor;
-    if (!asleep.flag && !asleep.active) return verlet_half_all<false>(p, asleep, dtf, dtfrotate, dt);
-    for_each_moving(p, asleep, [&](std::size_t i) { verlet_half_kick(p, i, dtf); });
+    if (!asleep.flag && !asleep.active) {
+      verlet_half_all<false>(p, asleep, dtf, dtfrotate, dt);
+      return;
+    }
+    for_each_moving(p, asleep, nullptr, [&](std::size_t i) { verlet_half_kick(p, i, dtf); });
     return;
   }
   parallel_for(n, [&](std::size_t i) {

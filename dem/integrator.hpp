@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/binary_io.hpp"
+#include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 
 namespace hscell::dem {
@@ -47,8 +48,10 @@ class Integrator {
   explicit Integrator(IntegratorKind kind) : kind_(kind) {}
   IntegratorKind kind() const { return kind_; }
 
-  // Before the forces of a step: Verlet's half kick and drift, or Gear's prediction.
-  void before_forces(Particles& p, double dt, Asleep asleep = {});
+  // Before the forces of a step: Verlet's half kick and drift, or Gear's prediction. With a
+  // watch, the neighbour list's rebuild test goes with it, each thread over the particles it has
+  // just moved (and those of its part that did not move): true when one is far.
+  bool before_forces(Particles& p, double dt, Asleep asleep = {}, const RebuildWatch* watch = nullptr);
   // After the forces: Verlet's second half kick, or Gear's correction.
   void after_forces(Particles& p, double dt, Asleep asleep = {});
   // Gear needs the accelerations of the initial state: call after the set-up forces, for the

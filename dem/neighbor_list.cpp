@@ -12,8 +12,8 @@ namespace hscell::dem {
 
 bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving,
                                  const std::uint8_t* exempt) const {
-  if (x_at_build_.size() != p.size() || start_.size() != p.size() + 1) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  if (stale(p)) return true;
+  const RebuildWatch watch = rebuild_watch(exempt);
   // On the team, each thread over the particles it steps (it has just moved them: their
   // positions are in its cache).
   std::atomic<bool> far{false};
@@ -23,7 +23,7 @@ bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint
     bool any = false;
     for (std::size_t a = part.lo; a < part.hi && !any; ++a) {
       const std::size_t i = part[a];
-      any = !(exempt && exempt[i]) && norm2(p.x[i] - x_at_build_[i]) > limit2;
+      any = watch.far(p, i);
     }
     if (any) far.store(true, std::memory_order_relaxed);
   });

@@ -13,6 +13,18 @@
 
 namespace hscell::dem {
 
+// LAMMPS's rebuild test for one particle, for a stage that has its data at hand (the drift):
+// whether it moved more than half the skin since the list was built; those flagged in `exempt`
+// are not looked at.
+struct RebuildWatch {
+  const Vec3* x_built;
+  double limit2;
+  const std::uint8_t* exempt;
+  bool far(const Particles& p, std::size_t i) const {
+    return !(exempt && exempt[i]) && norm2(p.x[i] - x_built[i]) > limit2;
+  }
+};
+
 class NeighborList {
  public:
   explicit NeighborList(double skin = 0.3, std::size_t history_width = 1) : skin_(skin), width_(history_width) {}
@@ -25,6 +37,12 @@ class NeighborList {
   // group tests its members itself, dem/flight_group.hpp).
   bool needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving = nullptr,
                      const std::uint8_t* exempt = nullptr) const;
+  // The two parts of that test: the list does not match the particles (added since), and each
+  // particle's own test (valid only when not stale).
+  bool stale(const Particles& p) const { return x_at_build_.size() != p.size() || start_.size() != p.size() + 1; }
+  RebuildWatch rebuild_watch(const std::uint8_t* exempt = nullptr) const {
+    return {x_at_build_.data(), 0.25 * skin_ * skin_, exempt};
+  }
 
   // Rebuilds the list for the current positions. Histories of pairs that were touching are
   // carried over. With `partial`, when few particles have moved since the last build

@@ -125,14 +125,20 @@ void World::setup() {
 
 void World::step() {
   if (!ready_) setup();
-  {
-    StageScope s(timers_, Stage::integrate);
-    integrator_.before_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active(), &nl_.offsets()});
-  }
   bool rebuild;
   {
+    // LAMMPS's rebuild test goes with the drift, each thread over the grains it has just moved:
+    // one pass over them, not two (its time is the integration's).
+    StageScope s(timers_, Stage::integrate);
+    const bool stale = nl_.stale(p_);
+    const RebuildWatch watch = nl_.rebuild_watch(flight_.exempt());
+    rebuild = integrator_.before_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active(), &nl_.offsets()},
+                                        stale ? nullptr : &watch) ||
+              stale;
+  }
+  {
     StageScope s(timers_, Stage::neighbors);
-    rebuild = flight_.needs_rebuild(p_, nl_, sleep_.active());  // never formed without run.flight_group
+    rebuild = rebuild || flight_.group_needs_rebuild(p_, nl_);  // never formed without run.flight_group
   }
   if (rebuild) {
     if (cfg_.sort_every > 0 && nl_.builds() % static_cast<std::size_t>(cfg_.sort_every) == 0) sort_for_locality();
