@@ -161,9 +161,9 @@ constexpr double kPartialShare = 0.5;
 }  // namespace
 
 // start_ and j_ (and carried_from_, with_from) from row(i, part), which appends particle i's
-// partners to part.j (and the index each had in the old list to part.from). On a team each
-// thread makes a run of rows into its own part; the parts are then laid end to end in order of
-// i, so that the list does not depend on the number of threads.
+// partners to part.j (and the index each had in the old list to part.from). On a team the
+// threads make runs of rows, each into its own part; the runs are then laid end to end in order
+// of i, so that the list depends neither on the number of threads nor on who made which run.
 template <class Row>
 void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
   start_.assign(n + 1, 0);
@@ -180,32 +180,45 @@ void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
     if (with_from) carried_from_.swap(part.from);
     return;
   }
-  std::size_t teams = 1;
-  parallel_team(n, [&](std::size_t me, std::size_t team) {
-    if (me == 0) teams = team;
+  // Runs of rows taken in turn by whichever thread is free: in a pour the rows of the surface,
+  // whose grains moved, cost several times those of the buried pile (split in halves, the thread
+  // with the surface took twice as long on a 40 000-grain pile).
+  const std::size_t runs = (n + kRowRun - 1) / kRowRun;
+  run_part_.resize(runs);
+  run_base_.assign(runs + 1, 0);
+  std::atomic<std::size_t> next{0};
+  parallel_team(n, [&](std::size_t me, std::size_t) {
     RowPart& part = parts_[me];
-    part.begin = n * me / team;
-    part.end = n * (me + 1) / team;
     part.j.clear();
     part.from.clear();
-    for (std::size_t i = part.begin; i < part.end; ++i) {
-      row(i, part);
-      start_[i + 1] = static_cast<std::uint32_t>(part.j.size());  // within the part, for now
+    for (std::size_t r; (r = next.fetch_add(1, std::memory_order_relaxed)) < runs;) {
+      run_part_[r] = static_cast<std::uint32_t>(me);
+      run_base_[r] = static_cast<std::uint32_t>(part.j.size());  // for now where it begins in its part
+      for (std::size_t i = r * kRowRun, e = std::min(n, (r + 1) * kRowRun); i < e; ++i) {
+        row(i, part);
+        start_[i + 1] = static_cast<std::uint32_t>(part.j.size());  // within the part, for now
+      }
     }
   });
+  // The runs end to end, in order of i: run r's partners go after those of the runs before it.
+  run_at_.resize(runs);
   std::uint32_t base = 0;
-  for (std::size_t t = 0; t < teams; ++t) {
-    RowPart& part = parts_[t];
-    for (std::size_t i = part.begin; i < part.end; ++i) start_[i + 1] += base;
-    part.begin = base;  // now where its partners go in j_
-    base += static_cast<std::uint32_t>(part.j.size());
+  for (std::size_t r = 0; r < runs; ++r) {
+    run_at_[r] = run_base_[r];
+    const std::uint32_t size = start_[std::min(n, (r + 1) * kRowRun)] - run_at_[r];
+    run_base_[r] = base;
+    base += size;
   }
+  run_base_[runs] = base;
   j_.resize(base);
   if (with_from) carried_from_.resize(base);
-  parallel_for(teams, n, [&](std::size_t t) {
-    const auto at = static_cast<std::ptrdiff_t>(parts_[t].begin);
-    std::copy(parts_[t].j.begin(), parts_[t].j.end(), j_.begin() + at);
-    if (with_from) std::copy(parts_[t].from.begin(), parts_[t].from.end(), carried_from_.begin() + at);
+  parallel_for(runs, n, [&](std::size_t r) {
+    const RowPart& part = parts_[run_part_[r]];
+    const std::uint32_t at = run_at_[r], size = run_base_[r + 1] - run_base_[r];
+    std::copy(part.j.begin() + at, part.j.begin() + at + size, j_.begin() + run_base_[r]);
+    if (with_from) std::copy(part.from.begin() + at, part.from.begin() + at + size, carried_from_.begin() + run_base_[r]);
+    for (std::size_t i = r * kRowRun, e = std::min(n, (r + 1) * kRowRun); i < e; ++i)
+      start_[i + 1] = start_[i + 1] - at + run_base_[r];
   });
 }
 

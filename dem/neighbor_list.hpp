@@ -150,7 +150,6 @@ class NeighborList {
     std::vector<RankedPair> row;                    // find_pairs_of_moved: a row
     std::vector<std::uint32_t> slot;                // build_reverse_index: its pairs per partner
     std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // find_pairs_of_moved: its pairs
-    std::size_t begin = 0, end = 0;                 // its rows, or its share of the moved
   };
   template <class Row>
   void fill_rows(std::size_t n, bool with_from, Row&& row);
@@ -180,6 +179,10 @@ class NeighborList {
   std::size_t partial_builds_ = 0;
   std::uint64_t generation_ = 0;
   std::vector<RowPart> parts_;                                 // scratch of a build, one per thread
+  // fill_rows on a team: rows in runs of kRowRun, each made by some thread (run_part_), at
+  // run_at_ in its part, to go at run_base_ in the list.
+  static constexpr std::size_t kRowRun = 1024;
+  std::vector<std::uint32_t> run_part_, run_at_, run_base_;
   std::vector<std::uint8_t> moved_;                            // scratch of a partial build
   std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
