@@ -6,8 +6,6 @@
 namespace hscell::dem {
 namespace {
 
-constexpr double kInertiaFactor = 0.4;  // solid sphere, as nve/sphere
-
 // Gear coefficients: 4-value second-order (positions), 3-value first-order (spin).
 constexpr double g0 = 1.0 / 6.0, g1 = 5.0 / 6.0, g2 = 1.0, g3 = 1.0 / 3.0;
 constexpr double h0 = 5.0 / 12.0, h1 = 1.0, h2 = 0.5;

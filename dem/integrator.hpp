@@ -23,8 +23,9 @@ struct Asleep {
   const std::vector<std::uint32_t>* split = nullptr;
 };
 
-// nve/sphere's half steps of v and of omega for grain i, in its order of operations (dtf = dt / 2;
-// a solid sphere's inertia, 0.4 m r^2).
+constexpr double kInertiaFactor = 0.4;  // a solid sphere's inertia, 0.4 m r^2, as nve/sphere
+
+// nve/sphere's half steps of v and of omega for grain i, in its order of operations (dtf = dt / 2).
 inline void verlet_half_velocity(Particles& p, std::size_t i, double dtf) {
   const double dtfm = dtf / p.mass[i];
   p.v[i].x += dtfm * p.f[i].x;
@@ -32,7 +33,7 @@ inline void verlet_half_velocity(Particles& p, std::size_t i, double dtf) {
   p.v[i].z += dtfm * p.f[i].z;
 }
 inline void verlet_half_spin(Particles& p, std::size_t i, double dtf) {
-  const double dtirotate = (dtf / 0.4) / (p.radius[i] * p.radius[i] * p.mass[i]);
+  const double dtirotate = (dtf / kInertiaFactor) / (p.radius[i] * p.radius[i] * p.mass[i]);
   p.omega[i].x += dtirotate * p.torque[i].x;
   p.omega[i].y += dtirotate * p.torque[i].y;
   p.omega[i].z += dtirotate * p.torque[i].z;
