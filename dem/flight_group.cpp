@@ -71,11 +71,6 @@ void FlightGroup::form(const Particles& p, const std::vector<Vec3>& x, const std
   }
 }
 
-bool FlightGroup::needs_rebuild(const Particles& p, const NeighborList& nl,
-                                const std::vector<std::uint32_t>* moving) const {
-  return nl.needs_rebuild(p, moving, exempt()) || group_needs_rebuild(p, nl);
-}
-
 bool FlightGroup::group_needs_rebuild(const Particles& p, const NeighborList& nl) const {
   if (members_.empty()) return false;
   const std::vector<Vec3>& x = nl.positions_at_build();

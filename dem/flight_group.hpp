@@ -22,12 +22,10 @@ class FlightGroup {
   // At a build, from the positions the list was built with (none formed when no gap is wide
   // enough, e.g. with grain walls up the whole height).
   void form(const Particles& p, const std::vector<Vec3>& x_built, const std::vector<Wall>& walls, double skin);
-  // Whether the list must be rebuilt: a grain moved more than half the skin (a member: from the
-  // group), or the group moved too far. `moving`: the particles that can have moved (if given).
-  // Without a group, LAMMPS's test alone.
-  bool needs_rebuild(const Particles& p, const NeighborList& nl, const std::vector<std::uint32_t>* moving) const;
-  // Its two parts: the members, whom LAMMPS's test leaves out (null without a group), and the
-  // group's own test (after LAMMPS's, on a list that is not stale).
+  // The list must be rebuilt when a grain moved more than half the skin (a member: from the
+  // group) or the group moved too far: the members, whom LAMMPS's test (NeighborList's
+  // RebuildWatch) leaves out (null without a group), and the group's own test (after LAMMPS's,
+  // on a list that is not stale).
   const std::uint8_t* exempt() const { return members_.empty() ? nullptr : member_.data(); }
   bool group_needs_rebuild(const Particles& p, const NeighborList& nl) const;
   std::size_t size() const { return members_.size(); }

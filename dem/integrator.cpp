@@ -27,7 +27,7 @@ bool for_each_moving(const Particles& p, Asleep asleep, const RebuildWatch* watc
     bool any = false;
     for (std::size_t a = part.lo; a < part.hi; ++a) {
       const std::size_t i = part[a];
-      if (!(p.fixed[i] || (asleep.flag && asleep.flag[i]))) f(i);
+      if (moves(p, asleep.flag, i)) f(i);
       any = any || (watch && watch->far(p, i));
     }
     if (any) far.store(true, std::memory_order_relaxed);

@@ -38,6 +38,10 @@ inline void verlet_half_spin(Particles& p, std::size_t i, double dtf) {
   p.omega[i].y += dtirotate * p.torque[i].y;
   p.omega[i].z += dtirotate * p.torque[i].z;
 }
+// Whether the integrator moves grain i: not fixed, not asleep (asleep: Asleep::flag, or null).
+inline bool moves(const Particles& p, const std::uint8_t* asleep, std::size_t i) {
+  return !(p.fixed[i] || (asleep && asleep[i]));
+}
 // The second half step of a grain, for a loop that does more with each (a sleeping pour's doze).
 inline void verlet_half_kick(Particles& p, std::size_t i, double dtf) {
   verlet_half_velocity(p, i, dtf);

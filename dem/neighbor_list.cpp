@@ -10,26 +10,6 @@
 
 namespace hscell::dem {
 
-bool NeighborList::needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving,
-                                 const std::uint8_t* exempt) const {
-  if (stale(p)) return true;
-  const RebuildWatch watch = rebuild_watch(exempt);
-  // On the team, each thread over the particles it steps (it has just moved them: their
-  // positions are in its cache).
-  std::atomic<bool> far{false};
-  const std::size_t m = moving ? moving->size() : p.size();
-  parallel_team(m, [&](std::size_t me, std::size_t team) {
-    const ParticleRange part = particle_range(start_, moving, me, team);
-    bool any = false;
-    for (std::size_t a = part.lo; a < part.hi && !any; ++a) {
-      const std::size_t i = part[a];
-      any = watch.far(p, i);
-    }
-    if (any) far.store(true, std::memory_order_relaxed);
-  });
-  return far.load(std::memory_order_relaxed);
-}
-
 void NeighborList::permute(const std::vector<std::uint32_t>& order) {
   if (saved_valid_) return;  // carried by ids: they travel with the particles
   const std::size_t listed = start_.empty() ? 0 : start_.size() - 1;

@@ -32,13 +32,10 @@ class NeighborList {
   double skin() const { return skin_; }
   std::size_t history_width() const { return width_; }
 
-  // True when some particle (of those that can have moved, if given) has moved more than half
-  // the skin since the last build; particles flagged in `exempt` are not looked at (a flight
-  // group tests its members itself, dem/flight_group.hpp).
-  bool needs_rebuild(const Particles& p, const std::vector<std::uint32_t>* moving = nullptr,
-                     const std::uint8_t* exempt = nullptr) const;
-  // The two parts of that test: the list does not match the particles (added since), and each
-  // particle's own test (valid only when not stale).
+  // LAMMPS's rebuild test, in two parts: the list does not match the particles (added since), or
+  // some particle has moved more than half the skin since the last build (each particle's own
+  // test, valid only when not stale; the integrator's drift runs it, Integrator::before_forces;
+  // a flight group tests its members itself, dem/flight_group.hpp).
   bool stale(const Particles& p) const { return x_at_build_.size() != p.size() || start_.size() != p.size() + 1; }
   RebuildWatch rebuild_watch(const std::uint8_t* exempt = nullptr) const {
     return {x_at_build_.data(), 0.25 * skin_ * skin_, exempt};

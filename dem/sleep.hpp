@@ -57,14 +57,11 @@ class Sleep {
   // At the end of a step: still grains count towards sleep, those still long enough fall asleep
   // (speed zeroed). The frozen set is renewed after a new list, and while grains fall asleep
   // every few steps (it only grows then, and a sleeper not yet frozen is merely computed).
-  // With `first`, first(i) is called for each active grain just before its test, on the thread
-  // that tests it, also while held (Verlet's second half kick: the active grains are then gone
-  // over once; a grain's test reads only what its own kick wrote). Only with sleeping on.
+  // first(i) is called for each active grain just before its test, on the thread that tests it,
+  // also while held (Verlet's second half kick: the active grains are then gone over once; a
+  // grain's test reads only what its own kick wrote). Only with sleeping on.
   template <class First>
   void doze(Particles& p, const NeighborList& nl, First&& first);
-  void doze(Particles& p, const NeighborList& nl) {
-    if (cfg_.enabled && !held_) doze(p, nl, [](std::size_t) {});
-  }
 
   // After a rebuild that carried the pair and wall forces over (same indices): the frozen set for
   // the new list, at once.

@@ -155,7 +155,7 @@ void World::step() {
       const std::uint8_t* asleep = sleep_.asleep();
       const double dtf = 0.5 * cfg_.dt;
       sleep_.doze(p_, nl_, [&](std::size_t i) {
-        if (!p_.fixed[i] && !asleep[i]) verlet_half_kick(p_, i, dtf);
+        if (moves(p_, asleep, i)) verlet_half_kick(p_, i, dtf);
       });
     } else {
       integrator_.after_forces(p_, cfg_.dt, {sleep_.asleep(), sleep_.active(), &nl_.offsets()});
