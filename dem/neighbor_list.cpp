@@ -241,10 +241,12 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& grid) {
   });
 }
 
-// found_: the pairs with a moved member, once each (a pair of two moved ones from the lower's
-// search), sorted, and found_start_ where each owner's begin. Each thread searches a run of the
-// moved and sorts what it found; the runs are merged. A team whenever the pile is large: a
-// search of even a thousand moved grains is a millisecond.
+// found_partner_: the partners of the pairs with a moved member, once each (a pair of two moved
+// ones from the lower's search), by owner, found_start_ where each owner's begin. Each thread
+// searches a run of the moved; the pairs are then put in place by owner (a counting sort: a full
+// sort of them was a third of the search). Within an owner they come in no set order: a row that
+// gained pairs is put in find_pairs' order after. A team whenever the pile is large: a search of
+// even a thousand moved grains is a millisecond.
 void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& grid) {
   const std::size_t n = p.size();
   lay_out_in_cell_order(p, grid);
@@ -272,17 +274,16 @@ void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& g
         for (std::size_t f = 0; f < found; ++f) part.found.push_back(m < out[f] ? std::pair{m, out[f]} : std::pair{out[f], m});
       });
     }
-    std::sort(part.found.begin(), part.found.end());
   });
-  found_.swap(parts_[0].found);
-  for (std::size_t t = 1; t < teams; ++t) {
-    const std::size_t mid = found_.size();
-    found_.insert(found_.end(), parts_[t].found.begin(), parts_[t].found.end());
-    std::inplace_merge(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(mid), found_.end());
-  }
-  found_start_.assign(n + 1, 0);
-  for (const auto& f : found_) ++found_start_[f.first + 1];
-  for (std::size_t i = 0; i < n; ++i) found_start_[i + 1] += found_start_[i];
+  // Counted by owner into [o + 2], summed so that [o + 1] is where owner o's begin; placing each
+  // pair at [o + 1]++ leaves [o] where owner o's begin, for every o.
+  found_start_.assign(n + 2, 0);
+  for (std::size_t t = 0; t < teams; ++t)
+    for (const auto& f : parts_[t].found) ++found_start_[f.first + 2];
+  for (std::size_t i = 0; i < n; ++i) found_start_[i + 2] += found_start_[i + 1];
+  found_partner_.resize(found_start_[n + 1]);
+  for (std::size_t t = 0; t < teams; ++t)
+    for (const auto& f : parts_[t].found) found_partner_[found_start_[f.first + 1]++] = f.second;
 }
 
 // The same list from the last one: a pair of two particles that have not moved since (bit for
@@ -323,8 +324,8 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
         if (!moved_[old.j[o]]) out.push_back(old.j[o]), from.push_back(o);
     const bool gained = found_start_[i] < found_start_[i + 1];
     for (std::uint32_t f = found_start_[i]; f < found_start_[i + 1]; ++f) {
-      out.push_back(found_[f].second);
-      from.push_back(old.index_of(i, found_[f].second));
+      out.push_back(found_partner_[f]);
+      from.push_back(old.index_of(i, found_partner_[f]));
     }
     if (same_grid && !gained) return;
     int ci[3];

@@ -182,8 +182,8 @@ class NeighborList {
   std::vector<std::uint32_t> run_part_, run_at_, run_base_;
   std::vector<std::uint8_t> moved_;                            // scratch of a partial build
   std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;  // scratch: (owner, partner)
-  std::vector<std::uint32_t> found_start_;                     // scratch: owner i's in found_
+  std::vector<std::uint32_t> found_partner_;                   // scratch: the pairs with a moved member,
+  std::vector<std::uint32_t> found_start_;                     // by owner (owner i's at found_start_[i])
   // The lattice of the last build's grid (none after a load): a partial build on the same
   // lattice (CellGrid::Lattice) keeps the order of a row it only removes pairs from.
   std::optional<CellGrid::Lattice> last_grid_;
