@@ -72,6 +72,7 @@ void NeighborList::build(const Particles& p, bool partial) {
   grid.fill(p.x, 2.0 * rmax + skin_);
   const bool moved_only =
       partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old);
+  last_partial_ = moved_only;
   if (moved_only) ++partial_builds_;
   else find_pairs(p, grid);
   last_grid_ = grid.lattice();
@@ -471,6 +472,7 @@ void NeighborList::load(BinaryReader& in) {
   in.vec(x_at_build_);
   builds_ = in.pod<std::uint64_t>();
   ++generation_;
+  last_partial_ = false;
   last_grid_.reset();
   saved_valid_ = false;
   permuted_ = false;

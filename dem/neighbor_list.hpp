@@ -55,6 +55,10 @@ class NeighborList {
   const std::vector<Vec3>& positions_at_build() const { return x_at_build_; }
   std::size_t builds() const { return builds_; }
   std::size_t partial_builds() const { return partial_builds_; }
+  // When the last build was a partial one: the particles it searched, those that had moved since
+  // the build before (or were added), in index order. Every pair it gained has one of them.
+  bool last_build_partial() const { return last_partial_; }
+  const std::vector<std::uint32_t>& moved() const { return moved_list_; }
   // Changes whenever the pairs are laid out anew (each build and load; not saved), so that
   // arrays kept per pair elsewhere know when they no longer match.
   static constexpr std::uint64_t kNoGeneration = ~std::uint64_t{0};
@@ -174,6 +178,7 @@ class NeighborList {
   bool permuted_ = false;
   std::size_t builds_ = 0;
   std::size_t partial_builds_ = 0;
+  bool last_partial_ = false;
   std::uint64_t generation_ = 0;
   std::vector<RowPart> parts_;                                 // scratch of a build, one per thread
   // fill_rows on a team: rows in runs of kRowRun, each made by some thread (run_part_), at

@@ -2,6 +2,7 @@
 #include "dem/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace hscell::dem {
@@ -114,15 +115,34 @@ void Sleep::after_doze(Particles& p, const NeighborList& nl, bool changed) {
 void Sleep::freeze(const Particles& p, const NeighborList& nl, bool whole) {
   since_freeze_ = 0;
   pending_ = false;
-  auto idle = [&](std::size_t i) -> bool { return p.fixed[i] || asleep_[i] == kAsleep; };
-  auto frozen_now = [&](std::size_t i) -> std::uint8_t { return idle(i) && nl.for_each_neighbor(i, idle); };
   if (whole) {
-    parallel_for(p.size(), [&](std::size_t i) { frozen_[i] = frozen_now(i); });
+    parallel_for(p.size(), [&](std::size_t i) { frozen_[i] = frozen_now(p, nl, i); });
     return list_active();
   }
-  parallel_for(active_.size(), [&](std::size_t a) { frozen_[active_[a]] = frozen_now(active_[a]); });
+  parallel_for(active_.size(), [&](std::size_t a) { frozen_[active_[a]] = frozen_now(p, nl, active_[a]); });
   active_.erase(std::remove_if(active_.begin(), active_.end(), [&](std::uint32_t i) { return frozen_[i] != 0; }),
                 active_.end());
+}
+
+void Sleep::renew(const Particles& p, const NeighborList& nl) {
+  if (!nl.last_build_partial() || frozen_.size() != p.size()) return freeze(p, nl, true);
+  since_freeze_ = 0;
+  pending_ = false;
+  const std::vector<std::uint32_t>& moved = nl.moved();
+  recheck_.assign(p.size(), 0);
+  // Two moved grains may share a neighbour: the same byte set by both threads, atomically.
+  auto mark = [&](std::uint32_t j) {
+    std::atomic_ref<std::uint8_t>(recheck_[j]).store(1, std::memory_order_relaxed);
+    return true;
+  };
+  parallel_for(moved.size(), [&](std::size_t a) {
+    mark(moved[a]);
+    nl.for_each_neighbor(moved[a], mark);
+  });
+  parallel_for(p.size(), [&](std::size_t i) {
+    if (!frozen_[i] || recheck_[i]) frozen_[i] = frozen_now(p, nl, i);
+  });
+  list_active();
 }
 
 void Sleep::save(BinaryWriter& out) const {

@@ -65,7 +65,10 @@ class Sleep {
 
   // After a rebuild that carried the pair and wall forces over (same indices): the frozen set for
   // the new list, at once.
-  void renew(const Particles& p, const NeighborList& nl) { freeze(p, nl, true); }
+  // After a partial build only the active grains, the moved and their neighbours are looked at:
+  // a frozen grain stays frozen unless it gained a neighbour, and every pair gained has a moved
+  // grain in it (a neighbour that woke has unfrozen it already).
+  void renew(const Particles& p, const NeighborList& nl);
 
   // Every grain awake and computed, and none falls asleep while held (a pour's relaxation and
   // measurement, sleep.relax_time); released, they fall asleep again as they always do.
@@ -79,6 +82,10 @@ class Sleep {
   // asleep_: a grain just put to sleep is drowsy for one step, then asleep.
   static constexpr std::uint8_t kAwake = 0, kAsleep = 1, kDrowsy = 2;
   void freeze(const Particles& p, const NeighborList& nl, bool whole);
+  bool idle(const Particles& p, std::size_t i) const { return p.fixed[i] || asleep_[i] == kAsleep; }
+  std::uint8_t frozen_now(const Particles& p, const NeighborList& nl, std::size_t i) const {
+    return idle(p, i) && nl.for_each_neighbor(i, [&](std::uint32_t j) { return idle(p, j); });
+  }
   // doze's test of one grain (its own state only); true when it fell asleep or became drowsy.
   bool doze_one(Particles& p, std::uint32_t i);
   // doze's bookkeeping after the tests: the frozen set renewed when due.
@@ -96,6 +103,7 @@ class Sleep {
   std::vector<std::uint32_t> still_steps_;
   std::vector<std::uint32_t> active_;
   std::vector<std::uint32_t> thawed_;  // scratch of wake: the grains it unfroze
+  std::vector<std::uint8_t> recheck_;  // scratch of renew: the moved and their neighbours
   std::vector<std::uint32_t> pushed_;  // scratch of wake: places in active_ of the sleepers pushed awake
   std::vector<std::vector<std::uint32_t>> pushed_parts_;  // ... each thread's, before they are laid end to end
   std::vector<std::uint32_t> merged_;                     // scratch of wake: the active list with the thawed grains

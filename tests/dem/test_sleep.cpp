@@ -220,15 +220,17 @@ TEST(Sleep, TheActiveListAndTheFrozenSetHoldThroughAnImpact) {
 }
 
 // A rebuild that searches only the grains that moved gives the list a full build gives, pair
-// for pair, in the same order and with the same histories: every third step of grains falling
-// onto a sleeping bed, through their impact, which wakes it all.
-TEST(Sleep, APartialRebuildListsWhatAFullOneLists) {
+// for pair, in the same order and with the same histories, and the frozen set renewed after it
+// (looking only at the active, the moved and their neighbours) is the one a look at every grain
+// gives: every third step of grains falling onto a sleeping bed, through their impact, which
+// wakes it all.
+TEST(Sleep, APartialRebuildListsAndFreezesWhatAFullOneDoes) {
   World w = bed(560, loose_sleep(), false);
   for (int s = 0; s < 12000; ++s) w.step();
   ASSERT_GT(w.sleep().frozen_count(), 400u);
   RandomStream rng(14);
   drop_grains(w, 6, 22.0, rng);
-  std::size_t partial = 0, compared = 0;
+  std::size_t partial = 0, compared = 0, frozen_renewed = 0;
   for (int s = 0; s < 1800; ++s) {
     w.step();
     if (s % 3) continue;
@@ -240,9 +242,19 @@ TEST(Sleep, APartialRebuildListsWhatAFullOneLists) {
     ASSERT_EQ(full.touching(), part.touching()) << "step " << s;
     ASSERT_EQ(full.carried_from(), part.carried_from()) << "step " << s;
     for (std::size_t k = 0; k < full.history().size(); ++k) ASSERT_EQ(full.history()[k].x, part.history()[k].x) << k;
+    Sleep after_part = w.sleep(), after_full = w.sleep();
+    after_part.renew(w.particles(), part);
+    after_full.renew(w.particles(), full);
+    const std::size_t n = w.particles().size();
+    ASSERT_EQ(std::vector<std::uint8_t>(after_full.frozen(), after_full.frozen() + n),
+              std::vector<std::uint8_t>(after_part.frozen(), after_part.frozen() + n))
+        << "step " << s;
+    ASSERT_EQ(*after_full.active(), *after_part.active()) << "step " << s;
+    if (part.last_build_partial()) frozen_renewed = std::max(frozen_renewed, after_part.frozen_count());
     partial += part.partial_builds() - w.neighbors().partial_builds();
     ++compared;
   }
+  EXPECT_GT(frozen_renewed, 400u);  // the partial renewals had a frozen bed to keep
   // The fall went through the partial search, the woken bed through the full one.
   EXPECT_GT(partial, compared / 3) << partial << " of " << compared;
   EXPECT_LT(partial, compared) << partial << " of " << compared;
