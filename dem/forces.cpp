@@ -487,30 +487,47 @@ void WallCandidates::assign_grains(const Particles& p, const std::vector<Wall>& 
   }
 }
 
-void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept) {
+void WallCandidates::build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept,
+                           const std::vector<std::uint32_t>* moved) {
   assign_grains(p, walls);
+  const bool looked_at_before = moved && of_wall.size() == walls.size();
   of_wall.resize(walls.size());
+  next_list.resize(walls.size());
+  next_kept.resize(walls.size());
   carry_kept = carry_kept && kept.size() == walls.size();
   // Each wall's list on its own: walls over the team.
   parallel_for(walls.size(), p.size(), [&](std::size_t w) {
     const Wall& wall = walls[w];
-    auto& list = of_wall[w];
-    std::vector<std::uint32_t> old_list;
-    std::vector<Kept> old_kept;
-    const bool carry = carry_kept && kept[w].size() == list.size();
-    if (carry) old_list.swap(list), old_kept.swap(kept[w]);
-    list.clear();
-    for (std::uint32_t i = 0; i < p.size(); ++i) {
-      if (p.fixed[i]) continue;
-      if (wall.reaches(p.x[i], p.radius[i], skin)) list.push_back(i);
+    const std::vector<std::uint32_t>& list = of_wall[w];
+    std::vector<std::uint32_t>& out = next_list[w];
+    out.clear();
+    auto reaches = [&](std::uint32_t i) { return !p.fixed[i] && wall.reaches(p.x[i], p.radius[i], skin); };
+    if (looked_at_before) {
+      // Only the moved are looked at: a grain that has not moved reaches the wall or not as
+      // before. The list and the moved are both in index order: a merge.
+      const std::vector<std::uint32_t>& m = *moved;
+      std::size_t o = 0;
+      for (std::size_t a = 0; a < m.size(); ++a) {
+        for (; o < list.size() && list[o] < m[a]; ++o) out.push_back(list[o]);
+        if (o < list.size() && list[o] == m[a]) ++o;
+        if (reaches(m[a])) out.push_back(m[a]);
+      }
+      out.insert(out.end(), list.begin() + static_cast<std::ptrdiff_t>(o), list.end());
+    } else {
+      for (std::uint32_t i = 0; i < p.size(); ++i)
+        if (reaches(i)) out.push_back(i);
     }
-    if (!carry) return;
-    // Both lists are in index order: a merge.
-    kept[w].assign(list.size(), Kept{});
-    for (std::size_t m = 0, o = 0; m < list.size(); ++m) {
-      while (o < old_list.size() && old_list[o] < list[m]) ++o;
-      if (o < old_list.size() && old_list[o] == list[m]) kept[w][m] = old_kept[o];
+    if (carry_kept && kept[w].size() == list.size()) {
+      // Both lists are in index order: a merge.
+      std::vector<Kept>& carried = next_kept[w];
+      carried.assign(out.size(), Kept{});
+      for (std::size_t c = 0, o = 0; c < out.size(); ++c) {
+        while (o < list.size() && list[o] < out[c]) ++o;
+        if (o < list.size() && list[o] == out[c]) carried[c] = kept[w][o];
+      }
+      kept[w].swap(carried);
     }
+    of_wall[w].swap(out);
   });
 }
 

@@ -79,8 +79,13 @@ struct WallCandidates {
   // The fixed grains of each grain wall (Wall::carries_grains), in index order; empty for others.
   std::vector<std::vector<std::uint32_t>> grains_of;
   // `carry_kept`: particles have kept their indices since the last build, so each candidate's
-  // kept force follows it into the new list. Assigns the grain walls' grains too.
-  void build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept = false);
+  // kept force follows it into the new list. `moved`: so have they, and only these (in index
+  // order) have moved since, so only they are looked at. Assigns the grain walls' grains too.
+  void build(const Particles& p, const std::vector<Wall>& walls, double skin, bool carry_kept = false,
+             const std::vector<std::uint32_t>* moved = nullptr);
+  // Scratch of build: the new lists and kept forces, swapped in.
+  std::vector<std::vector<std::uint32_t>> next_list;
+  std::vector<std::vector<Kept>> next_kept;
   // Only the grain walls' grains (they never move: the same as at the last build).
   void assign_grains(const Particles& p, const std::vector<Wall>& walls);
 };

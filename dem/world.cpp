@@ -76,7 +76,7 @@ void World::rebuild_neighbors() {
   // and wall forces follow them into the new lists. After a permutation everything is computed
   // once more.
   const bool carried = sleep_.enabled() && !nl_.carried_from().empty();
-  wall_candidates_.build(p_, walls_, cfg_.skin, carried);
+  wall_candidates_.build(p_, walls_, cfg_.skin, carried, nl_.last_build_partial() ? &nl_.moved() : nullptr);
   if (!sleep_.enabled()) return;
   if (!carried) return sleep_.thaw_all();
   const auto& from = nl_.carried_from();

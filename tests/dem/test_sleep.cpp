@@ -221,8 +221,8 @@ TEST(Sleep, TheActiveListAndTheFrozenSetHoldThroughAnImpact) {
 
 // A rebuild that searches only the grains that moved gives the list a full build gives, pair
 // for pair, in the same order and with the same histories, and the frozen set renewed after it
-// (looking only at the active, the moved and their neighbours) is the one a look at every grain
-// gives: every third step of grains falling onto a sleeping bed, through their impact, which
+// (looking only at the active, the moved and their neighbours) and the walls' candidates (looking
+// only at the moved) are those a look at every grain gives: every third step of grains falling onto a sleeping bed, through their impact, which
 // wakes it all.
 TEST(Sleep, APartialRebuildListsAndFreezesWhatAFullOneDoes) {
   World w = bed(560, loose_sleep(), false);
@@ -230,7 +230,7 @@ TEST(Sleep, APartialRebuildListsAndFreezesWhatAFullOneDoes) {
   ASSERT_GT(w.sleep().frozen_count(), 400u);
   RandomStream rng(14);
   drop_grains(w, 6, 22.0, rng);
-  std::size_t partial = 0, compared = 0, frozen_renewed = 0;
+  std::size_t partial = 0, compared = 0, frozen_renewed = 0, candidates_kept = 0;
   for (int s = 0; s < 1800; ++s) {
     w.step();
     if (s % 3) continue;
@@ -251,10 +251,23 @@ TEST(Sleep, APartialRebuildListsAndFreezesWhatAFullOneDoes) {
         << "step " << s;
     ASSERT_EQ(*after_full.active(), *after_part.active()) << "step " << s;
     if (part.last_build_partial()) frozen_renewed = std::max(frozen_renewed, after_part.frozen_count());
+    // The walls' candidates: the moved looked at, against every grain looked at.
+    WallCandidates walls_part = w.wall_candidates(), walls_full = w.wall_candidates();
+    walls_part.build(w.particles(), w.walls(), part.skin(), true, part.last_build_partial() ? &part.moved() : nullptr);
+    walls_full.build(w.particles(), w.walls(), full.skin(), true);
+    ASSERT_EQ(walls_full.of_wall, walls_part.of_wall) << "step " << s;
+    for (std::size_t k = 0; k < walls_full.kept.size(); ++k)
+      for (std::size_t c = 0; c < walls_full.kept[k].size(); ++c) {
+        ASSERT_EQ(walls_full.kept[k][c].touching, walls_part.kept[k][c].touching) << "step " << s;
+        ASSERT_EQ(walls_full.kept[k][c].normal.x, walls_part.kept[k][c].normal.x) << "step " << s;
+      }
+    if (part.last_build_partial())
+      for (const auto& list : walls_part.of_wall) candidates_kept = std::max(candidates_kept, list.size());
     partial += part.partial_builds() - w.neighbors().partial_builds();
     ++compared;
   }
-  EXPECT_GT(frozen_renewed, 400u);  // the partial renewals had a frozen bed to keep
+  EXPECT_GT(frozen_renewed, 400u);   // the partial renewals had a frozen bed to keep
+  EXPECT_GT(candidates_kept, 100u);  // and walls with candidates to keep
   // The fall went through the partial search, the woken bed through the full one.
   EXPECT_GT(partial, compared / 3) << partial << " of " << compared;
   EXPECT_LT(partial, compared) << partial << " of " << compared;
