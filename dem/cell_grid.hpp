@@ -42,6 +42,7 @@ class CellGrid {
   double inv_size_ = 1.0;
   int n_[3] = {1, 1, 1};
   std::vector<std::uint32_t> start_, members_;
+  std::vector<std::uint32_t> cell_;  // scratch of fill: each particle's cell
 };
 
 }  // namespace hscell::dem

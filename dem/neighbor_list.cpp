@@ -68,7 +68,7 @@ void NeighborList::build(const Particles& p, bool partial) {
 
   double rmax = 0.0;
   for (double r : p.radius) rmax = std::max(rmax, r);
-  CellGrid grid;
+  CellGrid& grid = grid_;  // kept: its arrays are not allocated anew each build
   grid.fill(p.x, 2.0 * rmax + skin_);
   const bool moved_only =
       partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old);
@@ -76,10 +76,6 @@ void NeighborList::build(const Particles& p, bool partial) {
   if (moved_only) ++partial_builds_;
   else find_pairs(p, grid);
   last_grid_ = grid.lattice();
-  i_.resize(j_.size());
-  parallel_for(p.size(), [&](std::size_t i) {
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) i_[k] = static_cast<std::uint32_t>(i);
-  });
 
   hist_.resize(j_.size() * width_);
   touch_.resize(j_.size());
@@ -141,10 +137,11 @@ constexpr double kPartialShare = 0.5;
 
 }  // namespace
 
-// start_ and j_ (and carried_from_, with_from) from row(i, part), which appends particle i's
+// start_, j_ and i_ (and carried_from_, with_from) from row(i, part), which appends particle i's
 // partners to part.j (and the index each had in the old list to part.from). On a team the
 // threads make runs of rows, each into its own part; the runs are then laid end to end in order
-// of i, so that the list depends neither on the number of threads nor on who made which run.
+// of i, so that the list depends neither on the number of threads nor on who made which run;
+// each pair's owner is written as its run is laid (one pass over the pairs, not two).
 template <class Row>
 void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
   start_.assign(n + 1, 0);
@@ -159,6 +156,9 @@ void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
     }
     j_.swap(part.j);
     if (with_from) carried_from_.swap(part.from);
+    i_.resize(j_.size());
+    for (std::size_t i = 0; i < n; ++i)
+      std::fill(i_.begin() + start_[i], i_.begin() + start_[i + 1], static_cast<std::uint32_t>(i));
     return;
   }
   // Runs of rows taken in turn by whichever thread is free: in a pour the rows of the surface,
@@ -192,14 +192,19 @@ void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
   }
   run_base_[runs] = base;
   j_.resize(base);
+  i_.resize(base);
   if (with_from) carried_from_.resize(base);
   parallel_for(runs, n, [&](std::size_t r) {
     const RowPart& part = parts_[run_part_[r]];
     const std::uint32_t at = run_at_[r], size = run_base_[r + 1] - run_base_[r];
     std::copy(part.j.begin() + at, part.j.begin() + at + size, j_.begin() + run_base_[r]);
     if (with_from) std::copy(part.from.begin() + at, part.from.begin() + at + size, carried_from_.begin() + run_base_[r]);
-    for (std::size_t i = r * kRowRun, e = std::min(n, (r + 1) * kRowRun); i < e; ++i)
+    std::uint32_t row_begin = run_base_[r];  // start_[i] of the run's first row is the run before's to write
+    for (std::size_t i = r * kRowRun, e = std::min(n, (r + 1) * kRowRun); i < e; ++i) {
       start_[i + 1] = start_[i + 1] - at + run_base_[r];
+      std::fill(i_.begin() + row_begin, i_.begin() + start_[i + 1], static_cast<std::uint32_t>(i));
+      row_begin = start_[i + 1];
+    }
   });
 }
 

@@ -192,6 +192,7 @@ class NeighborList {
   // The lattice of the last build's grid (none after a load): a partial build on the same
   // lattice (CellGrid::Lattice) keeps the order of a row it only removes pairs from.
   std::optional<CellGrid::Lattice> last_grid_;
+  CellGrid grid_;                                    // the last build's (scratch)
   std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
   std::vector<double> cell_r_;                       // positions and radii in cell order
   std::vector<std::uint32_t> moving_before_;         // scratch of find_pairs: moving members before m
