@@ -13,18 +13,6 @@ class CellGrid {
   // than particles (a stray grain far away must not cost memory).
   void fill(const std::vector<Vec3>& x, double cell_size);
 
-  // Where a grid's cells lie: the lower corner of cell (0, 0, 0) and 1 / the cells' width.
-  // Two grids of the same lattice give every point inside both the same cell coordinates (the
-  // counts only clamp, and a grid holds every point it was filled with: a pour's grid grows and
-  // shrinks in height with the batch in the air, over the same cells).
-  struct Lattice {
-    Vec3 origin;
-    double inverse_size = 0.0;
-    bool operator==(const Lattice& o) const {
-      return origin.x == o.origin.x && origin.y == o.origin.y && origin.z == o.origin.z && inverse_size == o.inverse_size;
-    }
-  };
-  Lattice lattice() const { return {lo_, inv_size_}; }
   int nx() const { return n_[0]; }
   int ny() const { return n_[1]; }
   int nz() const { return n_[2]; }

@@ -11,6 +11,7 @@
 namespace hscell::dem {
 
 void NeighborList::permute(const std::vector<std::uint32_t>& order) {
+  cell_key_.clear();  // by index
   if (saved_valid_) return;  // carried by ids: they travel with the particles
   const std::size_t listed = start_.empty() ? 0 : start_.size() - 1;
   std::vector<std::uint32_t> before(order.size());
@@ -35,7 +36,7 @@ void NeighborList::save_history_from(const Particles& p) {
   saved_hist_.clear();
   const std::size_t n = std::min(p.size(), start_.empty() ? 0 : start_.size() - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+    for (std::uint32_t k = start_[i]; k < end_[i]; ++k) {
       if (!touch_[k]) continue;
       std::uint64_t a = p.id[i], b = p.id[j_[k]];
       saved_.push_back({std::min(a, b), std::max(a, b), saved_hist_.size()});
@@ -52,17 +53,6 @@ void NeighborList::build(const Particles& p, bool partial) {
   // permutation, by ids.
   const bool by_index = !saved_valid_ && !permuted_ && !start_.empty() && start_.size() <= p.size() + 1;
   const bool through_permutation = permuted_ && !saved_valid_;
-  OldLists old;
-  if (by_index || through_permutation) {
-    old.start.swap(start_);
-    old.j.swap(j_);
-    old.hist.swap(hist_);
-    old.touch.swap(touch_);
-  } else if (!saved_valid_) {
-    save_history_from(p);
-  }
-  saved_valid_ = false;
-  permuted_ = false;
   ++builds_;
   ++generation_;
 
@@ -70,22 +60,56 @@ void NeighborList::build(const Particles& p, bool partial) {
   for (double r : p.radius) rmax = std::max(rmax, r);
   CellGrid& grid = grid_;  // kept: its arrays are not allocated anew each build
   grid.fill(p.x, 2.0 * rmax + skin_);
+  if (partial) {
+    cell_now_.resize(p.size());
+    parallel_for(p.size(), [&](std::size_t i) {
+      int c[3];
+      grid.coords(p.x[i], c);
+      cell_now_[i] = static_cast<std::uint64_t>(c[0]) | static_cast<std::uint64_t>(c[1]) << 21 | static_cast<std::uint64_t>(c[2]) << 42;
+    });
+  }
   const bool moved_only =
-      partial && by_index && x_at_build_.size() + 1 == old.start.size() && find_pairs_of_moved(p, grid, old);
+      partial && by_index && x_at_build_.size() + 1 == start_.size() && end_.size() == x_at_build_.size() && search_moved(p, grid);
+  // In place when nobody was added and every block has room for its new rows.
+  const bool in_place = moved_only && room_ && p.size() == x_at_build_.size() && edit_in_place(p, grid);
   last_partial_ = moved_only;
   if (moved_only) ++partial_builds_;
-  else find_pairs(p, grid);
-  last_grid_ = grid.lattice();
+  room_ = partial;
+  carried_ = by_index;
+  whole_ = !in_place;
 
-  hist_.resize(j_.size() * width_);
-  touch_.resize(j_.size());
-  if (by_index) {
-    carry_by_index(old, moved_only);
+  if (in_place) {
+    carry(hist_, width_, spare_hist_);
+    carry(touch_, 1, spare_touch_);
   } else {
-    carried_from_.clear();
-    if (through_permutation) carry_through_permutation(old);
-    else carry_by_id(p);
+    OldLists old;
+    if (by_index || through_permutation) {
+      old.start.swap(start_);
+      old.end.swap(end_);
+      old.j.swap(j_);
+      old.hist.swap(hist_);
+      old.touch.swap(touch_);
+    } else if (!saved_valid_) {
+      save_history_from(p);
+    }
+    if (moved_only) rows_of_moved(p, grid, old.view());
+    else find_pairs(p, grid);
+    hist_.clear();
+    hist_.resize(j_.size() * width_);
+    touch_.clear();
+    touch_.resize(j_.size());
+    if (by_index) {
+      carry_by_index(old, moved_only);
+    } else {
+      carried_from_.clear();
+      if (through_permutation) carry_through_permutation(old);
+      else carry_by_id(p);
+    }
   }
+  if (partial) cell_key_.swap(cell_now_);
+  else cell_key_.clear();
+  saved_valid_ = false;
+  permuted_ = false;
   index_before_.clear();
   saved_.clear();
   saved_hist_.clear();
@@ -137,75 +161,96 @@ constexpr double kPartialShare = 0.5;
 
 }  // namespace
 
-// start_, j_ and i_ (and carried_from_, with_from) from row(i, part), which appends particle i's
-// partners to part.j (and the index each had in the old list to part.from). On a team the
-// threads make runs of rows, each into its own part; the runs are then laid end to end in order
-// of i, so that the list depends neither on the number of threads nor on who made which run;
-// each pair's owner is written as its run is laid (one pass over the pairs, not two).
+// start_, end_, j_ and i_ (and carried_from_, with_from) from row(i, part), which appends
+// particle i's partners to part.j (and the index each had in the old list to part.from). On a
+// team the threads make runs of rows, each into its own part; the runs are then laid end to end
+// in order of i, so that the list depends neither on the number of threads nor on who made which
+// run; each pair's owner is written as its run is laid (one pass over the pairs, not two).
 template <class Row>
 void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
   start_.assign(n + 1, 0);
+  end_.resize(n);
   parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
-  if (!worth_a_team(n)) {
-    RowPart& part = parts_[0];
-    part.j.clear();
-    part.from.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      row(i, part);
-      start_[i + 1] = static_cast<std::uint32_t>(part.j.size());
-    }
-    j_.swap(part.j);
-    if (with_from) carried_from_.swap(part.from);
-    i_.resize(j_.size());
-    for (std::size_t i = 0; i < n; ++i)
-      std::fill(i_.begin() + start_[i], i_.begin() + start_[i + 1], static_cast<std::uint32_t>(i));
-    return;
-  }
-  // Runs of rows taken in turn by whichever thread is free: in a pour the rows of the surface,
-  // whose grains moved, cost several times those of the buried pile (split in halves, the thread
-  // with the surface took twice as long on a 40 000-grain pile).
-  const std::size_t runs = (n + kRowRun - 1) / kRowRun;
-  run_part_.resize(runs);
-  run_base_.assign(runs + 1, 0);
-  std::atomic<std::size_t> next{0};
-  parallel_team(n, [&](std::size_t me, std::size_t) {
+  const bool team = worth_a_team(n);
+  const std::size_t run_rows = team ? kRowRun : std::max<std::size_t>(n, 1);
+  const std::size_t runs = (n + run_rows - 1) / run_rows;
+  run_part_.assign(runs, 0);
+  run_at_.assign(runs, 0);
+  // end_[i]: where row i ends in its part, for now.
+  auto make_run = [&](std::size_t r, std::size_t me) {
     RowPart& part = parts_[me];
-    part.j.clear();
-    part.from.clear();
-    for (std::size_t r; (r = next.fetch_add(1, std::memory_order_relaxed)) < runs;) {
-      run_part_[r] = static_cast<std::uint32_t>(me);
-      run_base_[r] = static_cast<std::uint32_t>(part.j.size());  // for now where it begins in its part
-      for (std::size_t i = r * kRowRun, e = std::min(n, (r + 1) * kRowRun); i < e; ++i) {
-        row(i, part);
-        start_[i + 1] = static_cast<std::uint32_t>(part.j.size());  // within the part, for now
-      }
+    run_part_[r] = static_cast<std::uint32_t>(me);
+    run_at_[r] = static_cast<std::uint32_t>(part.j.size());
+    for (std::size_t i = r * run_rows, e = std::min(n, (r + 1) * run_rows); i < e; ++i) {
+      row(i, part);
+      end_[i] = static_cast<std::uint32_t>(part.j.size());
     }
-  });
-  // The runs end to end, in order of i: run r's partners go after those of the runs before it.
-  run_at_.resize(runs);
-  std::uint32_t base = 0;
-  for (std::size_t r = 0; r < runs; ++r) {
-    run_at_[r] = run_base_[r];
-    const std::uint32_t size = start_[std::min(n, (r + 1) * kRowRun)] - run_at_[r];
-    run_base_[r] = base;
-    base += size;
+  };
+  if (!team) {
+    parts_[0].j.clear();
+    parts_[0].from.clear();
+    for (std::size_t r = 0; r < runs; ++r) make_run(r, 0);
+  } else {
+    // Runs of rows taken in turn by whichever thread is free: in a pour the rows of the surface,
+    // whose grains moved, cost several times those of the buried pile (split in halves, the
+    // thread with the surface took twice as long on a 40 000-grain pile).
+    std::atomic<std::size_t> next{0};
+    parallel_team(n, [&](std::size_t me, std::size_t) {
+      parts_[me].j.clear();
+      parts_[me].from.clear();
+      for (std::size_t r; (r = next.fetch_add(1, std::memory_order_relaxed)) < runs;) make_run(r, me);
+    });
   }
-  run_base_[runs] = base;
+  lay_out_rows(n, with_from, run_rows);
+}
+
+namespace {
+
+// The slots a block of rows gets for `used` pairs when room is left: an eighth more, and a few.
+std::uint32_t with_room(std::uint32_t used) { return used + used / 8 + 8; }
+
+}  // namespace
+
+// The rows made by fill_rows, block by block in order of i (each block's rows are one stretch of
+// one part), with room at the end of each block when room_.
+void NeighborList::lay_out_rows(std::size_t n, bool with_from, std::size_t run_rows) {
+  const std::size_t blocks = (n + kBlockRows - 1) / kBlockRows;
+  block_at_.resize(blocks);
+  block_base_.resize(blocks + 1);
+  std::uint32_t base = 0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t b0 = b * kBlockRows, b1 = std::min(n, b0 + kBlockRows);
+    const std::uint32_t at = b0 % run_rows == 0 ? run_at_[b0 / run_rows] : end_[b0 - 1];
+    const std::uint32_t used = end_[b1 - 1] - at;
+    block_at_[b] = at;
+    block_base_[b] = base;
+    base += room_ ? with_room(used) : used;
+  }
+  block_base_[blocks] = base;
   j_.resize(base);
   i_.resize(base);
   if (with_from) carried_from_.resize(base);
-  parallel_for(runs, n, [&](std::size_t r) {
-    const RowPart& part = parts_[run_part_[r]];
-    const std::uint32_t at = run_at_[r], size = run_base_[r + 1] - run_base_[r];
-    std::copy(part.j.begin() + at, part.j.begin() + at + size, j_.begin() + run_base_[r]);
-    if (with_from) std::copy(part.from.begin() + at, part.from.begin() + at + size, carried_from_.begin() + run_base_[r]);
-    std::uint32_t row_begin = run_base_[r];  // start_[i] of the run's first row is the run before's to write
-    for (std::size_t i = r * kRowRun, e = std::min(n, (r + 1) * kRowRun); i < e; ++i) {
-      start_[i + 1] = start_[i + 1] - at + run_base_[r];
-      std::fill(i_.begin() + row_begin, i_.begin() + start_[i + 1], static_cast<std::uint32_t>(i));
-      row_begin = start_[i + 1];
+  parallel_for(blocks, n, [&](std::size_t b) {
+    const std::size_t b0 = b * kBlockRows, b1 = std::min(n, b0 + kBlockRows);
+    const RowPart& part = parts_[run_part_[b0 / run_rows]];
+    const std::uint32_t at = block_at_[b], used = end_[b1 - 1] - at, first = block_base_[b], last = block_base_[b + 1];
+    std::copy(part.j.begin() + at, part.j.begin() + at + used, j_.begin() + first);
+    std::fill(j_.begin() + first + used, j_.begin() + last, kFree);
+    if (with_from) {
+      std::copy(part.from.begin() + at, part.from.begin() + at + used, carried_from_.begin() + first);
+      std::fill(carried_from_.begin() + first + used, carried_from_.begin() + last, kNotCarried);
     }
+    std::uint32_t row_begin = first;
+    for (std::size_t i = b0; i < b1; ++i) {
+      start_[i] = row_begin;
+      const std::uint32_t row_end = end_[i] - at + first;
+      std::fill(i_.begin() + row_begin, i_.begin() + row_end, static_cast<std::uint32_t>(i));
+      end_[i] = row_end;
+      row_begin = row_end;
+    }
+    std::fill(i_.begin() + row_begin, i_.begin() + last, kFree);
   });
+  start_[n] = base;
 }
 
 // The grid's members' positions and radii, and how many moving ones come before each, in cell
@@ -292,61 +337,151 @@ void NeighborList::find_pairs_with_a_moved(const Particles& p, const CellGrid& g
     for (const auto& f : parts_[t].found) found_partner_[found_start_[f.first + 1]++] = f.second;
 }
 
-// The same list from the last one: a pair of two particles that have not moved since (bit for
-// bit: asleep, or fixed) is there as it was; only the moved ones are searched for partners. The
-// order within each row is then find_pairs' walk in this grid: a row that gained a pair is put
-// in that order, and so is every row when the grid has shifted since (the lower corner of the
-// particles' box did, or the cells' size); a row that only kept pairs on the same lattice of
-// cells (only the height changed, with a batch in the air) has the order it had. Each pair's index in
-// the old list goes to carried_from_. False, and nothing done, when too many have moved for this
-// to pay.
-bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old) {
-  const std::size_t n = p.size(), n_old = old.start.size() - 1;
+// Which particles have moved since the last build (bit for bit: asleep, or fixed, have not), and
+// found_partner_: every pair with one of them. False, and nothing searched, when too many have
+// moved for a partial build to pay.
+bool NeighborList::search_moved(const Particles& p, const CellGrid& grid) {
+  const std::size_t n = p.size(), n_old = x_at_build_.size();
   moved_.resize(n);
   parallel_for(n, [&](std::size_t i) {
     if (i >= n_old) return void(moved_[i] = 1);
     const Vec3 a = p.x[i], b = x_at_build_[i];
     moved_[i] = !(a.x == b.x && a.y == b.y && a.z == b.z);
   });
+  recelled_.resize(n);
+  parallel_for(n, [&](std::size_t i) { recelled_[i] = i >= cell_key_.size() || cell_key_[i] != cell_now_[i]; });
   parallel_select(n, moved_list_, [&](std::size_t m) { return moved_[m] != 0; });
   if (static_cast<double>(moved_list_.size()) > kPartialShare * static_cast<double>(n)) return false;
-
   find_pairs_with_a_moved(p, grid);
+  return true;
+}
 
-  const bool same_grid = last_grid_ && *last_grid_ == grid.lattice();
+// Row i of the list from `old` (the last build's) and what search_moved found: a pair of two
+// particles that have not moved since is there as it was. The order within the row is then
+// find_pairs' walk in this grid (by the cells of owner and partner, then the partner's index): a
+// row that gained a pair is put in that order, and so is one whose owner or a partner is in
+// another cell than at the last build (the grid's corner moves with the particles' box); a row
+// that only kept pairs among grains in the same cells has the order it had. Each pair's slot in
+// the old list goes to part.from.
+void NeighborList::moved_row(const Particles& p, const CellGrid& grid, const RowsView& old, std::size_t i,
+                             RowPart& part) const {
+  std::vector<std::uint32_t>& out = part.j;
+  std::vector<std::uint32_t>& from = part.from;
+  const std::size_t row_begin = out.size();
+  bool rerank = recelled_[i] != 0;
+  if (!moved_[i])
+    for (std::uint32_t o = old.start[i]; o < old.end[i]; ++o) {
+      const std::uint32_t j = old.j[o];
+      if (moved_[j]) continue;
+      out.push_back(j), from.push_back(o);
+      rerank = rerank || recelled_[j];
+    }
+  rerank = rerank || found_start_[i] < found_start_[i + 1];
+  for (std::uint32_t f = found_start_[i]; f < found_start_[i + 1]; ++f) {
+    out.push_back(found_partner_[f]);
+    from.push_back(old.index_of(i, found_partner_[f]));
+  }
+  if (!rerank) return;
   // Where b's cell comes in find_pairs' walk over the 27 cells around a's (dz, then dy, then dx):
   // with the members of a cell in index order, (rank, j) is the order of a row's pairs.
-  auto walk_rank = [&](const int a[3], std::uint32_t j) {
+  int ci[3];
+  grid.coords(p.x[i], ci);
+  auto walk_rank = [&](std::uint32_t j) {
     int b[3];
     grid.coords(p.x[j], b);
-    return ((b[2] - a[2] + 1) * 3 + (b[1] - a[1] + 1)) * 3 + (b[0] - a[0] + 1);
+    return ((b[2] - ci[2] + 1) * 3 + (b[1] - ci[1] + 1)) * 3 + (b[0] - ci[0] + 1);
   };
-  fill_rows(n, true, [&](std::size_t i, RowPart& part) {
-    std::vector<std::uint32_t>& out = part.j;
-    std::vector<std::uint32_t>& from = part.from;
-    const std::size_t row_begin = out.size();
-    if (!moved_[i])
-      for (std::uint32_t o = old.start[i]; o < old.start[i + 1]; ++o)
-        if (!moved_[old.j[o]]) out.push_back(old.j[o]), from.push_back(o);
-    const bool gained = found_start_[i] < found_start_[i + 1];
-    for (std::uint32_t f = found_start_[i]; f < found_start_[i + 1]; ++f) {
-      out.push_back(found_partner_[f]);
-      from.push_back(old.index_of(i, found_partner_[f]));
+  std::vector<RankedPair>& row = part.row;
+  row.clear();
+  bool in_order = true;
+  for (std::size_t k = row_begin; k < out.size(); ++k) {
+    row.push_back({walk_rank(out[k]), out[k], from[k]});
+    in_order = in_order && (row.size() < 2 || row[row.size() - 2] < row.back());
+  }
+  if (!in_order) {
+    std::sort(row.begin(), row.end());
+    for (std::size_t k = 0; k < row.size(); ++k) out[row_begin + k] = row[k].j, from[row_begin + k] = row[k].from;
+  }
+}
+
+// Every row anew from the old list (moved_row), laid out whole.
+void NeighborList::rows_of_moved(const Particles& p, const CellGrid& grid, const RowsView& old) {
+  fill_rows(p.size(), true, [&](std::size_t i, RowPart& part) { moved_row(p, grid, old, i, part); });
+}
+
+// Only the blocks whose rows change, rewritten where they are (with the same particles): the rows
+// of the moved and of those in another cell now, those that gain a pair and those that held a
+// moved partner or one in another cell (found through the reverse index, still the last build's). Each block's new rows are made by
+// whichever thread is free; false, and nothing written, when a block has no room for them.
+bool NeighborList::edit_in_place(const Particles& p, const CellGrid& grid) {
+  const std::size_t n = p.size();
+  const RowsView now{start_.data(), end_.data(), j_.data(), n};
+  dirty_.assign(n, 0);
+  auto mark = [&](std::uint32_t i) { std::atomic_ref<std::uint8_t>(dirty_[i]).store(1, std::memory_order_relaxed); };
+  parallel_for(moved_list_.size(), [&](std::size_t a) {
+    const std::uint32_t m = moved_list_[a];
+    mark(m);
+    for (std::uint32_t r = rstart_[m]; r < rstart_[m + 1]; ++r) mark(i_[rpair_[r]]);
+  });
+  parallel_for(n, [&](std::size_t i) {
+    if (found_start_[i] < found_start_[i + 1]) mark(static_cast<std::uint32_t>(i));
+    if (!recelled_[i]) return;
+    mark(static_cast<std::uint32_t>(i));
+    for (std::uint32_t r = rstart_[i]; r < rstart_[i + 1]; ++r) mark(i_[rpair_[r]]);
+  });
+  const std::size_t blocks = (n + kBlockRows - 1) / kBlockRows;
+  parallel_select(blocks, dirty_blocks_, [&](std::size_t b) {
+    for (std::size_t i = b * kBlockRows, e = std::min(n, i + kBlockRows); i < e; ++i)
+      if (dirty_[i]) return true;
+    return false;
+  });
+  const std::size_t m = dirty_blocks_.size();
+  dirty_part_.resize(m);
+  dirty_at_.resize(m);
+  row_end_.resize(n);
+  parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
+  std::atomic<std::size_t> next{0};
+  parallel_team(m * kBlockRows, [&](std::size_t me, std::size_t) {
+    RowPart& part = parts_[me];
+    part.j.clear();
+    part.from.clear();
+    for (std::size_t d; (d = next.fetch_add(1, std::memory_order_relaxed)) < m;) {
+      dirty_part_[d] = static_cast<std::uint32_t>(me);
+      dirty_at_[d] = static_cast<std::uint32_t>(part.j.size());
+      for (std::size_t i = dirty_blocks_[d] * kBlockRows, e = std::min(n, i + kBlockRows); i < e; ++i) {
+        moved_row(p, grid, now, i, part);
+        row_end_[i] = static_cast<std::uint32_t>(part.j.size());
+      }
     }
-    if (same_grid && !gained) return;
-    int ci[3];
-    grid.coords(p.x[i], ci);
-    std::vector<RankedPair>& row = part.row;
-    row.clear();
-    bool in_order = true;
-    for (std::size_t k = row_begin; k < out.size(); ++k) {
-      row.push_back({walk_rank(ci, out[k]), out[k], from[k]});
-      in_order = in_order && (row.size() < 2 || row[row.size() - 2] < row.back());
+  });
+  dirty_first_.resize(m);
+  dirty_end_.resize(m);
+  for (std::size_t d = 0; d < m; ++d) {
+    const std::size_t b0 = dirty_blocks_[d] * kBlockRows, b1 = std::min(n, b0 + kBlockRows);
+    dirty_first_[d] = start_[b0];
+    dirty_end_[d] = start_[b1];  // the next block's first slot (start_[n]: the end)
+    if (row_end_[b1 - 1] - dirty_at_[d] > dirty_end_[d] - dirty_first_[d]) return false;
+  }
+  carried_from_.resize(j_.size());
+  rewritten_.resize(m);
+  parallel_for(m, m * kBlockRows, [&](std::size_t d) {
+    const std::size_t b0 = dirty_blocks_[d] * kBlockRows, b1 = std::min(n, b0 + kBlockRows);
+    const RowPart& part = parts_[dirty_part_[d]];
+    const std::uint32_t at = dirty_at_[d], used = row_end_[b1 - 1] - at, first = dirty_first_[d], last = dirty_end_[d];
+    std::copy(part.j.begin() + at, part.j.begin() + at + used, j_.begin() + first);
+    std::fill(j_.begin() + first + used, j_.begin() + last, kFree);
+    std::copy(part.from.begin() + at, part.from.begin() + at + used, carried_from_.begin() + first);
+    std::fill(carried_from_.begin() + first + used, carried_from_.begin() + last, kNotCarried);
+    std::uint32_t row_begin = first;
+    for (std::size_t i = b0; i < b1; ++i) {
+      start_[i] = row_begin;
+      const std::uint32_t row_end = row_end_[i] - at + first;
+      std::fill(i_.begin() + row_begin, i_.begin() + row_end, static_cast<std::uint32_t>(i));
+      end_[i] = row_end;
+      row_begin = row_end;
     }
-    if (!in_order) {
-      std::sort(row.begin(), row.end());
-      for (std::size_t k = 0; k < row.size(); ++k) out[row_begin + k] = row[k].j, from[row_begin + k] = row[k].from;
-    }
+    std::fill(i_.begin() + row_begin, i_.begin() + last, kFree);
+    rewritten_[d] = {first, last};
   });
   return true;
 }
@@ -355,11 +490,12 @@ bool NeighborList::find_pairs_of_moved(const Particles& p, const CellGrid& grid,
 // when a partial build found it there (origins_known), else searched for. Every pair is written:
 // copied whole, since a pair that does not touch has a zero history (each step clears it).
 void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
-  carried_from_.resize(j_.size());
-  if (!origins_known)
+  if (!origins_known) {
+    carried_from_.assign(j_.size(), kNotCarried);  // free slots too
     parallel_for(start_.size() - 1, [&](std::size_t i) {
-      for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) carried_from_[k] = old.index_of(i, j_[k]);
+      for (std::uint32_t k = start_[i]; k < end_[i]; ++k) carried_from_[k] = old.index_of(i, j_[k]);
     });
+  }
   const std::size_t old_pairs = old.touch.size();
   copy_carried(carried_from_.data(), j_.size(), old.hist.data(), old_pairs, hist_.data(), width_);
   copy_carried(carried_from_.data(), j_.size(), old.touch.data(), old_pairs, touch_.data(), 1);
@@ -370,7 +506,7 @@ void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
 void NeighborList::carry_by_id(const Particles& p) {
   const std::size_t w = width_;
   parallel_for(p.size(), [&](std::size_t i) {
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+    for (std::uint32_t k = start_[i]; k < end_[i]; ++k) {
       std::uint64_t a = p.id[i], b = p.id[j_[k]];
       bool flip = a > b;
       SavedContact key{flip ? b : a, flip ? a : b, 0};
@@ -395,7 +531,7 @@ void NeighborList::carry_through_permutation(const OldLists& old) {
   const std::size_t known = index_before_.size();
   parallel_for(start_.size() - 1, [&](std::size_t i) {
     const std::uint32_t a = i < known ? index_before_[i] : kNotCarried;
-    for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) {
+    for (std::uint32_t k = start_[i]; k < end_[i]; ++k) {
       const std::uint32_t j = j_[k];
       const std::uint32_t b = j < known ? index_before_[j] : kNotCarried;
       const bool both = a != kNotCarried && b != kNotCarried;
@@ -416,14 +552,16 @@ void NeighborList::carry_through_permutation(const OldLists& old) {
 // second's, ..., so the index is the same on any number of threads.
 void NeighborList::build_reverse_index(std::size_t n) {
   rstart_.assign(n + 1, 0);
-  rpair_.resize(j_.size());
   parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
   if (!worth_a_team(n)) {
-    for (std::uint32_t j : j_) ++rstart_[j + 1];
+    for (std::uint32_t j : j_)
+      if (j != kFree) ++rstart_[j + 1];
     for (std::size_t i = 0; i < n; ++i) rstart_[i + 1] += rstart_[i];
+    rpair_.resize(rstart_[n]);
     std::vector<std::uint32_t>& fill = parts_[0].slot;
     fill.assign(rstart_.begin(), rstart_.end() - 1);
-    for (std::uint32_t k = 0; k < j_.size(); ++k) rpair_[fill[j_[k]]++] = k;
+    for (std::uint32_t k = 0; k < j_.size(); ++k)
+      if (j_[k] != kFree) rpair_[fill[j_[k]]++] = k;
     return;
   }
   const std::size_t pairs = j_.size();
@@ -432,7 +570,8 @@ void NeighborList::build_reverse_index(std::size_t n) {
     if (me == 0) teams = team;
     std::vector<std::uint32_t>& count = parts_[me].slot;
     count.assign(n, 0);
-    for (std::size_t k = pairs * me / team, e = pairs * (me + 1) / team; k < e; ++k) ++count[j_[k]];
+    for (std::size_t k = pairs * me / team, e = pairs * (me + 1) / team; k < e; ++k)
+      if (j_[k] != kFree) ++count[j_[k]];
   });
   parallel_for(n, [&](std::size_t j) {
     std::uint32_t before = 0;
@@ -444,10 +583,11 @@ void NeighborList::build_reverse_index(std::size_t n) {
     rstart_[j + 1] = before;
   });
   for (std::size_t i = 0; i < n; ++i) rstart_[i + 1] += rstart_[i];
+  rpair_.resize(rstart_[n]);
   parallel_for(teams, n, [&](std::size_t t) {
     std::vector<std::uint32_t>& slot = parts_[t].slot;
     for (std::size_t k = pairs * t / teams, e = pairs * (t + 1) / teams; k < e; ++k)
-      rpair_[rstart_[j_[k]] + slot[j_[k]]++] = static_cast<std::uint32_t>(k);
+      if (j_[k] != kFree) rpair_[rstart_[j_[k]] + slot[j_[k]]++] = static_cast<std::uint32_t>(k);
   });
 }
 
@@ -478,18 +618,30 @@ void NeighborList::load(BinaryReader& in) {
   builds_ = in.pod<std::uint64_t>();
   ++generation_;
   last_partial_ = false;
-  last_grid_.reset();
+  cell_key_.clear();
   saved_valid_ = false;
   permuted_ = false;
   index_before_.clear();
   const std::size_t n = x_at_build_.size();
   if (start_.size() != n + 1 || rstart_.size() != n + 1 || i_.size() != j_.size() || hist_.size() != j_.size() * width_ ||
-      touch_.size() != j_.size() || rpair_.size() != j_.size() || (n && start_[n] != j_.size()))
+      touch_.size() != j_.size() || rpair_.size() > j_.size() || (n && start_[n] != j_.size()))
     in.fail("inconsistent neighbour list");
-  for (std::uint32_t j : j_)
-    if (j >= n) in.fail("neighbour index out of range");
+  for (std::size_t i = 0; i < n; ++i)
+    if (start_[i] > start_[i + 1]) in.fail("inconsistent neighbour list");
+  for (std::size_t k = 0; k < j_.size(); ++k)
+    if ((j_[k] >= n || i_[k] >= n) && !(j_[k] == kFree && i_[k] == kFree)) in.fail("neighbour index out of range");
   for (std::uint32_t k : rpair_)
-    if (k >= j_.size()) in.fail("neighbour index out of range");
+    if (k >= j_.size() || j_[k] == kFree) in.fail("neighbour index out of range");
+  // Each row ends where the next begins, or at its block's free slots.
+  end_.resize(n);
+  parallel_for(n, [&](std::size_t i) {
+    std::uint32_t e = start_[i];
+    while (e < start_[i + 1] && i_[e] == i) ++e;
+    end_[i] = e;
+  });
+  carried_ = false;
+  whole_ = true;
+  room_ = false;
 }
 
 std::vector<std::uint32_t> NeighborList::cell_order(const Particles& p) const {

@@ -5,9 +5,11 @@
 // owner's old row), sorting and removal of particles (through the indices they had, permute()).
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "dem/carry.hpp"
 #include "dem/cell_grid.hpp"
 #include "dem/particles.hpp"
 
@@ -48,8 +50,17 @@ class NeighborList {
   // build makes, pair for pair and in the same order (so the forces are summed alike). Above
   // kParallelMin particles the searches run on the threads OpenMP has, each over a run of rows
   // laid end to end after: the list is the same on any number of threads.
+  //
+  // The rows lie in index order, in blocks of kBlockRows particles. With `partial` each block
+  // ends in free slots, room for its rows to grow: a partial build then rewrites in place only
+  // the blocks whose rows changed, and every other pair keeps its slot and its data (a buried
+  // pile's pairs are not copied at each build). A free slot has owner and partner kFree, no
+  // touch, zero history; it lies in no row.
   void build(const Particles& p, bool partial = false);
 
+  static constexpr std::size_t kBlockRows = 64;
+  static constexpr std::uint32_t kFree = 0xffffffffu;
+  // Slots, free ones included: the size of every per-pair array.
   std::size_t pairs() const { return j_.size(); }
   // The positions the list was built with (rebuild tests measure displacements from them).
   const std::vector<Vec3>& positions_at_build() const { return x_at_build_; }
@@ -66,8 +77,10 @@ class NeighborList {
 
   // Pairs of particle i are k in [begin(i), end(i)), partner j_[k].
   std::uint32_t begin(std::size_t i) const { return start_[i]; }
-  std::uint32_t end(std::size_t i) const { return start_[i + 1]; }
-  const std::vector<std::uint32_t>& offsets() const { return start_; }  // begin(i) for i = 0..n
+  std::uint32_t end(std::size_t i) const { return end_[i]; }
+  // begin(i) for i = 0..n, increasing (begin(n) = pairs()): where each row's share of the slots
+  // begins, for splitting rows by their cost.
+  const std::vector<std::uint32_t>& offsets() const { return start_; }
   const std::vector<std::uint32_t>& partner() const { return j_; }
   // The particle whose list holds pair k (the inverse of begin/end).
   const std::vector<std::uint32_t>& owner() const { return i_; }
@@ -92,10 +105,17 @@ class NeighborList {
   // the tangential displacement u.
   std::vector<Vec3>& history() { return hist_; }
   const std::vector<Vec3>& history() const { return hist_; }
-  // For each pair of the last build, the index it had in the list before, or kNotCarried; empty
-  // when the last build followed a permutation (histories were then carried through it).
+  // Whether the last build had the indices of the one before, so that other per-pair arrays can
+  // follow it with carry() (not after a permutation: histories were then carried through it).
   static constexpr std::uint32_t kNotCarried = 0xffffffffu;
-  const std::vector<std::uint32_t>& carried_from() const { return carried_from_; }
+  bool carried() const { return carried_; }
+  // Makes a per-pair array of the list before the last build (w values per pair) follow it as the
+  // list's own histories did, zero for new pairs and free slots: when the list was laid out anew,
+  // into `spare`, then swapped in; when it was edited in place, only the blocks it rewrote.
+  template <class T>
+  void carry(std::vector<T>& a, std::size_t w, std::vector<T>& spare) const;
+  // Whether the last build edited the list in place (only some blocks rewritten).
+  bool edited_in_place() const { return carried_ && !whole_; }
   std::vector<std::uint8_t>& touching() { return touch_; }
   const std::vector<std::uint8_t>& touching() const { return touch_; }
 
@@ -125,19 +145,26 @@ class NeighborList {
   };
   void save_history_from(const Particles& p);
   // The stages of build().
-  struct OldLists {
-    std::vector<std::uint32_t> start, j;
-    std::vector<Vec3> hist;
-    std::vector<std::uint8_t> touch;
-    // Where pair (i, j) was in these lists, or kNotCarried (i may be new since).
-    std::uint32_t index_of(std::size_t i, std::uint32_t j) const {
-      if (i + 1 < start.size())
-        for (std::uint32_t o = start[i]; o < start[i + 1]; ++o)
-          if (this->j[o] == j) return o;
+  // The rows of a list, to build the next one from.
+  struct RowsView {
+    const std::uint32_t *start, *end, *j;
+    std::size_t n;
+    // Where pair (i, q) is in these rows, or kNotCarried (i may be new since).
+    std::uint32_t index_of(std::size_t i, std::uint32_t q) const {
+      if (i < n)
+        for (std::uint32_t o = start[i]; o < end[i]; ++o)
+          if (j[o] == q) return o;
       return kNotCarried;
     }
   };
-  // A pair of a row in find_pairs_of_moved, ordered as find_pairs' walk lists them.
+  struct OldLists {
+    std::vector<std::uint32_t> start, end, j;
+    std::vector<Vec3> hist;
+    std::vector<std::uint8_t> touch;
+    RowsView view() const { return {start.data(), end.data(), j.data(), end.size()}; }
+    std::uint32_t index_of(std::size_t i, std::uint32_t q) const { return view().index_of(i, q); }
+  };
+  // A pair of a row in moved_row, ordered as find_pairs' walk lists them.
   struct RankedPair {
     int rank;                 // where the partner's cell comes in the walk
     std::uint32_t j, from;    // partner, index in the old list
@@ -146,18 +173,22 @@ class NeighborList {
   // Per thread of a build: the rows it made, and its scratch.
   struct RowPart {
     std::vector<std::uint32_t> j;                   // its rows' partners, end to end
-    std::vector<std::uint32_t> from;                // find_pairs_of_moved: their indices in the old list
+    std::vector<std::uint32_t> from;                // moved_row: their slots in the old list
     std::vector<std::uint32_t> run;                 // the searches: a run's partners
-    std::vector<RankedPair> row;                    // find_pairs_of_moved: a row
+    std::vector<RankedPair> row;                    // moved_row: a row
     std::vector<std::uint32_t> slot;                // build_reverse_index: its pairs per partner
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // find_pairs_of_moved: its pairs
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // find_pairs_with_a_moved: its pairs
   };
   template <class Row>
   void fill_rows(std::size_t n, bool with_from, Row&& row);
+  void lay_out_rows(std::size_t n, bool with_from, std::size_t run_rows);
   void lay_out_in_cell_order(const Particles& p, const CellGrid& grid);
   void find_pairs(const Particles& p, const CellGrid& grid);
   void find_pairs_with_a_moved(const Particles& p, const CellGrid& grid);
-  bool find_pairs_of_moved(const Particles& p, const CellGrid& grid, const OldLists& old);
+  bool search_moved(const Particles& p, const CellGrid& grid);
+  void moved_row(const Particles& p, const CellGrid& grid, const RowsView& old, std::size_t i, RowPart& part) const;
+  void rows_of_moved(const Particles& p, const CellGrid& grid, const RowsView& old);
+  bool edit_in_place(const Particles& p, const CellGrid& grid);
   void carry_by_index(const OldLists& old, bool origins_known);
   void carry_by_id(const Particles& p);
   void carry_through_permutation(const OldLists& old);
@@ -165,10 +196,15 @@ class NeighborList {
 
   double skin_;
   std::size_t width_;
-  std::vector<std::uint32_t> start_, i_, j_, rstart_, rpair_;
+  std::vector<std::uint32_t> start_, end_, i_, j_, rstart_, rpair_;
   std::vector<Vec3> hist_;
   std::vector<std::uint8_t> touch_;
+  // For each slot the last build wrote, the slot its pair had before, or kNotCarried; whole_:
+  // every slot was written, else only those in the blocks rewritten_ (slot ranges).
   std::vector<std::uint32_t> carried_from_;
+  bool carried_ = false, whole_ = true;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> rewritten_;
+  bool room_ = false;  // the last build left room in each block (built with `partial`)
   std::vector<Vec3> x_at_build_;
   std::vector<SavedContact> saved_;
   std::vector<Vec3> saved_hist_;
@@ -184,14 +220,26 @@ class NeighborList {
   // fill_rows on a team: rows in runs of kRowRun, each made by some thread (run_part_), at
   // run_at_ in its part, to go at run_base_ in the list.
   static constexpr std::size_t kRowRun = 1024;
-  std::vector<std::uint32_t> run_part_, run_at_, run_base_;
+  static_assert(kRowRun % kBlockRows == 0, "a run of rows is whole blocks");
+  std::vector<std::uint32_t> run_part_, run_at_;
+  // lay_out_rows: where each block's rows begin in their part, and in the list.
+  std::vector<std::uint32_t> block_at_, block_base_;
+  // edit_in_place: rows that change, the blocks that hold them, where each such block's new rows
+  // are (part, place in it), its slots [first, end), and each row's end in its part.
+  std::vector<std::uint8_t> dirty_;
+  std::vector<std::uint32_t> dirty_blocks_, dirty_part_, dirty_at_, dirty_first_, dirty_end_, row_end_;
+  std::vector<Vec3> spare_hist_;
+  std::vector<std::uint8_t> spare_touch_;
   std::vector<std::uint8_t> moved_;                            // scratch of a partial build
   std::vector<std::uint32_t> moved_list_;                      // scratch: the moved, in index order
   std::vector<std::uint32_t> found_partner_;                   // scratch: the pairs with a moved member,
   std::vector<std::uint32_t> found_start_;                     // by owner (owner i's at found_start_[i])
-  // The lattice of the last build's grid (none after a load): a partial build on the same
-  // lattice (CellGrid::Lattice) keeps the order of a row it only removes pairs from.
-  std::optional<CellGrid::Lattice> last_grid_;
+  // Each particle's cell at the last build (built with `partial`; none after a load or a
+  // permutation) and at this one, packed: a partial build keeps the order of a row it only
+  // removes pairs from unless the row's owner or a partner is in another cell now (the grid's
+  // corner moved with the particles' box), recelled_.
+  std::vector<std::uint64_t> cell_key_, cell_now_;
+  std::vector<std::uint8_t> recelled_;
   CellGrid grid_;                                    // the last build's (scratch)
   std::vector<Vec3> cell_x_;                         // scratch of find_pairs: the grid's members'
   std::vector<double> cell_r_;                       // positions and radii in cell order
@@ -199,5 +247,30 @@ class NeighborList {
                                                      // (member m is fixed when it adds none)
   std::vector<std::uint8_t> cell_moved_;             // scratch of a partial build: moved_ in cell order
 };
+
+template <class T>
+void NeighborList::carry(std::vector<T>& a, std::size_t w, std::vector<T>& spare) const {
+  const std::size_t slots = j_.size();
+  if (whole_) {
+    spare.resize(slots * w);
+    copy_carried(carried_from_.data(), slots, a.data(), w ? a.size() / w : 0, spare.data(), w);
+    a.swap(spare);
+    return;
+  }
+  if (a.size() != slots * w) throw std::logic_error("NeighborList::carry: an array not of the list before");
+  // Each rewritten block from a copy of itself: its pairs were in it before.
+  const std::size_t m = rewritten_.size();
+  parallel_team(m * kBlockRows, [&](std::size_t me, std::size_t team) {
+    std::vector<T> before;
+    for (std::size_t r = m * me / team, e = m * (me + 1) / team; r < e; ++r) {
+      const std::uint32_t s = rewritten_[r].first, t = rewritten_[r].second;
+      before.assign(a.begin() + static_cast<std::ptrdiff_t>(w * s), a.begin() + static_cast<std::ptrdiff_t>(w * t));
+      for (std::uint32_t k = s; k < t; ++k) {
+        const std::uint32_t o = carried_from_[k];
+        for (std::size_t c = 0; c < w; ++c) a[w * k + c] = o == kNotCarried ? T{} : before[w * (o - s) + c];
+      }
+    }
+  });
+}
 
 }  // namespace hscell::dem

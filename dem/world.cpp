@@ -1,5 +1,4 @@
 #include "dem/world.hpp"
-#include "dem/carry.hpp"
 #include "dem/parallel.hpp"
 
 #include <algorithm>
@@ -75,24 +74,16 @@ void World::rebuild_neighbors() {
   // With the same indices as before, frozen grains stay frozen across the rebuild: their pair
   // and wall forces follow them into the new lists. After a permutation everything is computed
   // once more.
-  const bool carried = sleep_.enabled() && !nl_.carried_from().empty();
+  const bool carried = sleep_.enabled() && nl_.carried();
   wall_candidates_.build(p_, walls_, cfg_.skin, carried, nl_.last_build_partial() ? &nl_.moved() : nullptr);
   if (!sleep_.enabled()) return;
   if (!carried) return sleep_.thaw_all();
-  const auto& from = nl_.carried_from();
-  const bool rolling = !pair_buf_.roll.empty();
-  // Into the buffers of the build before last (every pair is written: no need to clear them).
-  PairForceBuffer& next = carried_pair_buf_;
-  next.force.resize(from.size());
-  next.torque.resize(from.size());
-  next.roll.resize(rolling ? from.size() : 0);
-  const std::size_t old_pairs = pair_buf_.force.size();
-  copy_carried(from.data(), from.size(), pair_buf_.force.data(), old_pairs, next.force.data(), 1);
-  copy_carried(from.data(), from.size(), pair_buf_.torque.data(), old_pairs, next.torque.data(), 1);
-  if (rolling) copy_carried(from.data(), from.size(), pair_buf_.roll.data(), old_pairs, next.roll.data(), 1);
-  pair_buf_.force.swap(next.force);
-  pair_buf_.torque.swap(next.torque);
-  pair_buf_.roll.swap(next.roll);
+  // As the list's own histories: laid out anew, into the buffers of the build before last (every
+  // pair is written: no need to clear them); edited in place, only the blocks it rewrote.
+  PairForceBuffer& spare = carried_pair_buf_;
+  nl_.carry(pair_buf_.force, 1, spare.force);
+  nl_.carry(pair_buf_.torque, 1, spare.torque);
+  if (!pair_buf_.roll.empty()) nl_.carry(pair_buf_.roll, 1, spare.roll);
   sleep_.renew(p_, nl_);
 }
 

@@ -216,7 +216,7 @@ TEST(NeighborList, HistoryCarriedThroughPermutationsEqualsHistoryCarriedById) {
   through.build(p);
   by_id.build(p);
   ASSERT_EQ(through.partner(), by_id.partner());
-  EXPECT_TRUE(through.carried_from().empty());  // the pair forces are not carried: all computed anew
+  EXPECT_FALSE(through.carried());  // the pair forces are not carried: all computed anew
   std::size_t carried = 0, nonzero = 0;
   for (std::size_t k = 0; k < by_id.pairs(); ++k) {
     ASSERT_EQ(through.touching()[k], by_id.touching()[k]) << k;

@@ -9,6 +9,7 @@
 #include "dem/random_stream.hpp"
 #include "dem/world.hpp"
 #include "box_walls.hpp"
+#include "listed_pairs.hpp"
 #include "pour_runner.hpp"
 
 using namespace hscell::dem;
@@ -220,32 +221,30 @@ TEST(Sleep, TheActiveListAndTheFrozenSetHoldThroughAnImpact) {
 }
 
 // A rebuild that searches only the grains that moved gives the list a full build gives, pair
-// for pair, in the same order and with the same histories, and the frozen set renewed after it
-// (looking only at the active, the moved and their neighbours) and the walls' candidates (looking
-// only at the moved) are those a look at every grain gives: every third step of grains falling onto a sleeping bed, through their impact, which
-// wakes it all.
+// for pair, in the same order and with the same histories, whether it rewrites the list or
+// edits it in place; the frozen set renewed after it (looking only at the active, the moved and
+// their neighbours) and the walls' candidates (looking only at the moved) are those a look at
+// every grain gives: every third step of grains falling onto a sleeping bed, through their
+// impact, which wakes it all.
 TEST(Sleep, APartialRebuildListsAndFreezesWhatAFullOneDoes) {
   World w = bed(560, loose_sleep(), false);
   for (int s = 0; s < 12000; ++s) w.step();
   ASSERT_GT(w.sleep().frozen_count(), 400u);
   RandomStream rng(14);
   drop_grains(w, 6, 22.0, rng);
-  std::size_t partial = 0, compared = 0, frozen_renewed = 0, candidates_kept = 0;
+  std::size_t partial = 0, compared = 0, frozen_renewed = 0, candidates_kept = 0, in_place = 0;
   for (int s = 0; s < 1800; ++s) {
     w.step();
     if (s % 3) continue;
     NeighborList full = w.neighbors(), part = w.neighbors();
     full.build(w.particles(), false);
     part.build(w.particles(), true);
-    ASSERT_EQ(full.offsets(), part.offsets()) << "step " << s;
-    ASSERT_EQ(full.partner(), part.partner()) << "step " << s;
-    ASSERT_EQ(full.touching(), part.touching()) << "step " << s;
-    ASSERT_EQ(full.carried_from(), part.carried_from()) << "step " << s;
-    for (std::size_t k = 0; k < full.history().size(); ++k) ASSERT_EQ(full.history()[k].x, part.history()[k].x) << k;
+    const std::size_t n = w.particles().size();
+    ASSERT_TRUE(hscell::dem::testing::listed_pairs(full, n) == hscell::dem::testing::listed_pairs(part, n)) << "step " << s;
+    in_place += part.edited_in_place();
     Sleep after_part = w.sleep(), after_full = w.sleep();
     after_part.renew(w.particles(), part);
     after_full.renew(w.particles(), full);
-    const std::size_t n = w.particles().size();
     ASSERT_EQ(std::vector<std::uint8_t>(after_full.frozen(), after_full.frozen() + n),
               std::vector<std::uint8_t>(after_part.frozen(), after_part.frozen() + n))
         << "step " << s;
@@ -268,6 +267,7 @@ TEST(Sleep, APartialRebuildListsAndFreezesWhatAFullOneDoes) {
   }
   EXPECT_GT(frozen_renewed, 400u);   // the partial renewals had a frozen bed to keep
   EXPECT_GT(candidates_kept, 100u);  // and walls with candidates to keep
+  EXPECT_GT(in_place, partial / 4) << in_place << " of " << partial;  // many partial builds edited the list in place
   // The fall went through the partial search, the woken bed through the full one.
   EXPECT_GT(partial, compared / 3) << partial << " of " << compared;
   EXPECT_LT(partial, compared) << partial << " of " << compared;

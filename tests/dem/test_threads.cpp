@@ -8,6 +8,7 @@
 #include "dem/random_stream.hpp"
 #include "dem/world.hpp"
 #include "box_walls.hpp"
+#include "listed_pairs.hpp"
 
 using namespace hscell::dem;
 
@@ -149,7 +150,9 @@ TEST(Threads, ParallelSelectAndCollectListWhatALoopListsOnAnyTeam) {
 
 // A rebuild on a team searches runs of rows (or of the moved grains) on each thread and lays
 // them end to end: the list, its owners, reverse index and carried histories are those of one
-// thread, full and partial, and the full list is every pair within the skin (brute force).
+// thread, full, partial and partial in place (a second move of many grains, of a few by more, or
+// of the lowest grain, which moves the grid's corner and so some grains' cells), and the full
+// list is every pair within the skin (brute force).
 TEST(Threads, OneAndTwoThreadsBuildTheSameNeighbourList) {
   const std::size_t n = 2 * kParallelMin;
   Particles p;
@@ -173,33 +176,68 @@ TEST(Threads, OneAndTwoThreadsBuildTheSameNeighbourList) {
     }
   ASSERT_EQ(first.pairs(), brute);
   ASSERT_GT(brute, n);  // dense enough that rows are long
-  Particles moved = p;
-  for (std::size_t i = 0; i < n; i += 5) moved.x[i] += Vec3{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)};
-  std::vector<std::uint32_t> full_partner;
-  for (bool partial : {false, true}) {
+  // Moved twice, each time by less than the skin, the lowest grain along each axis kept where it
+  // was (so the cells are the same): the second partial build edits the first's list in place,
+  // each block having room for its changes.
+  auto move_some = [&](const Particles& from, std::size_t every) {
+    Particles out = from;
+    for (std::size_t i = 1; i < n; i += every)
+      out.x[i] += Vec3{rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)};
+    return out;
+  };
+  std::size_t lowest[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.x[i].x < p.x[lowest[0]].x) lowest[0] = i;
+    if (p.x[i].y < p.x[lowest[1]].y) lowest[1] = i;
+    if (p.x[i].z < p.x[lowest[2]].z) lowest[2] = i;
+  }
+  auto keep_box = [&](Particles& q) {
+    for (std::size_t i = 0; i < n; ++i)
+      q.x[i] = {std::max(q.x[i].x, p.x[lowest[0]].x), std::max(q.x[i].y, p.x[lowest[1]].y),
+                std::max(q.x[i].z, p.x[lowest[2]].z)};
+    for (std::size_t a : lowest) q.x[a] = p.x[a];
+  };
+  Particles moved = move_some(p, 5), moved_again = move_some(moved, 11);
+  keep_box(moved);
+  keep_box(moved_again);
+  Particles moved_few = moved, moved_corner = moved;
+  for (std::size_t i = 3; i < n; i += n / 12)
+    moved_few.x[i] += Vec3{rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
+  keep_box(moved_few);
+  moved_corner.x[lowest[0]].x -= 1.2;  // the corner half a cell lower: about half the grains change cells
+  const Particles* second[5] = {nullptr, nullptr, &moved_again, &moved_few, &moved_corner};
+  for (int kind = 0; kind < 5; ++kind) {
     NeighborList one = first, two = first;
-    omp_set_num_threads(1);
-    one.build(moved, partial);
-    omp_set_num_threads(2);
-    two.build(moved, partial);
-    omp_set_num_threads(1);
-    EXPECT_EQ(one.partial_builds(), partial ? 1u : 0u);
+    const bool partial = kind > 0;
+    auto build_on = [&](int threads, NeighborList& nl) {
+      omp_set_num_threads(threads);
+      nl.build(moved, partial);
+      if (second[kind]) nl.build(*second[kind], true);
+      omp_set_num_threads(1);
+    };
+    build_on(1, one);
+    build_on(2, two);
+    EXPECT_EQ(one.partial_builds(), static_cast<std::size_t>(std::min(kind, 2)));
     EXPECT_EQ(two.partial_builds(), one.partial_builds());
-    ASSERT_EQ(one.offsets(), two.offsets()) << partial;
-    ASSERT_EQ(one.partner(), two.partner()) << partial;
-    if (!partial) full_partner = one.partner();
-    else ASSERT_EQ(one.partner(), full_partner);  // searching only the moved finds what a full build does
-    ASSERT_EQ(one.owner(), two.owner()) << partial;
-    ASSERT_EQ(one.roffsets(), two.roffsets()) << partial;
-    ASSERT_EQ(one.rpair(), two.rpair()) << partial;
-    ASSERT_EQ(one.touching(), two.touching()) << partial;
-    ASSERT_EQ(one.carried_from(), two.carried_from()) << partial;
-    std::size_t carried = 0;
+    EXPECT_EQ(one.edited_in_place(), kind >= 2);
+    EXPECT_EQ(two.edited_in_place(), kind >= 2);
+    ASSERT_EQ(one.offsets(), two.offsets()) << kind;
+    ASSERT_EQ(one.partner(), two.partner()) << kind;
+    ASSERT_EQ(one.owner(), two.owner()) << kind;
+    ASSERT_EQ(one.roffsets(), two.roffsets()) << kind;
+    ASSERT_EQ(one.rpair(), two.rpair()) << kind;
+    ASSERT_EQ(one.touching(), two.touching()) << kind;
     for (std::size_t k = 0; k < one.history().size(); ++k) {
       ASSERT_EQ(one.history()[k].x, two.history()[k].x) << k;
       ASSERT_EQ(one.history()[k].y, two.history()[k].y) << k;
     }
+    // Searching only the moved, in place or not, finds what a full build does.
+    NeighborList full = first;
+    full.build(moved);
+    if (second[kind]) full.build(*second[kind]);
+    ASSERT_TRUE(hscell::dem::testing::listed_pairs(one, n) == hscell::dem::testing::listed_pairs(full, n)) << kind;
+    std::size_t carried = 0;
     for (auto t : two.touching()) carried += t;
-    EXPECT_GT(carried, first.pairs() / 4) << partial;
+    EXPECT_GT(carried, first.pairs() / 4) << kind;
   }
 }
