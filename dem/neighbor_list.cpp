@@ -161,6 +161,24 @@ constexpr double kPartialShare = 0.5;
 
 }  // namespace
 
+// unit(u, me) for each u in [0, units), each taken by whichever thread of a team is free (all
+// on this thread when `work` is small), to make rows into parts_[me], cleared first.
+template <class Unit>
+void NeighborList::for_each_unit(std::size_t units, std::size_t work, Unit&& unit) {
+  parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
+  auto clear = [](RowPart& part) { part.j.clear(), part.from.clear(); };
+  if (!worth_a_team(work)) {
+    clear(parts_[0]);
+    for (std::size_t u = 0; u < units; ++u) unit(u, std::size_t{0});
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  parallel_team(work, [&](std::size_t me, std::size_t) {
+    clear(parts_[me]);
+    for (std::size_t u; (u = next.fetch_add(1, std::memory_order_relaxed)) < units;) unit(u, me);
+  });
+}
+
 // start_, end_, j_ and i_ (and carried_from_, with_from) from row(i, part), which appends
 // particle i's partners to part.j (and the index each had in the old list to part.from). On a
 // team the threads make runs of rows, each into its own part; the runs are then laid end to end
@@ -170,9 +188,10 @@ template <class Row>
 void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
   start_.assign(n + 1, 0);
   end_.resize(n);
-  parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
-  const bool team = worth_a_team(n);
-  const std::size_t run_rows = team ? kRowRun : std::max<std::size_t>(n, 1);
+  // Runs of rows taken in turn by whichever thread is free: in a pour the rows of the surface,
+  // whose grains moved, cost several times those of the buried pile (split in halves, the thread
+  // with the surface took twice as long on a 40 000-grain pile).
+  const std::size_t run_rows = worth_a_team(n) ? kRowRun : std::max<std::size_t>(n, 1);
   const std::size_t runs = (n + run_rows - 1) / run_rows;
   run_part_.assign(runs, 0);
   run_at_.assign(runs, 0);
@@ -186,21 +205,7 @@ void NeighborList::fill_rows(std::size_t n, bool with_from, Row&& row) {
       end_[i] = static_cast<std::uint32_t>(part.j.size());
     }
   };
-  if (!team) {
-    parts_[0].j.clear();
-    parts_[0].from.clear();
-    for (std::size_t r = 0; r < runs; ++r) make_run(r, 0);
-  } else {
-    // Runs of rows taken in turn by whichever thread is free: in a pour the rows of the surface,
-    // whose grains moved, cost several times those of the buried pile (split in halves, the
-    // thread with the surface took twice as long on a 40 000-grain pile).
-    std::atomic<std::size_t> next{0};
-    parallel_team(n, [&](std::size_t me, std::size_t) {
-      parts_[me].j.clear();
-      parts_[me].from.clear();
-      for (std::size_t r; (r = next.fetch_add(1, std::memory_order_relaxed)) < runs;) make_run(r, me);
-    });
-  }
+  for_each_unit(runs, n, make_run);
   lay_out_rows(n, with_from, run_rows);
 }
 
@@ -232,25 +237,33 @@ void NeighborList::lay_out_rows(std::size_t n, bool with_from, std::size_t run_r
   if (with_from) carried_from_.resize(base);
   parallel_for(blocks, n, [&](std::size_t b) {
     const std::size_t b0 = b * kBlockRows, b1 = std::min(n, b0 + kBlockRows);
-    const RowPart& part = parts_[run_part_[b0 / run_rows]];
-    const std::uint32_t at = block_at_[b], used = end_[b1 - 1] - at, first = block_base_[b], last = block_base_[b + 1];
-    std::copy(part.j.begin() + at, part.j.begin() + at + used, j_.begin() + first);
-    std::fill(j_.begin() + first + used, j_.begin() + last, kFree);
-    if (with_from) {
-      std::copy(part.from.begin() + at, part.from.begin() + at + used, carried_from_.begin() + first);
-      std::fill(carried_from_.begin() + first + used, carried_from_.begin() + last, kNotCarried);
-    }
-    std::uint32_t row_begin = first;
-    for (std::size_t i = b0; i < b1; ++i) {
-      start_[i] = row_begin;
-      const std::uint32_t row_end = end_[i] - at + first;
-      std::fill(i_.begin() + row_begin, i_.begin() + row_end, static_cast<std::uint32_t>(i));
-      end_[i] = row_end;
-      row_begin = row_end;
-    }
-    std::fill(i_.begin() + row_begin, i_.begin() + last, kFree);
+    write_block(b0, b1, parts_[run_part_[b0 / run_rows]], block_at_[b], end_.data(), block_base_[b], block_base_[b + 1],
+                with_from);
   });
   start_[n] = base;
+}
+
+// The rows of particles [b0, b1), made into `part` from `at` on (row i ending at rel_end[i]
+// there), written to the slots [first, last), the rest of which are left free. rel_end may be
+// end_ itself: each row's is read before it is written.
+void NeighborList::write_block(std::size_t b0, std::size_t b1, const RowPart& part, std::uint32_t at,
+                               const std::uint32_t* rel_end, std::uint32_t first, std::uint32_t last, bool with_from) {
+  const std::uint32_t used = rel_end[b1 - 1] - at;
+  std::copy(part.j.begin() + at, part.j.begin() + at + used, j_.begin() + first);
+  std::fill(j_.begin() + first + used, j_.begin() + last, kFree);
+  if (with_from) {
+    std::copy(part.from.begin() + at, part.from.begin() + at + used, carried_from_.begin() + first);
+    std::fill(carried_from_.begin() + first + used, carried_from_.begin() + last, kNotCarried);
+  }
+  std::uint32_t row_begin = first;
+  for (std::size_t i = b0; i < b1; ++i) {
+    start_[i] = row_begin;
+    const std::uint32_t row_end = rel_end[i] - at + first;
+    std::fill(i_.begin() + row_begin, i_.begin() + row_end, static_cast<std::uint32_t>(i));
+    end_[i] = row_end;
+    row_begin = row_end;
+  }
+  std::fill(i_.begin() + row_begin, i_.begin() + last, kFree);
 }
 
 // The grid's members' positions and radii, and how many moving ones come before each, in cell
@@ -439,19 +452,13 @@ bool NeighborList::edit_in_place(const Particles& p, const CellGrid& grid) {
   dirty_part_.resize(m);
   dirty_at_.resize(m);
   row_end_.resize(n);
-  parts_.resize(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
-  std::atomic<std::size_t> next{0};
-  parallel_team(m * kBlockRows, [&](std::size_t me, std::size_t) {
+  for_each_unit(m, m * kBlockRows, [&](std::size_t d, std::size_t me) {
     RowPart& part = parts_[me];
-    part.j.clear();
-    part.from.clear();
-    for (std::size_t d; (d = next.fetch_add(1, std::memory_order_relaxed)) < m;) {
-      dirty_part_[d] = static_cast<std::uint32_t>(me);
-      dirty_at_[d] = static_cast<std::uint32_t>(part.j.size());
-      for (std::size_t i = dirty_blocks_[d] * kBlockRows, e = std::min(n, i + kBlockRows); i < e; ++i) {
-        moved_row(p, grid, now, i, part);
-        row_end_[i] = static_cast<std::uint32_t>(part.j.size());
-      }
+    dirty_part_[d] = static_cast<std::uint32_t>(me);
+    dirty_at_[d] = static_cast<std::uint32_t>(part.j.size());
+    for (std::size_t i = dirty_blocks_[d] * kBlockRows, e = std::min(n, i + kBlockRows); i < e; ++i) {
+      moved_row(p, grid, now, i, part);
+      row_end_[i] = static_cast<std::uint32_t>(part.j.size());
     }
   });
   dirty_first_.resize(m);
@@ -466,22 +473,8 @@ bool NeighborList::edit_in_place(const Particles& p, const CellGrid& grid) {
   rewritten_.resize(m);
   parallel_for(m, m * kBlockRows, [&](std::size_t d) {
     const std::size_t b0 = dirty_blocks_[d] * kBlockRows, b1 = std::min(n, b0 + kBlockRows);
-    const RowPart& part = parts_[dirty_part_[d]];
-    const std::uint32_t at = dirty_at_[d], used = row_end_[b1 - 1] - at, first = dirty_first_[d], last = dirty_end_[d];
-    std::copy(part.j.begin() + at, part.j.begin() + at + used, j_.begin() + first);
-    std::fill(j_.begin() + first + used, j_.begin() + last, kFree);
-    std::copy(part.from.begin() + at, part.from.begin() + at + used, carried_from_.begin() + first);
-    std::fill(carried_from_.begin() + first + used, carried_from_.begin() + last, kNotCarried);
-    std::uint32_t row_begin = first;
-    for (std::size_t i = b0; i < b1; ++i) {
-      start_[i] = row_begin;
-      const std::uint32_t row_end = row_end_[i] - at + first;
-      std::fill(i_.begin() + row_begin, i_.begin() + row_end, static_cast<std::uint32_t>(i));
-      end_[i] = row_end;
-      row_begin = row_end;
-    }
-    std::fill(i_.begin() + row_begin, i_.begin() + last, kFree);
-    rewritten_[d] = {first, last};
+    write_block(b0, b1, parts_[dirty_part_[d]], dirty_at_[d], row_end_.data(), dirty_first_[d], dirty_end_[d], true);
+    rewritten_[d] = {dirty_first_[d], dirty_end_[d]};
   });
   return true;
 }

@@ -179,9 +179,13 @@ class NeighborList {
     std::vector<std::uint32_t> slot;                // build_reverse_index: its pairs per partner
     std::vector<std::pair<std::uint32_t, std::uint32_t>> found;  // find_pairs_with_a_moved: its pairs
   };
+  template <class Unit>
+  void for_each_unit(std::size_t units, std::size_t work, Unit&& unit);
   template <class Row>
   void fill_rows(std::size_t n, bool with_from, Row&& row);
   void lay_out_rows(std::size_t n, bool with_from, std::size_t run_rows);
+  void write_block(std::size_t b0, std::size_t b1, const RowPart& part, std::uint32_t at, const std::uint32_t* rel_end,
+                   std::uint32_t first, std::uint32_t last, bool with_from);
   void lay_out_in_cell_order(const Particles& p, const CellGrid& grid);
   void find_pairs(const Particles& p, const CellGrid& grid);
   void find_pairs_with_a_moved(const Particles& p, const CellGrid& grid);
