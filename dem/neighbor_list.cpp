@@ -78,33 +78,35 @@ void NeighborList::build(const Particles& p, bool partial) {
   carried_ = by_index;
   whole_ = !in_place;
 
-  if (in_place) {
-    carry(hist_, width_, spare_hist_);
-    carry(touch_, 1, spare_touch_);
-  } else {
-    OldLists old;
+  OldLists old;
+  if (!in_place) {
     if (by_index || through_permutation) {
       old.start.swap(start_);
       old.end.swap(end_);
       old.j.swap(j_);
+    }
+    if (through_permutation) {
       old.hist.swap(hist_);
       old.touch.swap(touch_);
-    } else if (!saved_valid_) {
+    } else if (!by_index && !saved_valid_) {
       save_history_from(p);
     }
     if (moved_only) rows_of_moved(p, grid, old.view());
     else find_pairs(p, grid);
-    hist_.clear();
+    if (by_index && !moved_only) find_carried_from(old);
+  }
+  if (by_index) {
+    // The histories follow the list as any per-pair array does (carried_from_ is known).
+    carry(hist_, width_, spare_hist_);
+    carry(touch_, 1, spare_touch_);
+  } else {
+    carried_from_.clear();
+    hist_.clear();  // free slots and pairs not found stay zero
     hist_.resize(j_.size() * width_);
     touch_.clear();
     touch_.resize(j_.size());
-    if (by_index) {
-      carry_by_index(old, moved_only);
-    } else {
-      carried_from_.clear();
-      if (through_permutation) carry_through_permutation(old);
-      else carry_by_id(p);
-    }
+    if (through_permutation) carry_through_permutation(old);
+    else carry_by_id(p);
   }
   if (partial) cell_key_.swap(cell_now_);
   else cell_key_.clear();
@@ -479,19 +481,14 @@ bool NeighborList::edit_in_place(const Particles& p, const CellGrid& grid) {
   return true;
 }
 
-// Same indices as the last build: a pair's history is in its owner's old list, at carried_from_
-// when a partial build found it there (origins_known), else searched for. Every pair is written:
-// copied whole, since a pair that does not touch has a zero history (each step clears it).
-void NeighborList::carry_by_index(const OldLists& old, bool origins_known) {
-  if (!origins_known) {
-    carried_from_.assign(j_.size(), kNotCarried);  // free slots too
-    parallel_for(start_.size() - 1, [&](std::size_t i) {
-      for (std::uint32_t k = start_[i]; k < end_[i]; ++k) carried_from_[k] = old.index_of(i, j_[k]);
-    });
-  }
-  const std::size_t old_pairs = old.touch.size();
-  copy_carried(carried_from_.data(), j_.size(), old.hist.data(), old_pairs, hist_.data(), width_);
-  copy_carried(carried_from_.data(), j_.size(), old.touch.data(), old_pairs, touch_.data(), 1);
+// Same indices as the last build, all searched anew: where each pair was in its owner's old row
+// (a partial build knows it already). carry() then copies every pair's history whole, since a
+// pair that does not touch has a zero history (each step clears it).
+void NeighborList::find_carried_from(const OldLists& old) {
+  carried_from_.assign(j_.size(), kNotCarried);  // free slots too
+  parallel_for(start_.size() - 1, [&](std::size_t i) {
+    for (std::uint32_t k = start_[i]; k < end_[i]; ++k) carried_from_[k] = old.index_of(i, j_[k]);
+  });
 }
 
 // After a permutation (or with nothing saved): histories saved by the id pair, turned when the

@@ -193,7 +193,7 @@ class NeighborList {
   void moved_row(const Particles& p, const CellGrid& grid, const RowsView& old, std::size_t i, RowPart& part) const;
   void rows_of_moved(const Particles& p, const CellGrid& grid, const RowsView& old);
   bool edit_in_place(const Particles& p, const CellGrid& grid);
-  void carry_by_index(const OldLists& old, bool origins_known);
+  void find_carried_from(const OldLists& old);
   void carry_by_id(const Particles& p);
   void carry_through_permutation(const OldLists& old);
   void build_reverse_index(std::size_t n);
