@@ -1,17 +1,22 @@
-// What the frictional step's pass over the contacts costs in two layouts, on the contacts of the
-// plain 10 003-grain pile (bench/README.md, "Where the time goes, and the floor"):
+// What the frictional step's pair forces and their gather cost in other layouts, on the contacts
+// of the plain 10 003-grain pile, one thread (bench/README.md, "Where the time goes, and the
+// floor"):
 //   BM_StepLayout/layout:0  today's kernel (select_pair_kernel and gather_pair_forces): each
 //                           contact's history, force and torque stored by pair, 17 values staged
 //                           per contact, the partner's side gathered over every pair;
-//   BM_StepLayout/layout:1  a persistent contact list in structure of arrays: history, force,
-//                           torque and the pair's constants (r_i, r_j, m_eff) stored by contact,
-//                           read and written by the lanes in place, 9 values staged per contact,
-//                           the partner's side gathered over the contacts only. The same contact
-//                           test first (a pass over the pairs as today's, and a look at whether
-//                           the contacts are those of the last step); what keeping the list
-//                           costs when they are not is not in it (a settled pile keeps them).
-// Before timing, one step of each from the same state must give the same forces, torques and
-// histories bit for bit, or the benchmark fails.
+//   BM_StepLayout/layout:M  a prototype of a persistent contact list in structure of arrays: each
+//                           contact's two grains by contact, and of three pieces those in the mask
+//                           M (1 to 7): 1 the history by contact, read and written by the lanes in
+//                           place (else staged from and written to the pair's); 2 the force and
+//                           torque by contact, the partner's side gathered over the contacts only
+//                           (else written by pair and gathered over every pair); 4 r_i, r_j and
+//                           m_eff by contact (else staged from the grains). The same contact test
+//                           first (a pass over the pairs, and a look at whether the contacts are
+//                           the last step's); what keeping the list costs when they are not is not
+//                           in it.
+// Before timing, one step of a layout and one of today's kernel from the same state must give the
+// same forces, torques and histories bit for bit, or the benchmark fails.
+//   BM_ContactChanges       how often the contacts change as the pile is stepped.
 //   BM_Staging/gathers:0|1  staging a contact's 12 values (the kinematic differences, r_i, r_j,
 //                           m_eff) by scalar loads, as today, or by AVX-512 gathers.
 #include <benchmark/benchmark.h>
@@ -58,6 +63,8 @@ struct ContactList {
   std::vector<double> ri, rj, meff, ux, uy, uz, fx, fy, fz, tx, ty, tz;
   std::vector<std::uint32_t> rstart, rc;
   std::vector<std::uint32_t> found;  // the contact test's output
+  // The layouts that keep a piece by pair: the history, force and torque of every pair.
+  std::vector<Vec3> hist_pair, fpair, tpair;
 };
 
 ContactList make_contact_list(const Pile& pile) {
@@ -86,22 +93,38 @@ ContactList make_contact_list(const Pile& pile) {
   std::vector<std::uint32_t> at(cl.rstart.begin(), cl.rstart.end() - 1);
   for (std::uint32_t c = 0; c < nc; ++c) cl.rc[at[cl.j[c]]++] = c;
   cl.found.resize(nl.pairs());
+  cl.hist_pair = nl.history();
+  cl.fpair.assign(nl.pairs(), Vec3{});
+  cl.tpair.assign(nl.pairs(), Vec3{});
   return cl;
 }
 
-// One frictional step's pair forces on the persistent list: the contact test, the law in place,
-// the owner's sums, then the partner's side and gravity, as the engine's pair kernel and gather.
-template <class E>
+// The three pieces of the persistent list, each of which a layout may take (a bit mask): the
+// history read and written by contact (else by pair, staged), the forces and torques written by
+// contact and the partner's side gathered over the contacts (else written by pair and gathered
+// over every pair), and r_i, r_j, m_eff kept by contact (else staged from the particles).
+enum Piece : int { kHistory = 1, kOutputs = 2, kConstants = 4, kAll = 7 };
+
+// One frictional step's pair forces: the contact test, the law over the contacts, the owner's
+// sums, then the partner's side and gravity, as the engine's pair kernel and gather.
+template <class E, int Pieces>
 bool step_on_contacts(dem::Particles& p, const dem::NeighborList& nl, const dem::ContactParams& prm, double dt, Vec3 g,
                       ContactList& cl, dem::ContactBlock& blk) {
+  constexpr bool by_contact_history = Pieces & kHistory, by_contact_outputs = Pieces & kOutputs,
+                 by_contact_constants = Pieces & kConstants;
   const Vec3* x = p.x.data();
   const Vec3* v = p.v.data();
   const Vec3* w = p.omega.data();
   const double* rad = p.radius.data();
+  const double* mass = p.mass.data();
+  const std::uint8_t* fixed = p.fixed.data();
   Vec3* f = p.f.data();
   Vec3* t = p.torque.data();
   const std::uint32_t* partner = nl.partner().data();
   std::uint32_t* found = cl.found.data();
+  Vec3* hist = cl.hist_pair.data();
+  Vec3* fpair = cl.fpair.data();
+  Vec3* tpair = cl.tpair.data();
   const std::size_t n = p.size();
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -124,10 +147,27 @@ bool step_on_contacts(dem::Particles& p, const dem::NeighborList& nl, const dem:
     const std::size_t nb = std::min(dem::ContactBlock::kSize, nc - b0);
     const std::uint32_t* ci = cl.i.data() + b0;
     const std::uint32_t* cj = cl.j.data() + b0;
-    const double* cri = cl.ri.data() + b0;
-    const double* crj = cl.rj.data() + b0;
+    const std::uint32_t* ck = cl.pair.data() + b0;
+    const double* cri = by_contact_constants ? cl.ri.data() + b0 : blk.ri;
+    const double* crj = by_contact_constants ? cl.rj.data() + b0 : blk.rj;
+    const double* meff = by_contact_constants ? cl.meff.data() + b0 : blk.meff;
+    double* ux = by_contact_history ? cl.ux.data() + b0 : blk.ux;
+    double* uy = by_contact_history ? cl.uy.data() + b0 : blk.uy;
+    double* uz = by_contact_history ? cl.uz.data() + b0 : blk.uz;
+    double* fx = by_contact_outputs ? cl.fx.data() + b0 : blk.fx;
+    double* fy = by_contact_outputs ? cl.fy.data() + b0 : blk.fy;
+    double* fz = by_contact_outputs ? cl.fz.data() + b0 : blk.fz;
+    double* tx = by_contact_outputs ? cl.tx.data() + b0 : blk.tx;
+    double* ty = by_contact_outputs ? cl.ty.data() + b0 : blk.ty;
+    double* tz = by_contact_outputs ? cl.tz.data() + b0 : blk.tz;
     for (std::size_t m = 0; m < nb; ++m) {
       const std::uint32_t i = ci[m], j = cj[m];
+      if constexpr (!by_contact_constants) {
+        blk.ri[m] = rad[i];
+        blk.rj[m] = rad[j];
+        const double mi = mass[i], mj = mass[j];
+        blk.meff[m] = fixed[i] ? mj : fixed[j] ? mi : mi * mj / (mi + mj);
+      }
       blk.dx[m] = x[i].x - x[j].x;
       blk.dy[m] = x[i].y - x[j].y;
       blk.dz[m] = x[i].z - x[j].z;
@@ -137,11 +177,11 @@ bool step_on_contacts(dem::Particles& p, const dem::NeighborList& nl, const dem:
       blk.wx[m] = w[i].x * cri[m] + w[j].x * crj[m];
       blk.wy[m] = w[i].y * cri[m] + w[j].y * crj[m];
       blk.wz[m] = w[i].z * cri[m] + w[j].z * crj[m];
+      if constexpr (!by_contact_history) {
+        const Vec3 u = hist[ck[m]];
+        blk.ux[m] = u.x, blk.uy[m] = u.y, blk.uz[m] = u.z;
+      }
     }
-    const double* meff = cl.meff.data() + b0;
-    double *ux = cl.ux.data() + b0, *uy = cl.uy.data() + b0, *uz = cl.uz.data() + b0;
-    double *fx = cl.fx.data() + b0, *fy = cl.fy.data() + b0, *fz = cl.fz.data() + b0;
-    double *tx = cl.tx.data() + b0, *ty = cl.ty.data() + b0, *tz = cl.tz.data() + b0;
 #pragma omp simd
     for (std::size_t m = 0; m < nb; ++m) {
       const double rsq = blk.dx[m] * blk.dx[m] + blk.dy[m] * blk.dy[m] + blk.dz[m] * blk.dz[m];
@@ -152,22 +192,53 @@ bool step_on_contacts(dem::Particles& p, const dem::NeighborList& nl, const dem:
     }
     for (std::size_t m = 0; m < nb; ++m) {
       const std::uint32_t i = ci[m];
+      if constexpr (!by_contact_history) hist[ck[m]] = {ux[m], uy[m], uz[m]};
+      if constexpr (!by_contact_outputs) fpair[ck[m]] = {fx[m], fy[m], fz[m]}, tpair[ck[m]] = {tx[m], ty[m], tz[m]};
       f[i] += Vec3{fx[m], fy[m], fz[m]};
       t[i] += Vec3{tx[m], ty[m], tz[m]};
     }
   }
+  const std::uint32_t* rpair = nl.rpair().data();
   for (std::size_t j = 0; j < n; ++j) {
     Vec3 fj = f[j], tj = t[j];
-    for (std::uint32_t r = cl.rstart[j]; r < cl.rstart[j + 1]; ++r) {
-      const std::uint32_t c = cl.rc[r];
-      fj -= Vec3{cl.fx[c], cl.fy[c], cl.fz[c]};
-      tj += Vec3{cl.tx[c], cl.ty[c], cl.tz[c]};
+    if constexpr (by_contact_outputs) {
+      for (std::uint32_t r = cl.rstart[j]; r < cl.rstart[j + 1]; ++r) {
+        const std::uint32_t c = cl.rc[r];
+        fj -= Vec3{cl.fx[c], cl.fy[c], cl.fz[c]};
+        tj += Vec3{cl.tx[c], cl.ty[c], cl.tz[c]};
+      }
+    } else {
+      for (std::uint32_t r = nl.rbegin(j); r < nl.rend(j); ++r) {
+        fj -= fpair[rpair[r]];
+        tj += tpair[rpair[r]];
+      }
     }
     f[j] = fj;
     t[j] = tj * (-rad[j]);
-    if (!p.fixed[j]) f[j] += g * p.mass[j];
+    if (!fixed[j]) f[j] += g * mass[j];
   }
   return same;
+}
+
+using StepOnContacts = bool (*)(dem::Particles&, const dem::NeighborList&, const dem::ContactParams&, double, Vec3,
+                                ContactList&, dem::ContactBlock&);
+// The step of layout `pieces` (1 to 7).
+StepOnContacts step_of(int pieces) {
+  static constexpr StepOnContacts steps[] = {nullptr,
+                                             step_on_contacts<dem::Hooke, 1>,
+                                             step_on_contacts<dem::Hooke, 2>,
+                                             step_on_contacts<dem::Hooke, 3>,
+                                             step_on_contacts<dem::Hooke, 4>,
+                                             step_on_contacts<dem::Hooke, 5>,
+                                             step_on_contacts<dem::Hooke, 6>,
+                                             step_on_contacts<dem::Hooke, 7>};
+  return steps[pieces];
+}
+
+// A contact's history after a step of layout `pieces`.
+Vec3 history_of(const ContactList& cl, int pieces, std::size_t c) {
+  if (pieces & kHistory) return {cl.ux[c], cl.uy[c], cl.uz[c]};
+  return cl.hist_pair[cl.pair[c]];
 }
 
 // Today's kernel on a copy of the pile.
@@ -192,20 +263,21 @@ Engine make_engine(const Pile& pile) {
 
 bool same(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
-// One step of each from the pile's state: the same forces, torques and histories, bit for bit.
-std::string differs(const Pile& pile) {
+// One step of today's kernel and of layout `pieces` from the pile's state: the same forces,
+// torques and histories, bit for bit.
+std::string differs(const Pile& pile, int pieces) {
   Engine e = make_engine(pile);
   e.step();
   dem::Particles p = pile.world.particles();
   ContactList cl = make_contact_list(pile);
   auto blk = std::make_unique<dem::ContactBlock>();
   const dem::WorldConfig& cfg = pile.world.config();
-  if (!step_on_contacts<dem::Hooke>(p, pile.world.neighbors(), cfg.pair, cfg.dt, cfg.gravity, cl, *blk))
+  if (!step_of(pieces)(p, pile.world.neighbors(), cfg.pair, cfg.dt, cfg.gravity, cl, *blk))
     return "the contacts found are not the pile's";
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!same(p.f[i], e.p.f[i]) || !same(p.torque[i], e.p.torque[i])) return "force or torque of grain " + std::to_string(i);
   for (std::size_t c = 0; c < cl.pair.size(); ++c)
-    if (!same({cl.ux[c], cl.uy[c], cl.uz[c]}, e.nl.history()[cl.pair[c]])) return "history of contact " + std::to_string(c);
+    if (!same(history_of(cl, pieces, c), e.nl.history()[cl.pair[c]])) return "history of contact " + std::to_string(c);
   return {};
 }
 
@@ -214,16 +286,18 @@ void BM_StepLayout(benchmark::State& state) {
   if (!pile) return state.SkipWithError("no pile: run bench/dem/make_plain_pile.sh 10000");
   if (pile->world.config().model != dem::ContactModel::hooke || pile->world.config().pair.has_rolling())
     return state.SkipWithError("the pile's scene is not Hooke without rolling");
-  if (const std::string d = differs(*pile); !d.empty()) return state.SkipWithError(("the layouts differ: " + d).c_str());
+  const int pieces = static_cast<int>(state.range(0));
+  if (pieces < 0 || pieces > kAll) return state.SkipWithError("a layout is a mask of the three pieces, 0 to 7");
+  if (pieces != 0)
+    if (const std::string d = differs(*pile, pieces); !d.empty()) return state.SkipWithError(("the layouts differ: " + d).c_str());
   const dem::WorldConfig& cfg = pile->world.config();
   Engine e = make_engine(*pile);
   dem::Particles p = pile->world.particles();
   ContactList cl = make_contact_list(*pile);
   auto blk = std::make_unique<dem::ContactBlock>();
-  const bool persistent = state.range(0) == 1;
   omp_set_num_threads(1);  // the prototype is written for one thread
   for (auto _ : state) {
-    if (persistent) benchmark::DoNotOptimize(step_on_contacts<dem::Hooke>(p, e.nl, cfg.pair, cfg.dt, cfg.gravity, cl, *blk));
+    if (pieces != 0) benchmark::DoNotOptimize(step_of(pieces)(p, e.nl, cfg.pair, cfg.dt, cfg.gravity, cl, *blk));
     else e.step();
   }
   state.counters["ns_per_contact"] =
@@ -340,7 +414,7 @@ void BM_ContactChanges(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ContactChanges)->Iterations(2000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StepLayout)->ArgName("layout")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_StepLayout)->ArgName("layout")->DenseRange(0, 7)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Staging)->ArgName("gathers")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 
 BENCHMARK_MAIN();
