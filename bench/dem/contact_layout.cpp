@@ -65,14 +65,16 @@ struct ContactList {
   std::vector<std::uint32_t> found;  // the contact test's output
   // The layouts that keep a piece by pair: the history, force and torque of every pair.
   std::vector<Vec3> hist_pair, fpair, tpair;
+  std::vector<std::uint8_t> touch;  // the shell list's: whether each of its pairs touches
 };
 
-ContactList make_contact_list(const Pile& pile) {
+// The list of `pairs` (by default the pile's contacts), their histories the pile's.
+ContactList make_contact_list(const Pile& pile, const std::vector<std::uint32_t>* pairs = nullptr) {
   const dem::Particles& p = pile.world.particles();
   const dem::NeighborList& nl = pile.world.neighbors();
   ContactList cl;
-  const std::size_t nc = pile.contacts.size(), n = p.size();
-  cl.pair = pile.contacts;
+  cl.pair = pairs ? *pairs : pile.contacts;
+  const std::size_t nc = cl.pair.size(), n = p.size();
   for (auto* a : {&cl.ri, &cl.rj, &cl.meff, &cl.ux, &cl.uy, &cl.uz, &cl.fx, &cl.fy, &cl.fz, &cl.tx, &cl.ty, &cl.tz})
     a->assign(nc, 0.0);
   cl.i.resize(nc);
@@ -93,6 +95,7 @@ ContactList make_contact_list(const Pile& pile) {
   std::vector<std::uint32_t> at(cl.rstart.begin(), cl.rstart.end() - 1);
   for (std::uint32_t c = 0; c < nc; ++c) cl.rc[at[cl.j[c]]++] = c;
   cl.found.resize(nl.pairs());
+  cl.touch.assign(nc, 0);
   cl.hist_pair = nl.history();
   cl.fpair.assign(nl.pairs(), Vec3{});
   cl.tpair.assign(nl.pairs(), Vec3{});
@@ -241,6 +244,94 @@ Vec3 history_of(const ContactList& cl, int pieces, std::size_t c) {
   return cl.hist_pair[cl.pair[c]];
 }
 
+// The pairs of the pile's list closer than their radii and `shell`.
+std::vector<std::uint32_t> shell_pairs(const Pile& pile, double shell) {
+  const dem::Particles& p = pile.world.particles();
+  const dem::NeighborList& nl = pile.world.neighbors();
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t k = 0; k < nl.pairs(); ++k) {
+    const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
+    if (norm(p.x[i] - p.x[j]) < p.radius[i] + p.radius[j] + shell) out.push_back(k);
+  }
+  return out;
+}
+
+// One frictional step on a shell list: every pair within a shell of touching, kept until a grain
+// has moved half the shell, with no contact test; the lanes compute each pair and keep, by a
+// blend, the force and history of those that touch and zero for the others. Everything by
+// contact, as layout 7.
+template <class E>
+void step_on_shell(dem::Particles& p, const dem::ContactParams& prm, double dt, Vec3 g, ContactList& cl,
+                   dem::ContactBlock& blk) {
+  const Vec3* x = p.x.data();
+  const Vec3* v = p.v.data();
+  const Vec3* w = p.omega.data();
+  const double* rad = p.radius.data();
+  Vec3* f = p.f.data();
+  Vec3* t = p.torque.data();
+  const std::size_t n = p.size(), nc = cl.pair.size();
+  for (std::size_t i = 0; i < n; ++i) f[i] = {}, t[i] = {};
+  for (std::size_t b0 = 0; b0 < nc; b0 += dem::ContactBlock::kSize) {
+    const std::size_t nb = std::min(dem::ContactBlock::kSize, nc - b0);
+    const std::uint32_t* ci = cl.i.data() + b0;
+    const std::uint32_t* cj = cl.j.data() + b0;
+    const double* cri = cl.ri.data() + b0;
+    const double* crj = cl.rj.data() + b0;
+    for (std::size_t m = 0; m < nb; ++m) {
+      const std::uint32_t i = ci[m], j = cj[m];
+      blk.dx[m] = x[i].x - x[j].x;
+      blk.dy[m] = x[i].y - x[j].y;
+      blk.dz[m] = x[i].z - x[j].z;
+      blk.vx[m] = v[i].x - v[j].x;
+      blk.vy[m] = v[i].y - v[j].y;
+      blk.vz[m] = v[i].z - v[j].z;
+      blk.wx[m] = w[i].x * cri[m] + w[j].x * crj[m];
+      blk.wy[m] = w[i].y * cri[m] + w[j].y * crj[m];
+      blk.wz[m] = w[i].z * cri[m] + w[j].z * crj[m];
+    }
+    const double* meff = cl.meff.data() + b0;
+    double *ux = cl.ux.data() + b0, *uy = cl.uy.data() + b0, *uz = cl.uz.data() + b0;
+    double *fx = cl.fx.data() + b0, *fy = cl.fy.data() + b0, *fz = cl.fz.data() + b0;
+    double *tx = cl.tx.data() + b0, *ty = cl.ty.data() + b0, *tz = cl.tz.data() + b0;
+    std::uint8_t* touch = cl.touch.data() + b0;
+#pragma omp simd
+    for (std::size_t m = 0; m < nb; ++m) {
+      const double rsq = blk.dx[m] * blk.dx[m] + blk.dy[m] * blk.dy[m] + blk.dz[m] * blk.dz[m];
+      const double radsum = cri[m] + crj[m];
+      const bool touching = rsq < radsum * radsum;
+      double sx = ux[m], sy = uy[m], sz = uz[m], ax, ay, az, bx, by, bz;
+      E::advance_lane(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], rsq, radsum, cri[m] * crj[m] / radsum, blk.vx[m],
+                      blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], meff[m], sx, sy, sz, ax, ay, az, bx, by, bz);
+      ux[m] = touching ? sx : 0.0;
+      uy[m] = touching ? sy : 0.0;
+      uz[m] = touching ? sz : 0.0;
+      fx[m] = touching ? ax : 0.0;
+      fy[m] = touching ? ay : 0.0;
+      fz[m] = touching ? az : 0.0;
+      tx[m] = touching ? bx : 0.0;
+      ty[m] = touching ? by : 0.0;
+      tz[m] = touching ? bz : 0.0;
+      touch[m] = touching;
+    }
+    for (std::size_t m = 0; m < nb; ++m) {
+      const std::uint32_t i = ci[m];
+      f[i] += Vec3{fx[m], fy[m], fz[m]};
+      t[i] += Vec3{tx[m], ty[m], tz[m]};
+    }
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    Vec3 fj = f[j], tj = t[j];
+    for (std::uint32_t r = cl.rstart[j]; r < cl.rstart[j + 1]; ++r) {
+      const std::uint32_t c = cl.rc[r];
+      fj -= Vec3{cl.fx[c], cl.fy[c], cl.fz[c]};
+      tj += Vec3{cl.tx[c], cl.ty[c], cl.tz[c]};
+    }
+    f[j] = fj;
+    t[j] = tj * (-rad[j]);
+    if (!p.fixed[j]) f[j] += g * p.mass[j];
+  }
+}
+
 // Today's kernel on a copy of the pile.
 struct Engine {
   dem::Particles p;
@@ -306,6 +397,38 @@ void BM_StepLayout(benchmark::State& state) {
   state.counters["ns_per_particle_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * p.size(),
                                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["contacts_per_grain"] = static_cast<double>(pile->contacts.size()) / p.size();
+}
+
+// The shell list of BM_StepLayout's pile, the shell in hundredths of a diameter; checked bit for
+// bit against today's kernel first, as the layouts are.
+void BM_ShellList(benchmark::State& state) {
+  const Pile* pile = plain_pile();
+  if (!pile) return state.SkipWithError("no pile: run bench/dem/make_plain_pile.sh 10000");
+  if (pile->world.config().model != dem::ContactModel::hooke || pile->world.config().pair.has_rolling())
+    return state.SkipWithError("the pile's scene is not Hooke without rolling");
+  omp_set_num_threads(1);
+  const dem::WorldConfig& cfg = pile->world.config();
+  const std::vector<std::uint32_t> shell = shell_pairs(*pile, 0.01 * static_cast<double>(state.range(0)));
+  auto blk = std::make_unique<dem::ContactBlock>();
+  {
+    Engine e = make_engine(*pile);
+    e.step();
+    dem::Particles p = pile->world.particles();
+    ContactList cl = make_contact_list(*pile, &shell);
+    step_on_shell<dem::Hooke>(p, cfg.pair, cfg.dt, cfg.gravity, cl, *blk);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!same(p.f[i], e.p.f[i]) || !same(p.torque[i], e.p.torque[i]))
+        return state.SkipWithError(("the shell list differs: force or torque of grain " + std::to_string(i)).c_str());
+    for (std::size_t c = 0; c < cl.pair.size(); ++c)
+      if (!same({cl.ux[c], cl.uy[c], cl.uz[c]}, e.nl.history()[cl.pair[c]]) || cl.touch[c] != e.nl.touching()[cl.pair[c]])
+        return state.SkipWithError(("the shell list differs: history of pair " + std::to_string(cl.pair[c])).c_str());
+  }
+  dem::Particles p = pile->world.particles();
+  ContactList cl = make_contact_list(*pile, &shell);
+  for (auto _ : state) step_on_shell<dem::Hooke>(p, cfg.pair, cfg.dt, cfg.gravity, cl, *blk);
+  state.counters["ns_per_particle_step"] = benchmark::Counter(static_cast<double>(state.iterations()) * p.size(),
+                                                              benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["shell_pairs_per_grain"] = static_cast<double>(shell.size()) / p.size();
 }
 
 #if defined(__AVX512F__)
@@ -415,6 +538,7 @@ void BM_ContactChanges(benchmark::State& state) {
 
 BENCHMARK(BM_ContactChanges)->Iterations(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepLayout)->ArgName("layout")->DenseRange(0, 7)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_ShellList)->ArgName("shell_pct")->Arg(2)->Arg(5)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Staging)->ArgName("gathers")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 
 BENCHMARK_MAIN();
