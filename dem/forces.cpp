@@ -195,11 +195,12 @@ void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double d
     for (std::size_t m = 0; m < nb; ++m) {
       const std::uint32_t k = contacts[b0 + m];
       const std::uint32_t i = owner[k];
+      const Vec3 fk{blk.fx[m], blk.fy[m], blk.fz[m]}, tk{blk.tx[m], blk.ty[m], blk.tz[m]};
       shear[k] = {blk.ux[m], blk.uy[m], blk.uz[m]};
-      force[k] = {blk.fx[m], blk.fy[m], blk.fz[m]};
-      torque[k] = {blk.tx[m], blk.ty[m], blk.tz[m]};
-      f[i] += force[k];
-      t[i] += torque[k];
+      force[k] = fk;
+      torque[k] = tk;
+      f[i] += fk;
+      t[i] += tk;
     }
   }
 }
@@ -568,23 +569,33 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
   const auto& rpair = nl.rpair();
   parallel_team(n, [&](std::size_t me, std::size_t team) {
     const ParticleRange range = particle_range(nl.offsets(), active, me, team);
+    // Raw pointers in locals: through the vectors, each store to a grain's force made the
+    // compiler load the arrays' addresses again.
+    const std::uint32_t* rp = rpair.data();
+    const std::uint32_t* rstart = nl.roffsets().data();
+    const Vec3* force = buf.force.data();
+    const Vec3* torque = buf.torque.data();
+    Vec3* pf = p.f.data();
+    Vec3* pt = p.torque.data();
+    const double* rad = p.radius.data();
+    const double* mass = p.mass.data();
+    const std::uint8_t* fixed = p.fixed.data();
     for (std::size_t a = range.lo; a < range.hi; ++a) {
       const std::size_t i = range[a];
-      Vec3 f = p.f[i], t = p.torque[i];  // the sums over i's own pairs, from the pair kernel
-      for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) {
-        const std::uint32_t k = rpair[m];
-        f -= buf.force[k];
-        t += buf.torque[k];
+      Vec3 f = pf[i], t = pt[i];  // the sums over i's own pairs, from the pair kernel
+      for (std::uint32_t m = rstart[i], e = rstart[i + 1]; m < e; ++m) {
+        const std::uint32_t k = rp[m];
+        f -= force[k];
+        t += torque[k];
       }
-      p.f[i] = f;
-      p.torque[i] = t * (-p.radius[i]);
+      pf[i] = fixed[i] ? f : f + g * mass[i];
+      pt[i] = t * (-rad[i]);
       if constexpr (Rolling) {
         Vec3 roll{};
         for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) roll += buf.roll[k];
-        for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) roll -= buf.roll[rpair[m]];
-        p.torque[i] += roll;
+        for (std::uint32_t m = nl.rbegin(i); m < nl.rend(i); ++m) roll -= buf.roll[rp[m]];
+        pt[i] += roll;
       }
-      if (!p.fixed[i]) p.f[i] += g * p.mass[i];
     }
   });
 }

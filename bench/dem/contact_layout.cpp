@@ -14,6 +14,8 @@
 //                           first (a pass over the pairs, and a look at whether the contacts are
 //                           the last step's); what keeping the list costs when they are not is not
 //                           in it.
+//   BM_StepLayout/layout:8  the prototype with none of the three pieces: only each contact's two
+//                           grains by contact, the rest staged and written as today's.
 // Before timing, one step of a layout and one of today's kernel from the same state must give the
 // same forces, torques and histories bit for bit, or the benchmark fails.
 //   BM_ContactChanges       how often the contacts change as the pile is stepped.
@@ -225,9 +227,9 @@ bool step_on_contacts(dem::Particles& p, const dem::NeighborList& nl, const dem:
 
 using StepOnContacts = bool (*)(dem::Particles&, const dem::NeighborList&, const dem::ContactParams&, double, Vec3,
                                 ContactList&, dem::ContactBlock&);
-// The step of layout `pieces` (1 to 7).
+// The step of the prototype with the pieces of mask `pieces` (0 to 7).
 StepOnContacts step_of(int pieces) {
-  static constexpr StepOnContacts steps[] = {nullptr,
+  static constexpr StepOnContacts steps[] = {step_on_contacts<dem::Hooke, 0>,
                                              step_on_contacts<dem::Hooke, 1>,
                                              step_on_contacts<dem::Hooke, 2>,
                                              step_on_contacts<dem::Hooke, 3>,
@@ -378,9 +380,11 @@ void BM_StepLayout(benchmark::State& state) {
   if (pile->world.config().model != dem::ContactModel::hooke || pile->world.config().pair.has_rolling())
     return state.SkipWithError("the pile's scene is not Hooke without rolling");
   const int pieces = static_cast<int>(state.range(0));
-  if (pieces < 0 || pieces > kAll) return state.SkipWithError("a layout is a mask of the three pieces, 0 to 7");
-  if (pieces != 0)
-    if (const std::string d = differs(*pile, pieces); !d.empty()) return state.SkipWithError(("the layouts differ: " + d).c_str());
+  if (pieces < 0 || pieces > kAll + 1) return state.SkipWithError("a layout is 0 (today's), a mask 1 to 7, or 8");
+  const bool engine = pieces == 0;
+  const int mask = pieces & kAll;  // 8: the prototype with none of the pieces
+  if (!engine)
+    if (const std::string d = differs(*pile, mask); !d.empty()) return state.SkipWithError(("the layouts differ: " + d).c_str());
   const dem::WorldConfig& cfg = pile->world.config();
   Engine e = make_engine(*pile);
   dem::Particles p = pile->world.particles();
@@ -388,7 +392,7 @@ void BM_StepLayout(benchmark::State& state) {
   auto blk = std::make_unique<dem::ContactBlock>();
   omp_set_num_threads(1);  // the prototype is written for one thread
   for (auto _ : state) {
-    if (pieces != 0) benchmark::DoNotOptimize(step_of(pieces)(p, e.nl, cfg.pair, cfg.dt, cfg.gravity, cl, *blk));
+    if (!engine) benchmark::DoNotOptimize(step_of(mask)(p, e.nl, cfg.pair, cfg.dt, cfg.gravity, cl, *blk));
     else e.step();
   }
   state.counters["ns_per_contact"] =
@@ -537,7 +541,7 @@ void BM_ContactChanges(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_ContactChanges)->Iterations(2000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StepLayout)->ArgName("layout")->DenseRange(0, 7)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_StepLayout)->ArgName("layout")->DenseRange(0, 8)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_ShellList)->ArgName("shell_pct")->Arg(2)->Arg(5)->Arg(10)->Arg(30)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_Staging)->ArgName("gathers")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 
