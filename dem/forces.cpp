@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <omp.h>
 
 
@@ -102,6 +103,8 @@ StepArrays step_arrays(Particles& p, NeighborList& nl, PairForceBuffer& buf) {
 // not touch is clear already, so later passes write only where a pair begins or ends touching:
 // the test is then branch-free and the rare change a well-predicted branch (whether a pair
 // touches follows no pattern a predictor learns, and the stores of zeros were a third of it).
+// With Flags false, the touch flags are not looked at (mark_changes then sets them).
+template <bool Flags>
 std::size_t list_contacts(const StepArrays& arr, const NeighborList& nl, const ParticleRange& range, bool fresh_list,
                           std::vector<std::uint32_t>& contacts) {
   const std::uint32_t* partner = arr.partner;
@@ -130,13 +133,41 @@ std::size_t list_contacts(const StepArrays& arr, const NeighborList& nl, const P
       const bool touching = dx * dx + dy * dy + dz * dz < radsum * radsum;
       out[count] = k;
       count += touching;
-      if (fresh_list || touching != (touch[k] != 0)) {
-        touch[k] = touching;
-        if (!touching) shear[k] = force[k] = torque[k] = {};
+      if constexpr (Flags) {
+        if (fresh_list || touching != (touch[k] != 0)) {
+          touch[k] = touching;
+          if (!touching) shear[k] = force[k] = torque[k] = {};
+        }
       }
     }
   }
   return count;
+}
+
+// The pairs in one of two contact lists (in pair order) and not in the other: those of `now`
+// began touching, those of `before` ended and are cleared. Runs of the same contacts are passed
+// over eight at a time (most steps change none or a few of them).
+void mark_changes(const StepArrays& arr, const std::uint32_t* before, std::size_t nb, const std::uint32_t* now,
+                  std::size_t nn) {
+  std::uint8_t* touch = arr.touch;
+  auto ended = [&](std::uint32_t k) {
+    touch[k] = 0;
+    arr.shear[k] = arr.force[k] = arr.torque[k] = {};
+  };
+  std::size_t a = 0, b = 0;
+  while (a < nb && b < nn) {
+    while (a + 8 <= nb && b + 8 <= nn && std::memcmp(before + a, now + b, 8 * sizeof(std::uint32_t)) == 0) a += 8, b += 8;
+    if (a == nb || b == nn) break;
+    if (before[a] == now[b]) {
+      ++a, ++b;
+    } else if (before[a] < now[b]) {
+      ended(before[a++]);
+    } else {
+      touch[now[b++]] = 1;
+    }
+  }
+  for (; a < nb; ++a) ended(before[a]);
+  for (; b < nn; ++b) touch[now[b]] = 1;
 }
 
 // The second pass: the branch-free law over blocks of contacts staged as structure of arrays
@@ -216,9 +247,26 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
   if (!buf.blocks[me]) buf.blocks[me] = std::make_unique<ContactBlock>();
   const StepArrays arr = step_arrays(p, nl, buf);
   const bool fresh_list = buf.cleared_list != nl.generation();
-  const std::size_t nc =
-      list_contacts(arr, nl, particle_range(nl.offsets(), ctx.active, me, team), fresh_list, buf.contacts[me]);
-  law_over_contacts<E>(arr, prm, ctx.dt, buf.contacts[me].data(), nc, *buf.blocks[me]);
+  const ParticleRange range = particle_range(nl.offsets(), ctx.active, me, team);
+  std::vector<std::uint32_t>& contacts = buf.contacts[me];
+  PairForceBuffer::LastContacts& last = buf.last[me];
+  // With grains asleep the owners change from step to step: every pair's flag is looked at.
+  const bool compare = !fresh_list && !ctx.active && last.generation == nl.generation() && last.lo == range.lo &&
+                       last.hi == range.hi;
+  std::size_t nc;
+  if (compare) {
+    nc = list_contacts<false>(arr, nl, range, false, contacts);
+    mark_changes(arr, last.list.data(), last.count, contacts.data(), nc);
+  } else {
+    nc = list_contacts<true>(arr, nl, range, fresh_list, contacts);
+  }
+  law_over_contacts<E>(arr, prm, ctx.dt, contacts.data(), nc, *buf.blocks[me]);
+  if (ctx.active) {
+    last.generation = NeighborList::kNoGeneration;
+    return;
+  }
+  contacts.swap(last.list);
+  last.count = nc, last.lo = range.lo, last.hi = range.hi, last.generation = nl.generation();
 }
 
 template <class E>
@@ -239,6 +287,7 @@ void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const
   if constexpr (Friction && E::kBlockLoop) {
     if (ctx.update_history) return pair_kernel_frictional_step<E>(p, nl, prm, ctx, buf);
   }
+  for (PairForceBuffer::LastContacts& l : buf.last) l.generation = NeighborList::kNoGeneration;
   pair_kernel_scalar<E, Friction>(p, nl, prm, ctx, buf);
 }
 
@@ -452,6 +501,7 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
 
 void PairForceBuffer::reserve_threads(std::size_t threads) {
   if (contacts.size() < threads) contacts.resize(threads);
+  if (last.size() < threads) last.resize(threads);
   if (blocks.size() < threads) blocks.resize(threads);  // each made by its thread, on first use
 }
 

@@ -36,6 +36,17 @@ struct PairForceBuffer {
   // that does not touch: from then on such a pair's history and forces are zero, and the step
   // writes only where touching begins or ends. A copy has cleared none.
   std::uint64_t cleared_list = NeighborList::kNoGeneration;
+  // Each thread's contacts of the last frictional step with no grain asleep, and the list and
+  // owners they were found for: the next step on the same list and owners finds the pairs that
+  // began or ended touching by comparing its contacts with these, instead of looking at every
+  // pair's touch flag (that look was 7% of the pair forces and gather). Set aside by any other
+  // evaluation.
+  struct LastContacts {
+    std::vector<std::uint32_t> list;
+    std::size_t count = 0, lo = 0, hi = 0;
+    std::uint64_t generation = NeighborList::kNoGeneration;
+  };
+  std::vector<LastContacts> last;
   void reserve_threads(std::size_t threads);
   PairForceBuffer() = default;
   PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque), roll(o.roll) {}
@@ -43,6 +54,8 @@ struct PairForceBuffer {
     force = o.force;
     torque = o.torque;
     roll = o.roll;
+    cleared_list = NeighborList::kNoGeneration;  // as a copy: its list has not been seen here
+    last.clear();
     return *this;
   }
 };

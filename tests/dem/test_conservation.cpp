@@ -146,3 +146,38 @@ TEST(Conservation, AngularMomentumChangesOnlyByTheLeverArmTerm) {
   ASSERT_GT(lever_scale, 1e-6);
   EXPECT_LT(norm(change - predicted), 1e-4 * lever_scale) << norm(change) << " " << norm(predicted);
 }
+
+// The frictional step learns which pairs began or ended touching from its last step's contacts
+// (PairForceBuffer::LastContacts) instead of from every pair's flag: after each step of a gas
+// whose contacts open and close, every pair's flag says whether the two grains overlap, and a
+// pair apart has no history and no force.
+TEST(PairState, EveryPairsFlagHistoryAndForceFollowItsOverlap) {
+  World w = gas_in_box(0.0005, 0.5, 5.0, true, 3);
+  w.setup();
+  std::size_t began = 0, ended = 0;
+  std::vector<std::uint8_t> before;
+  std::uint64_t generation = NeighborList::kNoGeneration;
+  for (int s = 0; s < 6000; ++s) {
+    w.step();
+    const NeighborList& nl = w.neighbors();
+    const Particles& p = w.particles();
+    const PairForceBuffer& buf = w.pair_forces();
+    for (std::uint32_t k = 0; k < nl.pairs(); ++k) {
+      const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
+      const double dx = p.x[i].x - p.x[j].x, dy = p.x[i].y - p.x[j].y, dz = p.x[i].z - p.x[j].z;
+      const double radsum = p.radius[i] + p.radius[j];
+      const bool overlap = dx * dx + dy * dy + dz * dz < radsum * radsum;
+      ASSERT_EQ(nl.touching()[k] != 0, overlap) << "step " << s << ", pair " << k;
+      if (overlap) continue;
+      ASSERT_EQ(norm2(nl.history()[k]), 0.0) << "step " << s << ", pair " << k;
+      ASSERT_EQ(norm2(buf.force[k]) + norm2(buf.torque[k]), 0.0) << "step " << s << ", pair " << k;
+    }
+    if (nl.generation() == generation)
+      for (std::uint32_t k = 0; k < nl.pairs(); ++k) began += !before[k] && nl.touching()[k], ended += before[k] && !nl.touching()[k];
+    before = nl.touching();
+    generation = nl.generation();
+  }
+  std::printf("between rebuilds %zu contacts began and %zu ended\n", began, ended);
+  EXPECT_GT(began, 50u);  // the test means something only if contacts opened and closed
+  EXPECT_GT(ended, 50u);
+}
