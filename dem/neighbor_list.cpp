@@ -634,7 +634,7 @@ void NeighborList::load(BinaryReader& in) {
   room_ = false;
 }
 
-std::vector<std::uint32_t> NeighborList::cell_order(const Particles& p) const {
+std::vector<std::uint32_t> NeighborList::cell_order(const Particles& p, SortOrder sort) const {
   double rmax = 0.0;
   for (double r : p.radius) rmax = std::max(rmax, r);
   CellGrid grid;
@@ -650,12 +650,20 @@ std::vector<std::uint32_t> NeighborList::cell_order(const Particles& p) const {
     v = (v | v << 2) & 0x1249249249249249ULL;
     return v;
   };
+  // Slabs: the axes from the grid's longest side to its shortest, the key their cell coordinates
+  // in that order (21 bits each).
+  const int n[3] = {grid.nx(), grid.ny(), grid.nz()};
+  int axis[3] = {0, 1, 2};
+  std::stable_sort(axis, axis + 3, [&](int a, int b) { return n[a] > n[b]; });
   std::vector<std::uint64_t> key(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     int c[3];
     grid.coords(p.x[i], c);
-    key[i] = spread(static_cast<std::uint64_t>(c[0])) | spread(static_cast<std::uint64_t>(c[1])) << 1 |
-             spread(static_cast<std::uint64_t>(c[2])) << 2;
+    auto at = [&](int a) { return static_cast<std::uint64_t>(c[a]) & 0x1fffff; };
+    key[i] = sort == SortOrder::slabs
+                 ? at(axis[0]) << 42 | at(axis[1]) << 21 | at(axis[2])
+                 : spread(static_cast<std::uint64_t>(c[0])) | spread(static_cast<std::uint64_t>(c[1])) << 1 |
+                       spread(static_cast<std::uint64_t>(c[2])) << 2;
   }
   std::vector<std::uint32_t> order(p.size());
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;

@@ -12,6 +12,7 @@
 #include "dem/carry.hpp"
 #include "dem/cell_grid.hpp"
 #include "dem/particles.hpp"
+#include "dem/sort_order.hpp"
 
 namespace hscell::dem {
 
@@ -134,9 +135,9 @@ class NeighborList {
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in);
 
-  // The order of particles along a Morton (Z-order) curve through the cells of the list's grid,
-  // ties in index order: for sorting the arrays for locality.
-  std::vector<std::uint32_t> cell_order(const Particles& p) const;
+  // The order of particles through the cells of the list's grid, ties in index order: for sorting
+  // the arrays for locality (SortOrder).
+  std::vector<std::uint32_t> cell_order(const Particles& p, SortOrder order = SortOrder::morton) const;
 
  private:
   struct SavedContact {

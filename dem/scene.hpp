@@ -11,6 +11,7 @@
 #include "dem/contact/models.hpp"
 #include "dem/integrator.hpp"
 #include "dem/sleep_config.hpp"
+#include "dem/sort_order.hpp"
 #include "dem/vec3.hpp"
 
 namespace hscell::dem {
@@ -81,7 +82,8 @@ struct Scene {
     std::int64_t seed = 1;
     double duration = 10.0;  // protocol free
     double skin = 0.3;
-    std::int64_t sort_every = 0;  // neighbour rebuilds between sorts along a Morton curve; 0: never
+    std::int64_t sort_every = 0;  // neighbour rebuilds between sorts for locality; 0: never
+    SortOrder sort_order = SortOrder::morton;  // how they sort (dem/neighbor_list.hpp)
     bool flight_group = true;     // a batch falling in one piece does not rebuild (dem/flight_group.hpp)
   } run;
 

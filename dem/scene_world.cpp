@@ -13,6 +13,7 @@ WorldConfig world_config(const Scene& s) {
   cfg.dt = s.run.dt;
   cfg.skin = s.run.skin;
   cfg.sort_every = static_cast<int>(s.run.sort_every);
+  cfg.sort_order = s.run.sort_order;
   cfg.flight_group = s.run.flight_group;
   cfg.gravity = s.gravity;
   cfg.sleep = s.sleep;

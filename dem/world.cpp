@@ -64,7 +64,7 @@ void World::reorder(const std::vector<std::uint32_t>& order) {
 // rebuilt next, carrying histories through the permutation.
 void World::sort_for_locality() {
   StageScope s(timers_, Stage::neighbors);
-  permute_particles(nl_.cell_order(p_));
+  permute_particles(nl_.cell_order(p_, cfg_.sort_order));
 }
 
 void World::rebuild_neighbors() {

@@ -23,9 +23,11 @@ struct WorldConfig {
   double skin = 0.3;
   Vec3 gravity{0.0, 0.0, -1.0};
   IntegratorKind integrator = IntegratorKind::verlet;
-  // Every sort_every-th neighbour rebuild first sorts the particles along a Morton curve of the
-  // cell grid, so that grains near in space are near in memory (0: never).
+  // Every sort_every-th neighbour rebuild first sorts the particles through the cell grid in
+  // sort_order (NeighborList::cell_order), so that grains near in space are near in memory (0:
+  // never).
   int sort_every = 0;
+  SortOrder sort_order = SortOrder::morton;
   // A batch falling in one piece is not a reason to rebuild (dem/flight_group.hpp); false:
   // LAMMPS's test alone, every grain within half the skin of where the list was built.
   bool flight_group = true;

@@ -1,5 +1,6 @@
 // Kernel benchmark: settled piles stepped for a fixed number of steps, the plain pile LAMMPS
-// settles (BM_PlainPileStep, bench/dem/make_plain_pile.sh; the headline) and our pour on the rough
+// settles (BM_PlainPileStep, bench/dem/make_plain_pile.sh; the headline; BM_PlainPileInSlabs and
+// BM_PlainPileMorton with its particles sorted first, run.sort_order) and our pour on the rough
 // bottom (BM_SettledPileStep, bench/dem/make_pile.sh). Reports ns per particle-step, time per
 // stage, contacts and neighbours per grain, and peak resident memory per grain. A pile that is
 // absent is reported as an error naming the script that makes it.
@@ -10,7 +11,9 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 
+#include "dem/parallel.hpp"
 #include "pile_world.hpp"
 
 using namespace hscell;
@@ -32,7 +35,18 @@ const dem::World* cached_pile(int n, bench::PileKind kind) {
   return it->second ? &*it->second : nullptr;
 }
 
-void step_pile(benchmark::State& state, bench::PileKind kind) {
+// The pairs whose two grains fall in different halves of a two-thread split: what the two
+// cores hand each other every step.
+std::size_t pairs_between_halves(const dem::NeighborList& nl) {
+  const std::size_t s = dem::balanced_split(nl.offsets(), 1, 2);
+  std::size_t across = 0;
+  for (std::uint32_t i = 0; i + 1 < nl.offsets().size(); ++i)
+    for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) across += (i < s) != (nl.partner()[k] < s);
+  return across;
+}
+
+// `sort`: the pile's particles sorted in that order first (run.sort_order), else as in the file.
+void step_pile(benchmark::State& state, bench::PileKind kind, std::optional<dem::SortOrder> sort = std::nullopt) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   const dem::World* pile = cached_pile(n, kind);
@@ -42,6 +56,11 @@ void step_pile(benchmark::State& state, bench::PileKind kind) {
   }
   omp_set_num_threads(threads);
   dem::World w = *pile;
+  if (sort) {
+    w.reorder(w.neighbors().cell_order(w.particles(), *sort));
+    w.setup();
+  }
+  state.counters["pairs_between_halves"] = static_cast<double>(pairs_between_halves(w.neighbors()));
   const int steps = 200;
   double seconds = 0;
   std::uint64_t ps = 0;
@@ -75,6 +94,8 @@ void step_pile(benchmark::State& state, bench::PileKind kind) {
 
 void BM_SettledPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::rough); }
 void BM_PlainPileStep(benchmark::State& state) { step_pile(state, bench::PileKind::plain); }
+void BM_PlainPileInSlabs(benchmark::State& state) { step_pile(state, bench::PileKind::plain, dem::SortOrder::slabs); }
+void BM_PlainPileMorton(benchmark::State& state) { step_pile(state, bench::PileKind::plain, dem::SortOrder::morton); }
 
 // One neighbour rebuild of the settled rough pile, full (partial:0), or partial with the top
 // `partial` percent of its grains moved (the awake surface layer of a sleeping pile as a batch
@@ -123,6 +144,16 @@ BENCHMARK(BM_NeighborRebuild)
     ->MinTime(1.0);
 BENCHMARK(BM_PlainPileStep)
     ->ArgsProduct({{3000, 5000, 10000}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_PlainPileInSlabs)
+    ->ArgsProduct({{3000, 10000}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_PlainPileMorton)
+    ->ArgsProduct({{3000, 10000}, {1, 2}})
     ->ArgNames({"N", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);

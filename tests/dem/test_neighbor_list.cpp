@@ -9,6 +9,7 @@
 #include <set>
 
 #include "dem/neighbor_list.hpp"
+#include "dem/parallel.hpp"
 #include "dem/world.hpp"
 
 using namespace hscell::dem;
@@ -229,13 +230,14 @@ TEST(NeighborList, HistoryCarriedThroughPermutationsEqualsHistoryCarriedById) {
   EXPECT_GT(nonzero, 30u);
 }
 
-// Sorting along the Morton curve at rebuilds changes only where each grain sits in memory: a
-// heap poured with sorting at every rebuild ends where the unsorted one does, grain by grain
-// (to rounding: the forces are summed in another order), and the arrays were really reordered.
+// Sorting at rebuilds, in either order, changes only where each grain sits in memory: a heap
+// poured with sorting at every rebuild ends where the unsorted one does, grain by grain (to
+// rounding: the forces are summed in another order), and the arrays were really reordered.
 TEST(NeighborList, SortingForLocalityChangesNothingButTheOrder) {
-  auto pour = [](int sort_every) {
+  auto pour = [](int sort_every, SortOrder order) {
     WorldConfig cfg;
     cfg.sort_every = sort_every;
+    cfg.sort_order = order;
     const double b = 3.5;
     World w(cfg, box_walls(b));
     std::mt19937_64 rng(4);
@@ -244,19 +246,64 @@ TEST(NeighborList, SortingForLocalityChangesNothingButTheOrder) {
     for (int s = 0; s < 1500; ++s) w.step();
     return w;
   };
-  const World plain = pour(0), sorted = pour(1);
-  ASSERT_GT(sorted.neighbors().builds(), 5u);
-  std::map<std::uint64_t, std::size_t> where;
-  for (std::size_t i = 0; i < plain.particles().size(); ++i) where[plain.particles().id[i]] = i;
-  std::size_t moved = 0;
-  double worst = 0.0;
-  for (std::size_t i = 0; i < sorted.particles().size(); ++i) {
-    const std::size_t j = where.at(sorted.particles().id[i]);
-    moved += i != j;
-    worst = std::max(worst, norm(sorted.particles().x[i] - plain.particles().x[j]));
-    worst = std::max(worst, norm(sorted.particles().omega[i] - plain.particles().omega[j]));
+  const World plain = pour(0, SortOrder::morton);
+  for (const SortOrder order : {SortOrder::morton, SortOrder::slabs}) {
+    const World sorted = pour(1, order);
+    ASSERT_GT(sorted.neighbors().builds(), 5u);
+    std::map<std::uint64_t, std::size_t> where;
+    for (std::size_t i = 0; i < plain.particles().size(); ++i) where[plain.particles().id[i]] = i;
+    std::size_t moved = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < sorted.particles().size(); ++i) {
+      const std::size_t j = where.at(sorted.particles().id[i]);
+      moved += i != j;
+      worst = std::max(worst, norm(sorted.particles().x[i] - plain.particles().x[j]));
+      worst = std::max(worst, norm(sorted.particles().omega[i] - plain.particles().omega[j]));
+    }
+    std::printf("    order %d: %zu of %zu grains elsewhere in memory; largest difference %.1e\n", static_cast<int>(order),
+                moved, sorted.particles().size(), worst);
+    EXPECT_GT(moved, sorted.particles().size() / 2);
+    EXPECT_LT(worst, 1e-9);
   }
-  std::printf("    %zu of %zu grains elsewhere in memory; largest difference %.1e\n", moved, sorted.particles().size(), worst);
-  EXPECT_GT(moved, sorted.particles().size() / 2);
-  EXPECT_LT(worst, 1e-9);
+}
+
+// The slab order runs slab after slab across the grid's longest side, so that the two halves of a
+// two-thread split meet at one plane: on a long bed of grains they share fewer pairs than along
+// the Morton curve, and in slab order the slab of each grain never decreases.
+TEST(NeighborList, SlabOrderCutsALongBedAtOnePlane) {
+  WorldConfig cfg;
+  cfg.gravity = {};
+  World w(cfg, {});
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-0.04, 0.04);
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 8; ++k) w.add_particle({{1.01 * i + u(rng), 1.01 * j + u(rng), 1.01 * k + u(rng)}, {}, {}, 1.0, 1.0});
+  w.setup();
+  auto between_halves = [](const NeighborList& nl) {
+    const std::size_t s = balanced_split(nl.offsets(), 1, 2);
+    std::size_t across = 0;
+    for (std::uint32_t i = 0; i + 1 < nl.offsets().size(); ++i)
+      for (std::uint32_t k = nl.begin(i); k < nl.end(i); ++k) across += (i < s) != (nl.partner()[k] < s);
+    return across;
+  };
+  std::size_t across[2];
+  for (const SortOrder order : {SortOrder::morton, SortOrder::slabs}) {
+    World sorted = w;
+    sorted.reorder(sorted.neighbors().cell_order(sorted.particles(), order));
+    sorted.setup();
+    across[static_cast<int>(order)] = between_halves(sorted.neighbors());
+    if (order != SortOrder::slabs) continue;
+    // The grid's cells are 2 r_max + skin wide from the lowest grain: the slab along x.
+    double lowest = INFINITY;
+    for (const Vec3& x : sorted.particles().x) lowest = std::min(lowest, x.x);
+    int last = -1;
+    for (const Vec3& x : sorted.particles().x) {
+      const int slab = static_cast<int>(std::floor((x.x - lowest) / (1.0 + cfg.skin)));
+      ASSERT_GE(slab, last);
+      last = slab;
+    }
+  }
+  std::printf("    pairs between the halves: %zu along the curve, %zu in slabs\n", across[0], across[1]);
+  EXPECT_LT(across[1], across[0]);
 }
