@@ -251,8 +251,8 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
   std::vector<std::uint32_t>& contacts = buf.contacts[me];
   PairForceBuffer::LastContacts& last = buf.last[me];
   // With grains asleep the owners change from step to step: every pair's flag is looked at.
-  const bool compare = !fresh_list && !ctx.active && last.generation == nl.generation() && last.lo == range.lo &&
-                       last.hi == range.hi;
+  const bool compare = !fresh_list && !ctx.active && last.evaluation + 1 == buf.evaluations &&
+                       last.generation == nl.generation() && last.lo == range.lo && last.hi == range.hi;
   std::size_t nc;
   if (compare) {
     nc = list_contacts<false>(arr, nl, range, false, contacts);
@@ -267,6 +267,7 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
   }
   contacts.swap(last.list);
   last.count = nc, last.lo = range.lo, last.hi = range.hi, last.generation = nl.generation();
+  last.evaluation = buf.evaluations;
 }
 
 template <class E>
@@ -284,10 +285,10 @@ void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const
   buf.force.resize(nl.pairs());
   buf.torque.resize(nl.pairs());
   if constexpr (E::kRolling) buf.roll.resize(nl.pairs());
+  ++buf.evaluations;  // the contacts of the evaluation before this one are now the last
   if constexpr (Friction && E::kBlockLoop) {
     if (ctx.update_history) return pair_kernel_frictional_step<E>(p, nl, prm, ctx, buf);
   }
-  for (PairForceBuffer::LastContacts& l : buf.last) l.generation = NeighborList::kNoGeneration;
   pair_kernel_scalar<E, Friction>(p, nl, prm, ctx, buf);
 }
 

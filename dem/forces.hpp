@@ -36,17 +36,18 @@ struct PairForceBuffer {
   // that does not touch: from then on such a pair's history and forces are zero, and the step
   // writes only where touching begins or ends. A copy has cleared none.
   std::uint64_t cleared_list = NeighborList::kNoGeneration;
-  // Each thread's contacts of the last frictional step with no grain asleep, and the list and
-  // owners they were found for: the next step on the same list and owners finds the pairs that
-  // began or ended touching by comparing its contacts with these, instead of looking at every
-  // pair's touch flag (that look was 7% of the pair forces and gather). Set aside by any other
-  // evaluation.
+  // Each thread's contacts of a frictional step with no grain asleep, the list and owners they
+  // were found for, and the evaluation they came from: the very next evaluation, a step on the
+  // same list and owners, finds the pairs that began or ended touching by comparing its
+  // contacts with these, instead of looking at every pair's touch flag (that look was 7% of the
+  // pair forces and gather).
   struct LastContacts {
     std::vector<std::uint32_t> list;
     std::size_t count = 0, lo = 0, hi = 0;
-    std::uint64_t generation = NeighborList::kNoGeneration;
+    std::uint64_t generation = NeighborList::kNoGeneration, evaluation = 0;
   };
   std::vector<LastContacts> last;
+  std::uint64_t evaluations = 0;  // pair kernel calls on this buffer
   void reserve_threads(std::size_t threads);
   PairForceBuffer() = default;
   PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque), roll(o.roll) {}
@@ -56,6 +57,7 @@ struct PairForceBuffer {
     roll = o.roll;
     cleared_list = NeighborList::kNoGeneration;  // as a copy: its list has not been seen here
     last.clear();
+    evaluations = 0;
     return *this;
   }
 };

@@ -241,3 +241,39 @@ TEST(Threads, OneAndTwoThreadsBuildTheSameNeighbourList) {
     EXPECT_GT(carried, first.pairs() / 4) << kind;
   }
 }
+
+// The frictional step compares its contacts with those of the evaluation just before it
+// (PairForceBuffer::LastContacts). A team that changes from step to step (two threads, one, two)
+// must not compare a thread's contacts with those it found two evaluations ago: every pair's flag
+// still says whether its grains overlap, and the run is the one-thread run bit for bit.
+TEST(Threads, ATeamThatChangesBetweenStepsKeepsEveryPairsFlag) {
+  const std::size_t n = 3 * kParallelMin / 2;
+  World a = settling_box(n), b = settling_box(n);
+  omp_set_num_threads(1);
+  for (int s = 0; s < 200; ++s) b.step();
+  std::size_t changes = 0;
+  std::vector<std::uint8_t> before;
+  for (int s = 0; s < 200; ++s) {
+    omp_set_num_threads(s % 2 ? 1 : 2);
+    a.step();
+    const NeighborList& nl = a.neighbors();
+    const Particles& p = a.particles();
+    for (std::uint32_t k = 0; k < nl.pairs(); ++k) {
+      const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
+      const double dx = p.x[i].x - p.x[j].x, dy = p.x[i].y - p.x[j].y, dz = p.x[i].z - p.x[j].z;
+      const double radsum = p.radius[i] + p.radius[j];
+      ASSERT_EQ(nl.touching()[k] != 0, dx * dx + dy * dy + dz * dz < radsum * radsum) << "step " << s << ", pair " << k;
+    }
+    if (before.size() == nl.pairs())
+      for (std::uint32_t k = 0; k < nl.pairs(); ++k) changes += before[k] != nl.touching()[k];
+    before = nl.touching();
+  }
+  omp_set_num_threads(1);
+  std::printf("    %zu flags changed from one step to the next\n", changes);
+  EXPECT_GT(changes, 100u);
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(a.particles().x[i].x, b.particles().x[i].x) << i;
+    ASSERT_EQ(a.particles().x[i].z, b.particles().x[i].z) << i;
+    ASSERT_EQ(a.particles().omega[i].y, b.particles().omega[i].y) << i;
+  }
+}
