@@ -6,8 +6,17 @@
 #include <vector>
 
 #include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
 
 namespace hscell::dem::testing {
+
+// Whether the grains of pair k overlap, by the contact test's own arithmetic (the same bits).
+inline bool overlaps(const Particles& p, const NeighborList& nl, std::uint32_t k) {
+  const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
+  const double dx = p.x[i].x - p.x[j].x, dy = p.x[i].y - p.x[j].y, dz = p.x[i].z - p.x[j].z;
+  const double radsum = p.radius[i] + p.radius[j];
+  return dx * dx + dy * dy + dz * dz < radsum * radsum;
+}
 
 struct ListedPair {
   std::uint32_t owner, partner;

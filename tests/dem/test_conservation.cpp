@@ -7,6 +7,7 @@
 #include <random>
 
 #include "dem/world.hpp"
+#include "listed_pairs.hpp"
 
 using namespace hscell::dem;
 
@@ -163,10 +164,7 @@ TEST(PairState, EveryPairsFlagHistoryAndForceFollowItsOverlap) {
     const Particles& p = w.particles();
     const PairForceBuffer& buf = w.pair_forces();
     for (std::uint32_t k = 0; k < nl.pairs(); ++k) {
-      const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
-      const double dx = p.x[i].x - p.x[j].x, dy = p.x[i].y - p.x[j].y, dz = p.x[i].z - p.x[j].z;
-      const double radsum = p.radius[i] + p.radius[j];
-      const bool overlap = dx * dx + dy * dy + dz * dz < radsum * radsum;
+      const bool overlap = hscell::dem::testing::overlaps(p, nl, k);
       ASSERT_EQ(nl.touching()[k] != 0, overlap) << "step " << s << ", pair " << k;
       if (overlap) continue;
       ASSERT_EQ(norm2(nl.history()[k]), 0.0) << "step " << s << ", pair " << k;

@@ -258,12 +258,8 @@ TEST(Threads, ATeamThatChangesBetweenStepsKeepsEveryPairsFlag) {
     a.step();
     const NeighborList& nl = a.neighbors();
     const Particles& p = a.particles();
-    for (std::uint32_t k = 0; k < nl.pairs(); ++k) {
-      const std::uint32_t i = nl.owner()[k], j = nl.partner()[k];
-      const double dx = p.x[i].x - p.x[j].x, dy = p.x[i].y - p.x[j].y, dz = p.x[i].z - p.x[j].z;
-      const double radsum = p.radius[i] + p.radius[j];
-      ASSERT_EQ(nl.touching()[k] != 0, dx * dx + dy * dy + dz * dz < radsum * radsum) << "step " << s << ", pair " << k;
-    }
+    for (std::uint32_t k = 0; k < nl.pairs(); ++k)
+      ASSERT_EQ(nl.touching()[k] != 0, hscell::dem::testing::overlaps(p, nl, k)) << "step " << s << ", pair " << k;
     if (before.size() == nl.pairs())
       for (std::uint32_t k = 0; k < nl.pairs(); ++k) changes += before[k] != nl.touching()[k];
     before = nl.touching();
