@@ -83,7 +83,7 @@ struct Scene {
     double duration = 10.0;  // protocol free
     double skin = 0.3;
     std::int64_t sort_every = 0;  // neighbour rebuilds between sorts for locality; 0: never
-    SortOrder sort_order = SortOrder::morton;  // how they sort (dem/neighbor_list.hpp)
+    SortOrder sort_order = SortOrder::morton;  // how they sort (dem/sort_order.hpp)
     bool flight_group = true;     // a batch falling in one piece does not rebuild (dem/flight_group.hpp)
   } run;
 
