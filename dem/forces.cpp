@@ -250,9 +250,10 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
   const ParticleRange range = particle_range(nl.offsets(), ctx.active, me, team);
   std::vector<std::uint32_t>& contacts = buf.contacts[me];
   PairForceBuffer::LastContacts& last = buf.last[me];
-  // With grains asleep the owners change from step to step: every pair's flag is looked at.
-  const bool compare = !fresh_list && !ctx.active && last.evaluation + 1 == buf.evaluations &&
-                       last.generation == nl.generation() && last.lo == range.lo && last.hi == range.hi;
+  // With grains asleep the owners change from step to step: every pair's flag is looked at. (A
+  // last step on this list has cleared it: fresh_list is false whenever this holds.)
+  const bool compare = !ctx.active && last.evaluation + 1 == buf.evaluations && last.generation == nl.generation() &&
+                       last.lo == range.lo && last.hi == range.hi;
   std::size_t nc;
   if (compare) {
     nc = list_contacts<false>(arr, nl, range, false, contacts);
