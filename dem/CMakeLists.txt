@@ -6,6 +6,7 @@ add_library(hscell_dem
   neighbor_list.cpp
   flight_group.cpp
   forces.cpp
+  kept_contacts.cpp
   integrator.cpp
   sleep.cpp
   world.cpp

@@ -103,7 +103,8 @@ StepArrays step_arrays(Particles& p, NeighborList& nl, PairForceBuffer& buf) {
 // not touch is clear already, so later passes write only where a pair begins or ends touching:
 // the test is then branch-free and the rare change a well-predicted branch (whether a pair
 // touches follows no pattern a predictor learns, and the stores of zeros were a third of it).
-// With Flags false, the touch flags are not looked at (mark_changes then sets them).
+// With Flags false, the touch flags are not looked at (a step on kept contacts leaves them
+// stale, for PairForceBuffer::settle to set).
 template <bool Flags>
 std::size_t list_contacts(const StepArrays& arr, const NeighborList& nl, const ParticleRange& range, bool fresh_list,
                           std::vector<std::uint32_t>& contacts) {
@@ -142,32 +143,6 @@ std::size_t list_contacts(const StepArrays& arr, const NeighborList& nl, const P
     }
   }
   return count;
-}
-
-// The pairs in one of two contact lists (in pair order) and not in the other: those of `now`
-// began touching, those of `before` ended and are cleared. Runs of the same contacts are passed
-// over eight at a time (most steps change none or a few of them).
-void mark_changes(const StepArrays& arr, const std::uint32_t* before, std::size_t nb, const std::uint32_t* now,
-                  std::size_t nn) {
-  std::uint8_t* touch = arr.touch;
-  auto ended = [&](std::uint32_t k) {
-    touch[k] = 0;
-    arr.shear[k] = arr.force[k] = arr.torque[k] = {};
-  };
-  std::size_t a = 0, b = 0;
-  while (a < nb && b < nn) {
-    while (a + 8 <= nb && b + 8 <= nn && std::memcmp(before + a, now + b, 8 * sizeof(std::uint32_t)) == 0) a += 8, b += 8;
-    if (a == nb || b == nn) break;
-    if (before[a] == now[b]) {
-      ++a, ++b;
-    } else if (before[a] < now[b]) {
-      ended(before[a++]);
-    } else {
-      touch[now[b++]] = 1;
-    }
-  }
-  for (; a < nb; ++a) ended(before[a]);
-  for (; b < nn; ++b) touch[now[b]] = 1;
 }
 
 // The second pass: the branch-free law over blocks of contacts staged as structure of arrays
@@ -236,12 +211,66 @@ void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double d
   }
 }
 
+// The law over a thread's kept contacts: the kinematics staged from the grains, the constants
+// and histories read and written where they lie, each contact's outputs kept by slot and summed
+// onto its owner in slot order (pair order: the sums of law_over_contacts).
+template <class E>
+void law_over_kept(const StepArrays& arr, const ContactParams& prm, double dt, KeptContacts& kc, ContactBlock& blk) {
+  const Vec3* x = arr.x;
+  const Vec3* v = arr.v;
+  const Vec3* w = arr.w;
+  Vec3* f = arr.f;
+  Vec3* t = arr.t;
+  PairOutput* out = kc.out.data() + 1;
+  for (std::size_t b = 0; b < kc.blocks(); ++b) {
+    const std::size_t s0 = b * KeptContacts::kBlock, nb = kc.used[b];
+    const std::uint32_t* ci = kc.owner.data() + s0;
+    const std::uint32_t* cj = kc.partner.data() + s0;
+    const double* cri = kc.ri.data() + s0;
+    const double* crj = kc.rj.data() + s0;
+    const double* meff = kc.meff.data() + s0;
+    double* ux = kc.ux.data() + s0;
+    double* uy = kc.uy.data() + s0;
+    double* uz = kc.uz.data() + s0;
+    for (std::size_t m = 0; m < nb; ++m) {
+      const std::uint32_t i = ci[m], j = cj[m];
+      const double ri = cri[m], rj = crj[m];
+      blk.dx[m] = x[i].x - x[j].x;
+      blk.dy[m] = x[i].y - x[j].y;
+      blk.dz[m] = x[i].z - x[j].z;
+      blk.vx[m] = v[i].x - v[j].x;
+      blk.vy[m] = v[i].y - v[j].y;
+      blk.vz[m] = v[i].z - v[j].z;
+      blk.wx[m] = w[i].x * ri + w[j].x * rj;
+      blk.wy[m] = w[i].y * ri + w[j].y * rj;
+      blk.wz[m] = w[i].z * ri + w[j].z * rj;
+    }
+#pragma omp simd
+    for (std::size_t m = 0; m < nb; ++m) {
+      const double rsq = blk.dx[m] * blk.dx[m] + blk.dy[m] * blk.dy[m] + blk.dz[m] * blk.dz[m];
+      const double radsum = cri[m] + crj[m];
+      E::advance_lane(prm, dt, blk.dx[m], blk.dy[m], blk.dz[m], rsq, radsum, cri[m] * crj[m] / radsum, blk.vx[m],
+                      blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], meff[m], ux[m], uy[m], uz[m], blk.fx[m],
+                      blk.fy[m], blk.fz[m], blk.tx[m], blk.ty[m], blk.tz[m]);
+    }
+    for (std::size_t m = 0; m < nb; ++m) {
+      const std::uint32_t i = ci[m];
+      const Vec3 fk{blk.fx[m], blk.fy[m], blk.fz[m]}, tk{blk.tx[m], blk.ty[m], blk.tz[m]};
+      out[s0 + m] = {fk, tk};
+      f[i] += fk;
+      t[i] += tk;
+    }
+  }
+}
+
 // A step with friction, part `me` of `team`: each thread a run of owners with an equal share of
 // the pairs (results do not depend on the split: every pair is computed alone and summed onto its
-// owner in pair order).
+// owner in pair order). With `keep`, on the thread's kept contacts: edited when they are the
+// last evaluation's on this list and owners (`kept_before`), else laid out anew from the pair
+// arrays.
 template <class E>
 void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& prm, const StepContext& ctx,
-                          PairForceBuffer& buf, std::size_t me, std::size_t team) {
+                          PairForceBuffer& buf, std::size_t me, std::size_t team, bool keep, bool kept_before) {
   // A thread's staging block is made by that thread: made by the main thread for the other one,
   // the other's staging ran 1.5 times slower (measured on the plain 10 003-grain pile).
   if (!buf.blocks[me]) buf.blocks[me] = std::make_unique<ContactBlock>();
@@ -249,35 +278,61 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
   const bool fresh_list = buf.cleared_list != nl.generation();
   const ParticleRange range = particle_range(nl.offsets(), ctx.active, me, team);
   std::vector<std::uint32_t>& contacts = buf.contacts[me];
-  PairForceBuffer::LastContacts& last = buf.last[me];
-  // With grains asleep the owners change from step to step: every pair's flag is looked at. (A
-  // last step on this list has cleared it: fresh_list is false whenever this holds.)
-  const bool compare = !ctx.active && last.evaluation + 1 == buf.evaluations && last.generation == nl.generation() &&
-                       last.lo == range.lo && last.hi == range.hi;
-  std::size_t nc;
-  if (compare) {
-    nc = list_contacts<false>(arr, nl, range, false, contacts);
-    mark_changes(arr, last.list.data(), last.count, contacts.data(), nc);
+  if (!keep) {
+    const std::size_t nc = list_contacts<true>(arr, nl, range, fresh_list, contacts);
+    return law_over_contacts<E>(arr, prm, ctx.dt, contacts.data(), nc, *buf.blocks[me]);
+  }
+  KeptContacts& kc = buf.kept[me];
+  const ContactSource src{arr.owner, arr.partner, arr.rad, arr.mass, arr.fixed};
+  std::uint32_t* codes = buf.output_of_pair.data();
+  if (kept_before) {
+    const std::size_t nc = list_contacts<false>(arr, nl, range, false, contacts);
+    kc.edit(contacts.data(), nc, src, me, codes);
   } else {
-    nc = list_contacts<true>(arr, nl, range, fresh_list, contacts);
+    // The pair arrays hold the state (settled): the contacts and their histories from there.
+    const std::size_t nc = list_contacts<true>(arr, nl, range, fresh_list, contacts);
+    kc.merged.clear();
+    for (std::size_t c = 0; c < nc; ++c) kc.merged.push_back(src.contact(contacts[c], arr.shear[contacts[c]]));
+    const std::vector<std::uint32_t>& off = nl.offsets();
+    const std::vector<KeptContact> laid = std::move(kc.merged);
+    kc.merged.clear();
+    kc.lay_out(laid, off[range.lo], off[range.hi], me, codes);
   }
-  law_over_contacts<E>(arr, prm, ctx.dt, contacts.data(), nc, *buf.blocks[me]);
-  if (ctx.active) {
-    last.generation = NeighborList::kNoGeneration;
-    return;
+  law_over_kept<E>(arr, prm, ctx.dt, kc, *buf.blocks[me]);
+  kc.generation = nl.generation(), kc.lo = range.lo, kc.hi = range.hi, kc.evaluation = buf.evaluations;
+}
+
+// Whether each of the team's kept lists is the last evaluation's, on this list and owners.
+bool kept_lists_hold(const PairForceBuffer& buf, const NeighborList& nl, std::size_t team) {
+  for (std::size_t t = 0; t < team; ++t) {
+    const KeptContacts& kc = buf.kept[t];
+    const ParticleRange range = particle_range(nl.offsets(), nullptr, t, team);
+    if (kc.evaluation + 1 != buf.evaluations || kc.generation != nl.generation() || kc.lo != range.lo || kc.hi != range.hi)
+      return false;
   }
-  contacts.swap(last.list);
-  last.count = nc, last.lo = range.lo, last.hi = range.hi, last.generation = nl.generation();
-  last.evaluation = buf.evaluations;
+  return true;
 }
 
 template <class E>
 void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactParams& prm,
                                  const StepContext& ctx, PairForceBuffer& buf) {
   const std::size_t m = ctx.active ? ctx.active->size() : p.size();
-  buf.reserve_threads(worth_a_team(m) ? static_cast<std::size_t>(omp_get_max_threads()) : 1);
-  parallel_team(m, [&](std::size_t me, std::size_t team) { frictional_step_part<E>(p, nl, prm, ctx, buf, me, team); });
+  const std::size_t team = worth_a_team(m) ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
+  buf.reserve_threads(team);
+  // With grains asleep the owners change from step to step, and the pair arrays are the state
+  // that frozen grains keep: no kept lists. (Nor when OpenMP may change the team it is given,
+  // or the slots would not fit a code.)
+  const bool keep = !ctx.active && !omp_get_dynamic() && team < 256 && nl.pairs() < (kSlotMask / 8) * 7;
+  // Settled since (held 0), the kept lists still hold what the pair arrays now do.
+  const bool kept_before = keep && (buf.held == 0 || buf.held == team) && kept_lists_hold(buf, nl, team);
+  if (!kept_before) buf.settle(nl);
+  if (keep) buf.output_of_pair.resize(nl.pairs());
+  parallel_team(m, [&](std::size_t me, std::size_t t) {
+    frictional_step_part<E>(p, nl, prm, ctx, buf, me, t, keep, kept_before);
+  });
   buf.cleared_list = nl.generation();
+  buf.held = keep ? team : 0;
+  buf.outputs_by_contact = keep;
 }
 
 template <class E, bool Friction>
@@ -290,6 +345,8 @@ void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const
   if constexpr (Friction && E::kBlockLoop) {
     if (ctx.update_history) return pair_kernel_frictional_step<E>(p, nl, prm, ctx, buf);
   }
+  buf.settle(nl);
+  buf.outputs_by_contact = false;
   pair_kernel_scalar<E, Friction>(p, nl, prm, ctx, buf);
 }
 
@@ -503,8 +560,34 @@ void wall_kernel(Particles& p, const std::vector<Wall>& walls, WallCandidates& c
 
 void PairForceBuffer::reserve_threads(std::size_t threads) {
   if (contacts.size() < threads) contacts.resize(threads);
-  if (last.size() < threads) last.resize(threads);
+  if (kept.size() < threads) kept.resize(threads);
   if (blocks.size() < threads) blocks.resize(threads);  // each made by its thread, on first use
+}
+
+void PairForceBuffer::settle(NeighborList& nl) {
+  if (held == 0) return;
+  // Every pair not in a kept list is clear: the kept lists are all the contacts there are.
+  std::fill(nl.history().begin(), nl.history().end(), Vec3{});
+  std::fill(nl.touching().begin(), nl.touching().end(), std::uint8_t{0});
+  std::fill(force.begin(), force.end(), Vec3{});
+  std::fill(torque.begin(), torque.end(), Vec3{});
+  for (std::size_t t = 0; t < held; ++t) kept[t].scatter(nl.history().data(), nl.touching().data(), force.data(), torque.data());
+  held = 0;
+}
+
+PairForceBuffer& PairForceBuffer::operator=(const PairForceBuffer& o) {
+  force = o.force;
+  torque = o.torque;
+  roll = o.roll;
+  contacts = o.contacts;
+  cleared_list = o.cleared_list;
+  kept = o.kept;
+  output_of_pair = o.output_of_pair;
+  held = o.held;
+  outputs_by_contact = o.outputs_by_contact;
+  evaluations = o.evaluations;
+  blocks.resize(o.blocks.size());
+  return *this;
 }
 
 void WallHistory::resize(std::size_t walls, std::size_t particles) {
@@ -613,9 +696,24 @@ WallKernel select_wall_kernel(ContactModel model, const std::vector<Wall>& walls
 
 namespace {
 
+// Pair k's outputs: by pair, or through its output code from the kept contacts.
+struct OutputsByPair {
+  const Vec3* force;
+  const Vec3* torque;
+  Vec3 f(std::uint32_t k) const { return force[k]; }
+  Vec3 t(std::uint32_t k) const { return torque[k]; }
+};
+struct OutputsByContact {
+  const std::uint32_t* code;
+  const PairOutput* const* out;  // each thread's kept outputs
+  const PairOutput& at(std::uint32_t k) const { return out[code[k] >> kSlotBits][code[k] & kSlotMask]; }
+  Vec3 f(std::uint32_t k) const { return at(k).force; }
+  Vec3 t(std::uint32_t k) const { return at(k).torque; }
+};
+
 // With Rolling, each pair's rolling torque too: +roll on its owner, -roll on its partner.
-template <bool Rolling>
-void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
+template <bool Rolling, class Outputs>
+void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, const Outputs outputs, Vec3 g,
                   const std::vector<std::uint32_t>* active) {
   const std::size_t n = active ? active->size() : p.size();
   const auto& rpair = nl.rpair();
@@ -625,8 +723,7 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
     // compiler load the arrays' addresses again.
     const std::uint32_t* rp = rpair.data();
     const std::uint32_t* rstart = nl.roffsets().data();
-    const Vec3* force = buf.force.data();
-    const Vec3* torque = buf.torque.data();
+    const Outputs o = outputs;
     Vec3* pf = p.f.data();
     Vec3* pt = p.torque.data();
     const double* rad = p.radius.data();
@@ -637,8 +734,8 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
       Vec3 f = pf[i], t = pt[i];  // the sums over i's own pairs, from the pair kernel
       for (std::uint32_t m = rstart[i], e = rstart[i + 1]; m < e; ++m) {
         const std::uint32_t k = rp[m];
-        f -= force[k];
-        t += torque[k];
+        f -= o.f(k);
+        t += o.t(k);
       }
       pf[i] = fixed[i] ? f : f + g * mass[i];
       pt[i] = t * (-rad[i]);
@@ -656,8 +753,13 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
 
 void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
                         const std::vector<std::uint32_t>* active) {
-  if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, g, active);
-  gather_pairs<false>(p, nl, buf, g, active);
+  const OutputsByPair by_pair{buf.force.data(), buf.torque.data()};
+  if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, by_pair, g, active);
+  if (!buf.outputs_by_contact) return gather_pairs<false>(p, nl, buf, by_pair, g, active);
+  // The outputs of each thread's kept list (code 0 is list 0's zero).
+  std::vector<const PairOutput*> out(buf.kept.size());
+  for (std::size_t t = 0; t < out.size(); ++t) out[t] = buf.kept[t].out.data();
+  gather_pairs<false>(p, nl, buf, OutputsByContact{buf.output_of_pair.data(), out.data()}, g, active);
 }
 
 }  // namespace hscell::dem

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dem/contact/models.hpp"
+#include "dem/kept_contacts.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/wall.hpp"
@@ -34,32 +35,24 @@ struct PairForceBuffer {
   std::vector<std::unique_ptr<ContactBlock>> blocks;
   // The neighbour list (its generation()) on which the frictional step has cleared every pair
   // that does not touch: from then on such a pair's history and forces are zero, and the step
-  // writes only where touching begins or ends. A copy has cleared none.
+  // writes only where touching begins or ends.
   std::uint64_t cleared_list = NeighborList::kNoGeneration;
-  // Each thread's contacts of a frictional step with no grain asleep, the list and owners they
-  // were found for, and the evaluation they came from: the very next evaluation, a step on the
-  // same list and owners, finds the pairs that began or ended touching by comparing its
-  // contacts with these, instead of looking at every pair's touch flag (that look was 7% of the
-  // pair forces and gather).
-  struct LastContacts {
-    std::vector<std::uint32_t> list;
-    std::size_t count = 0, lo = 0, hi = 0;
-    std::uint64_t generation = NeighborList::kNoGeneration, evaluation = 0;
-  };
-  std::vector<LastContacts> last;
-  std::uint64_t evaluations = 0;  // pair kernel calls on this buffer
+  // Without sleeping grains, the frictional step keeps each thread's contacts between steps
+  // (dem/kept_contacts.hpp) and steps them there. While `held` threads' lists hold the
+  // contacts' state, the pair arrays (the list's history and touch flags, force and torque
+  // here) are stale: settle() writes the state back, and whatever reads the pair arrays calls it
+  // first (World does for everything outside the step).
+  std::vector<KeptContacts> kept;
+  std::vector<std::uint32_t> output_of_pair;  // output_code of each pair's contact, 0 if none
+  std::size_t held = 0;
+  bool outputs_by_contact = false;  // the last evaluation's outputs are in kept, not force/torque
+  std::uint64_t evaluations = 0;    // pair kernel calls on this buffer
   void reserve_threads(std::size_t threads);
+  void settle(NeighborList& nl);
+  // Another buffer's everything but the staging blocks (scratch, made by each thread on use).
   PairForceBuffer() = default;
-  PairForceBuffer(const PairForceBuffer& o) : force(o.force), torque(o.torque), roll(o.roll) {}
-  PairForceBuffer& operator=(const PairForceBuffer& o) {
-    force = o.force;
-    torque = o.torque;
-    roll = o.roll;
-    cleared_list = NeighborList::kNoGeneration;  // as a copy: its list has not been seen here
-    last.clear();
-    evaluations = 0;
-    return *this;
-  }
+  PairForceBuffer(const PairForceBuffer& o) { *this = o; }
+  PairForceBuffer& operator=(const PairForceBuffer& o);
 };
 
 // Per wall, per particle contact history, `width` Vec3s each (the wall evaluator's

@@ -46,6 +46,7 @@ void World::remove_particles(const std::vector<std::uint8_t>& remove) {
 }
 
 void World::permute_particles(const std::vector<std::uint32_t>& order) {
+  settle_pairs();
   nl_.permute(order);
   p_.permute(order);
   wall_hist_.permute(order);
@@ -69,6 +70,7 @@ void World::sort_for_locality() {
 
 void World::rebuild_neighbors() {
   StageScope s(timers_, Stage::neighbors);
+  settle_pairs();  // the build carries the pairs' histories
   nl_.build(p_, sleep_.enabled());
   if (cfg_.flight_group) flight_.form(p_, nl_.positions_at_build(), walls_, cfg_.skin);
   // With the same indices as before, frozen grains stay frozen across the rebuild: their pair
@@ -158,6 +160,7 @@ void World::step() {
 }
 
 void World::save(BinaryWriter& out) const {
+  settle_pairs();
   out.pod<std::uint64_t>(walls_.size());
   out.pod(cfg_.dt);
   p_.save(out);
@@ -187,6 +190,7 @@ void World::load(BinaryReader& in, bool with_sleep_state, bool with_rebuild_rule
   if (in.pod<double>() != cfg_.dt) in.fail("made for another scene (run.dt)");
   p_.load(in);
   nl_.load(in);
+  pair_buf_ = PairForceBuffer{};  // nothing kept: the loaded pair arrays are the state
   wall_hist_.shear.assign(walls_.size(), {});
   for (auto& s : wall_hist_.shear) {
     in.vec(s);

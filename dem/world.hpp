@@ -42,11 +42,20 @@ class World {
   Particles& particles() { return p_; }
   const Particles& particles() const { return p_; }
   const std::vector<Wall>& walls() const { return walls_; }
-  const NeighborList& neighbors() const { return nl_; }
+  // The pair arrays (histories, touch flags, forces) as of the last force evaluation: the step
+  // keeps contacts elsewhere while nothing looks (PairForceBuffer::kept), and these calls write
+  // them back first (a pass over the pairs; a step after it goes on as before).
+  const NeighborList& neighbors() const {
+    settle_pairs();
+    return nl_;
+  }
   const std::vector<WallLoad>& wall_loads() const { return loads_; }
   const WallHistory& wall_history() const { return wall_hist_; }
   const StageTimers& timers() const { return timers_; }
-  const PairForceBuffer& pair_forces() const { return pair_buf_; }
+  const PairForceBuffer& pair_forces() const {
+    settle_pairs();
+    return pair_buf_;
+  }
   const Sleep& sleep() const { return sleep_; }
   // From now on every grain is stepped and every contact computed, as in a run without sleeping:
   // what the frozen contacts held is computed again from positions and histories. For measuring
@@ -93,6 +102,7 @@ class World {
 
  private:
   void compute_forces(bool update_history);
+  void settle_pairs() const { pair_buf_.settle(nl_); }
   void rebuild_neighbors();
   void sort_for_locality();
   // Particles, wall histories and integrator state in the new order; pair histories saved by id.
@@ -101,7 +111,9 @@ class World {
   WorldConfig cfg_;
   std::vector<Wall> walls_;
   Particles p_;
-  NeighborList nl_;
+  // Mutable for settle_pairs: a look at the pair arrays from outside writes the kept contacts
+  // back into them, which changes no state, only where it is held.
+  mutable NeighborList nl_;
   FlightGroup flight_;
   WallHistory wall_hist_;
   WallCandidates wall_candidates_;
@@ -109,7 +121,7 @@ class World {
   Sleep sleep_;
   PairKernel pair_kernel_;
   WallKernel wall_kernel_;
-  PairForceBuffer pair_buf_;
+  mutable PairForceBuffer pair_buf_;
   PairForceBuffer carried_pair_buf_;  // scratch of a rebuild that carries frozen pair forces
   std::vector<WallLoad> loads_;
   StageTimers timers_;

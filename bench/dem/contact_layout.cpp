@@ -360,6 +360,7 @@ bool same(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 std::string differs(const Pile& pile, int pieces) {
   Engine e = make_engine(pile);
   e.step();
+  e.buf.settle(e.nl);  // the kernel's kept contacts into the pair arrays, to be compared
   dem::Particles p = pile.world.particles();
   ContactList cl = make_contact_list(pile);
   auto blk = std::make_unique<dem::ContactBlock>();
@@ -416,6 +417,7 @@ void BM_ShellList(benchmark::State& state) {
   {
     Engine e = make_engine(*pile);
     e.step();
+    e.buf.settle(e.nl);
     dem::Particles p = pile->world.particles();
     ContactList cl = make_contact_list(*pile, &shell);
     step_on_shell<dem::Hooke>(p, cfg.pair, cfg.dt, cfg.gravity, cl, *blk);
