@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <omp.h>
+#include <type_traits>
 
 
 namespace hscell::dem {
@@ -284,10 +285,10 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
   }
   KeptContacts& kc = buf.kept[me];
   const ContactSource src{arr.owner, arr.partner, arr.rad, arr.mass, arr.fixed};
-  std::uint32_t* codes = buf.output_of_pair.data();
+  const CodeIndex index{buf.reverse.data(), buf.output_codes.data(), buf.stale.data()};
   if (kept_before) {
     const std::size_t nc = list_contacts<false>(arr, nl, range, false, contacts);
-    kc.edit(contacts.data(), nc, src, me, codes);
+    kc.edit(contacts.data(), nc, src, me, index);
   } else {
     // The pair arrays hold the state (settled): the contacts and their histories from there.
     const std::size_t nc = list_contacts<true>(arr, nl, range, fresh_list, contacts);
@@ -296,7 +297,7 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
     const std::vector<std::uint32_t>& off = nl.offsets();
     const std::vector<KeptContact> laid = std::move(kc.merged);
     kc.merged.clear();
-    kc.lay_out(laid, off[range.lo], off[range.hi], me, codes);
+    kc.lay_out(laid, off[range.lo], off[range.hi], me, index);
   }
   law_over_kept<E>(arr, prm, ctx.dt, kc, *buf.blocks[me]);
   kc.generation = nl.generation(), kc.lo = range.lo, kc.hi = range.hi, kc.evaluation = buf.evaluations;
@@ -326,7 +327,18 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   // Settled since (held 0), the kept lists still hold what the pair arrays now do.
   const bool kept_before = keep && (buf.held == 0 || buf.held == team) && kept_lists_hold(buf, nl, team);
   if (!kept_before) buf.settle(nl);
-  if (keep) buf.output_of_pair.resize(nl.pairs());
+  if (keep && !kept_before) {
+    if (buf.reverse_of != nl.generation()) {
+      const std::vector<std::uint32_t>& rpair = nl.rpair();
+      buf.reverse.assign(nl.pairs(), 0);
+      for (std::uint32_t m = 0; m < rpair.size(); ++m) buf.reverse[rpair[m]] = m;
+      buf.reverse_of = nl.generation();
+    }
+    buf.output_codes.assign(nl.rpair().size(), 0);
+    buf.partner_codes.resize(nl.rpair().size());
+    buf.partner_count.resize(p.size());
+    buf.stale.assign(p.size(), 1);
+  }
   parallel_team(m, [&](std::size_t me, std::size_t t) {
     frictional_step_part<E>(p, nl, prm, ctx, buf, me, t, keep, kept_before);
   });
@@ -582,7 +594,12 @@ PairForceBuffer& PairForceBuffer::operator=(const PairForceBuffer& o) {
   contacts = o.contacts;
   cleared_list = o.cleared_list;
   kept = o.kept;
-  output_of_pair = o.output_of_pair;
+  output_codes = o.output_codes;
+  reverse = o.reverse;
+  reverse_of = o.reverse_of;
+  partner_codes = o.partner_codes;
+  partner_count = o.partner_count;
+  stale = o.stale;
   held = o.held;
   outputs_by_contact = o.outputs_by_contact;
   evaluations = o.evaluations;
@@ -696,19 +713,30 @@ WallKernel select_wall_kernel(ContactModel model, const std::vector<Wall>& walls
 
 namespace {
 
-// Pair k's outputs: by pair, or through its output code from the kept contacts.
+// Where the gather finds each pair's outputs: by pair, or through the codes of the kept contacts.
 struct OutputsByPair {
   const Vec3* force;
   const Vec3* torque;
-  Vec3 f(std::uint32_t k) const { return force[k]; }
-  Vec3 t(std::uint32_t k) const { return torque[k]; }
 };
 struct OutputsByContact {
-  const std::uint32_t* code;
+  const std::uint32_t* code;  // by place in the reverse index
+  std::uint32_t* rows;        // PairForceBuffer::partner_codes, partner_count and stale
+  std::uint32_t* count;
+  std::uint8_t* stale;
   const PairOutput* const* out;  // each thread's kept outputs
-  const PairOutput& at(std::uint32_t k) const { return out[code[k] >> kSlotBits][code[k] & kSlotMask]; }
-  Vec3 f(std::uint32_t k) const { return at(k).force; }
-  Vec3 t(std::uint32_t k) const { return at(k).torque; }
+  const PairOutput& at(std::uint32_t c) const { return out[c >> kSlotBits][c & kSlotMask]; }
+  // Particle i's row of codes as partner, made again if stale; the gather of a particle's row
+  // is its thread's, so no other writes it.
+  std::pair<std::uint32_t, std::uint32_t> row(std::size_t i, std::uint32_t r0, std::uint32_t r1) const {
+    if (stale[i]) {
+      std::uint32_t c = r0;
+      for (std::uint32_t m = r0; m < r1; ++m)
+        if (code[m] != 0) rows[c++] = code[m];
+      count[i] = c - r0;
+      stale[i] = 0;
+    }
+    return {r0, r0 + count[i]};
+  }
 };
 
 // With Rolling, each pair's rolling torque too: +roll on its owner, -roll on its partner.
@@ -732,10 +760,21 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
     for (std::size_t a = range.lo; a < range.hi; ++a) {
       const std::size_t i = range[a];
       Vec3 f = pf[i], t = pt[i];  // the sums over i's own pairs, from the pair kernel
-      for (std::uint32_t m = rstart[i], e = rstart[i + 1]; m < e; ++m) {
-        const std::uint32_t k = rp[m];
-        f -= o.f(k);
-        t += o.t(k);
+      if constexpr (std::is_same_v<Outputs, OutputsByContact>) {
+        // Only the pairs that touch: the others' outputs are zero, and adding a zero changes no
+        // sum here (none is a negative zero: each starts from +0).
+        const auto [r0, r1] = o.row(i, rstart[i], rstart[i + 1]);
+        for (std::uint32_t r = r0; r < r1; ++r) {
+          const PairOutput& c = o.at(o.rows[r]);
+          f -= c.force;
+          t += c.torque;
+        }
+      } else {
+        for (std::uint32_t m = rstart[i], e = rstart[i + 1]; m < e; ++m) {
+          const std::uint32_t k = rp[m];
+          f -= o.force[k];
+          t += o.torque[k];
+        }
       }
       pf[i] = fixed[i] ? f : f + g * mass[i];
       pt[i] = t * (-rad[i]);
@@ -751,7 +790,7 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
 
 }  // namespace
 
-void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
+void gather_pair_forces(Particles& p, const NeighborList& nl, PairForceBuffer& buf, Vec3 g,
                         const std::vector<std::uint32_t>* active) {
   const OutputsByPair by_pair{buf.force.data(), buf.torque.data()};
   if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, by_pair, g, active);
@@ -759,7 +798,9 @@ void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuf
   // The outputs of each thread's kept list (code 0 is list 0's zero).
   std::vector<const PairOutput*> out(buf.kept.size());
   for (std::size_t t = 0; t < out.size(); ++t) out[t] = buf.kept[t].out.data();
-  gather_pairs<false>(p, nl, buf, OutputsByContact{buf.output_of_pair.data(), out.data()}, g, active);
+  const OutputsByContact by_contact{buf.output_codes.data(), buf.partner_codes.data(), buf.partner_count.data(),
+                                    buf.stale.data(), out.data()};
+  gather_pairs<false>(p, nl, buf, by_contact, g, active);
 }
 
 }  // namespace hscell::dem

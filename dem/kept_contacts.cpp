@@ -13,7 +13,7 @@ void KeptContacts::put(std::size_t s, const KeptContact& c) {
 }
 
 void KeptContacts::lay_out(const std::vector<KeptContact>& contacts, std::uint32_t k_begin, std::uint32_t k_end,
-                           std::size_t thread, std::uint32_t* code_of_pair) {
+                           std::size_t thread, const CodeIndex& index) {
   const std::size_t nb = std::max<std::size_t>(1, (contacts.size() + kFill - 1) / kFill), slots = nb * kBlock;
   if (slots >= kSlotMask) throw std::length_error("too many contacts for one thread's list");
   for (auto* a : {&pair, &owner, &partner}) a->assign(slots, 0);
@@ -22,28 +22,27 @@ void KeptContacts::lay_out(const std::vector<KeptContact>& contacts, std::uint32
   used.assign(nb, 0);
   first_pair.assign(nb + 1, k_end);
   first_pair[0] = k_begin;
-  std::fill(code_of_pair + k_begin, code_of_pair + k_end, 0u);
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const std::size_t b = q / kFill, s = b * kBlock + q % kFill;
     if (q % kFill == 0 && b > 0) first_pair[b] = contacts[q].pair;
     put(s, contacts[q]);
     ++used[b];
-    code_of_pair[contacts[q].pair] = output_code(thread, s);
+    index.set(contacts[q].pair, contacts[q].partner, output_code(thread, s));
   }
 }
 
 void KeptContacts::edit(const std::uint32_t* now, std::size_t count, const ContactSource& src, std::size_t thread,
-                        std::uint32_t* code_of_pair) {
+                        const CodeIndex& index) {
   // The contacts of block b's pairs, merged with those it holds.
   auto merge = [&](std::size_t s0, std::size_t u, std::size_t c, std::size_t e) {
     const std::uint32_t* old = pair.data() + s0;
     std::size_t a = 0;
     for (std::size_t q = c; q < e; ++q) {
-      for (; a < u && old[a] < now[q]; ++a) code_of_pair[old[a]] = 0;  // ended
+      for (; a < u && old[a] < now[q]; ++a) index.set(old[a], partner[s0 + a], 0);  // ended
       if (a < u && old[a] == now[q]) merged.push_back(at(s0 + a++));
       else merged.push_back(src.contact(now[q], {}));
     }
-    for (; a < u; ++a) code_of_pair[old[a]] = 0;
+    for (; a < u; ++a) index.set(old[a], partner[s0 + a], 0);
   };
   std::size_t c = 0;
   for (std::size_t b = 0; b < blocks(); ++b) {
@@ -70,13 +69,13 @@ void KeptContacts::edit(const std::uint32_t* now, std::size_t count, const Conta
       const std::uint32_t k_begin = first_pair[0], k_last = first_pair[blocks()];
       const std::vector<KeptContact> all = std::move(merged);
       merged.clear();
-      return lay_out(all, k_begin, k_last, thread, code_of_pair);
+      return lay_out(all, k_begin, k_last, thread, index);
     }
     merged.clear();
     merge(s0, u, c, e);
     for (std::size_t m = 0; m < merged.size(); ++m) {
       put(s0 + m, merged[m]);
-      code_of_pair[merged[m].pair] = output_code(thread, s0 + m);
+      index.set(merged[m].pair, merged[m].partner, output_code(thread, s0 + m));
     }
     used[b] = static_cast<std::uint32_t>(merged.size());
     c = e;

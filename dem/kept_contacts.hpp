@@ -11,6 +11,7 @@
 // contacts and room for more, and a change rewrites only the block whose pairs it falls in.
 // Contacts stay in pair order, so each grain's forces are summed as the pair arrays sum them:
 // the results are the same bits.
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -44,13 +45,28 @@ struct ContactSource {
   }
 };
 
-// Where the gather finds pair k's outputs: output_code(thread, slot), or 0 (no contact: the zero
-// output that each list's out[0] holds). The thread is the code's top 8 bits.
+// Where the gather finds a pair's outputs: output_code(thread, slot), or 0 (no contact: the zero
+// output that each list's out[0] holds). The thread is the code's top 8 bits. The codes are kept
+// in the order of the neighbour list's reverse index (NeighborList::rpair), the order in which
+// the gather reads them: at codes[reverse[k]] for pair k.
 constexpr unsigned kSlotBits = 24;
 constexpr std::uint32_t kSlotMask = (1u << kSlotBits) - 1;
 inline std::uint32_t output_code(std::size_t thread, std::size_t slot) {
   return static_cast<std::uint32_t>(thread << kSlotBits | (slot + 1));
 }
+
+// The codes, where each pair's is among them, and the partners whose codes changed since the
+// gather last looked: written by the thread that owns the pair (no two threads write one code;
+// two may mark one partner, hence the atomic store).
+struct CodeIndex {
+  const std::uint32_t* reverse;
+  std::uint32_t* codes;
+  std::uint8_t* stale;
+  void set(std::uint32_t pair, std::uint32_t partner, std::uint32_t code) const {
+    codes[reverse[pair]] = code;
+    std::atomic_ref<std::uint8_t>(stale[partner]).store(1, std::memory_order_relaxed);
+  }
+};
 
 struct KeptContacts {
   static constexpr std::uint32_t kBlock = 128;  // slots per block: one block of the law's lanes
@@ -73,14 +89,16 @@ struct KeptContacts {
   void put(std::size_t s, const KeptContact& c);
 
   // Lays out `contacts` (in pair order) in blocks, the thread's pairs being [k_begin, k_end) of
-  // the neighbour list, and points each of these pairs' output codes at its slot (0 if none).
+  // the neighbour list, and points each one's output code at its slot (the codes of the pairs
+  // not among them must be 0 already).
+  // Each partner whose code changes is marked in `stale` (PartnerRows).
   void lay_out(const std::vector<KeptContact>& contacts, std::uint32_t k_begin, std::uint32_t k_end, std::size_t thread,
-               std::uint32_t* code_of_pair);
+               const CodeIndex& index);
   // Makes the list hold the pairs `now` (in pair order): those it holds keep their state, those
   // that begin take theirs from `src` with zero history, those that end are dropped. Rewrites
   // the blocks that changed, or lays the list out anew when a block has no room.
   void edit(const std::uint32_t* now, std::size_t count, const ContactSource& src, std::size_t thread,
-            std::uint32_t* code_of_pair);
+            const CodeIndex& index);
   // Each contact's history, outputs and touch flag into the pair arrays (history width 1).
   void scatter(Vec3* history, std::uint8_t* touch, Vec3* force, Vec3* torque) const;
 };
