@@ -4,6 +4,7 @@ hscell_test(test_dem_physics SOURCES
   test_friction.cpp
   test_rolling.cpp
   test_neighbor_list.cpp
+  test_kept_contacts.cpp
   test_flight_group.cpp
   test_lammps_crosscheck.cpp
   test_scene.cpp
