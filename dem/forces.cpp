@@ -321,9 +321,11 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   const std::size_t team = worth_a_team(m) ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
   buf.reserve_threads(team);
   // With grains asleep the owners change from step to step, and the pair arrays are the state
-  // that frozen grains keep: no kept lists. (Nor when OpenMP may change the team it is given,
-  // or the slots would not fit a code.)
-  const bool keep = !ctx.active && !omp_get_dynamic() && team < 256 && nl.pairs() < (kSlotMask / 8) * 7;
+  // that frozen grains keep: no kept lists. Nor when the team may not be the one planned here
+  // (OpenMP free to change it, or a step called inside a parallel region), whose lists would
+  // not be the threads', or when the slots would not fit a code.
+  const bool keep = !ctx.active && !omp_get_dynamic() && !omp_in_parallel() && team < 256 &&
+                    nl.pairs() < (kSlotMask / 8) * 7;
   // Settled since (held 0), the kept lists still hold what the pair arrays now do.
   const bool kept_before = keep && (buf.held == 0 || buf.held == team) && kept_lists_hold(buf, nl, team);
   if (!kept_before) buf.settle(nl);

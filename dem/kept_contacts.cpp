@@ -50,7 +50,7 @@ void KeptContacts::edit(const std::uint32_t* now, std::size_t count, const Conta
     const std::uint32_t k_end = first_pair[b + 1];
     // Most blocks hold the same contacts as the step before.
     if (c + u <= count && (c + u == count || now[c + u] >= k_end) &&
-        std::memcmp(pair.data() + s0, now + c, u * sizeof(std::uint32_t)) == 0) {
+        (u == 0 || std::memcmp(pair.data() + s0, now + c, u * sizeof(std::uint32_t)) == 0)) {
       c += u;
       continue;
     }
