@@ -727,17 +727,30 @@ struct OutputsByContact {
   std::uint8_t* stale;
   const PairOutput* const* out;  // each thread's kept outputs
   const PairOutput& at(std::uint32_t c) const { return out[c >> kSlotBits][c & kSlotMask]; }
-  // Particle i's row of codes as partner, made again if stale; the gather of a particle's row
-  // is its thread's, so no other writes it.
-  std::pair<std::uint32_t, std::uint32_t> row(std::size_t i, std::uint32_t r0, std::uint32_t r1) const {
+  // Particle i's outputs as partner over the reverse index's [r0, r1), subtracted from f and
+  // added to t. A stale row is read through every pair's code (a pair without contact reads the
+  // zero output) and made again on the way, branch-free; a row as it was, over its contacts only.
+  // The gather of a particle's row is its thread's, so no other writes it.
+  void add(std::size_t i, std::uint32_t r0, std::uint32_t r1, Vec3& f, Vec3& t) const {
     if (stale[i]) {
-      std::uint32_t c = r0;
-      for (std::uint32_t m = r0; m < r1; ++m)
-        if (code[m] != 0) rows[c++] = code[m];
-      count[i] = c - r0;
+      std::uint32_t n = r0;
+      for (std::uint32_t m = r0; m < r1; ++m) {
+        const std::uint32_t c = code[m];
+        const PairOutput& o = at(c);
+        f -= o.force;
+        t += o.torque;
+        rows[n] = c;
+        n += c != 0;
+      }
+      count[i] = n - r0;
       stale[i] = 0;
+      return;
     }
-    return {r0, r0 + count[i]};
+    for (std::uint32_t r = r0, e = r0 + count[i]; r < e; ++r) {
+      const PairOutput& o = at(rows[r]);
+      f -= o.force;
+      t += o.torque;
+    }
   }
 };
 
@@ -763,14 +776,9 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
       const std::size_t i = range[a];
       Vec3 f = pf[i], t = pt[i];  // the sums over i's own pairs, from the pair kernel
       if constexpr (std::is_same_v<Outputs, OutputsByContact>) {
-        // Only the pairs that touch: the others' outputs are zero, and adding a zero changes no
-        // sum here (none is a negative zero: each starts from +0).
-        const auto [r0, r1] = o.row(i, rstart[i], rstart[i + 1]);
-        for (std::uint32_t r = r0; r < r1; ++r) {
-          const PairOutput& c = o.at(o.rows[r]);
-          f -= c.force;
-          t += c.torque;
-        }
+        // Over the pairs that touch where the row is kept: the others' outputs are zero, and
+        // adding a zero changes no sum here (none is a negative zero: each starts from +0).
+        o.add(i, rstart[i], rstart[i + 1], f, t);
       } else {
         for (std::uint32_t m = rstart[i], e = rstart[i + 1]; m < e; ++m) {
           const std::uint32_t k = rp[m];

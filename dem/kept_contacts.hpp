@@ -63,7 +63,9 @@ struct CodeIndex {
   std::uint32_t* codes;
   std::uint8_t* stale;
   void set(std::uint32_t pair, std::uint32_t partner, std::uint32_t code) const {
-    codes[reverse[pair]] = code;
+    std::uint32_t& at = codes[reverse[pair]];
+    if (at == code) return;  // a contact that kept its slot in a rewritten block
+    at = code;
     std::atomic_ref<std::uint8_t>(stale[partner]).store(1, std::memory_order_relaxed);
   }
 };
