@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <omp.h>
-#include <type_traits>
 
 
 namespace hscell::dem {
@@ -213,8 +212,8 @@ void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double d
 }
 
 // The law over a thread's kept contacts: the kinematics staged from the grains, the constants
-// and histories read and written where they lie, each contact's outputs kept by slot and summed
-// onto its owner in slot order (pair order: the sums of law_over_contacts).
+// and histories read and written where they lie, each contact's outputs written by pair and
+// summed onto its owner in slot order (pair order: the sums of law_over_contacts).
 template <class E>
 void law_over_kept(const StepArrays& arr, const ContactParams& prm, double dt, KeptContacts& kc, ContactBlock& blk) {
   const Vec3* x = arr.x;
@@ -222,7 +221,8 @@ void law_over_kept(const StepArrays& arr, const ContactParams& prm, double dt, K
   const Vec3* w = arr.w;
   Vec3* f = arr.f;
   Vec3* t = arr.t;
-  PairOutput* out = kc.out.data() + 1;
+  Vec3* force = arr.force;
+  Vec3* torque = arr.torque;
   for (std::size_t b = 0; b < kc.blocks(); ++b) {
     const std::size_t s0 = b * KeptContacts::kBlock, nb = kc.used[b];
     const std::uint32_t* ci = kc.owner.data() + s0;
@@ -254,10 +254,12 @@ void law_over_kept(const StepArrays& arr, const ContactParams& prm, double dt, K
                       blk.vy[m], blk.vz[m], blk.wx[m], blk.wy[m], blk.wz[m], meff[m], ux[m], uy[m], uz[m], blk.fx[m],
                       blk.fy[m], blk.fz[m], blk.tx[m], blk.ty[m], blk.tz[m]);
     }
+    const std::uint32_t* ck = kc.pair.data() + s0;
     for (std::size_t m = 0; m < nb; ++m) {
-      const std::uint32_t i = ci[m];
+      const std::uint32_t i = ci[m], k = ck[m];
       const Vec3 fk{blk.fx[m], blk.fy[m], blk.fz[m]}, tk{blk.tx[m], blk.ty[m], blk.tz[m]};
-      out[s0 + m] = {fk, tk};
+      force[k] = fk;
+      torque[k] = tk;
       f[i] += fk;
       t[i] += tk;
     }
@@ -285,10 +287,9 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
   }
   KeptContacts& kc = buf.kept[me];
   const ContactSource src{arr.owner, arr.partner, arr.rad, arr.mass, arr.fixed};
-  const CodeIndex index{buf.reverse.data(), buf.output_codes.data(), buf.stale.data()};
   if (kept_before) {
     const std::size_t nc = list_contacts<false>(arr, nl, range, false, contacts);
-    kc.edit(contacts.data(), nc, src, me, index);
+    kc.edit(contacts.data(), nc, src, {arr.force, arr.torque});
   } else {
     // The pair arrays hold the state (settled): the contacts and their histories from there.
     const std::size_t nc = list_contacts<true>(arr, nl, range, fresh_list, contacts);
@@ -297,7 +298,7 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
     const std::vector<std::uint32_t>& off = nl.offsets();
     const std::vector<KeptContact> laid = std::move(kc.merged);
     kc.merged.clear();
-    kc.lay_out(laid, off[range.lo], off[range.hi], me, index);
+    kc.lay_out(laid, off[range.lo], off[range.hi]);
   }
   law_over_kept<E>(arr, prm, ctx.dt, kc, *buf.blocks[me]);
   kc.generation = nl.generation(), kc.lo = range.lo, kc.hi = range.hi, kc.evaluation = buf.evaluations;
@@ -323,30 +324,16 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   // With grains asleep the owners change from step to step, and the pair arrays are the state
   // that frozen grains keep: no kept lists. Nor when the team may not be the one planned here
   // (OpenMP free to change it, or a step called inside a parallel region), whose lists would
-  // not be the threads', or when the slots would not fit a code.
-  const bool keep = !ctx.active && !omp_get_dynamic() && !omp_in_parallel() && team < 256 &&
-                    nl.pairs() < (kSlotMask / 8) * 7;
+  // not be the threads'.
+  const bool keep = !ctx.active && !omp_get_dynamic() && !omp_in_parallel();
   // Settled since (held 0), the kept lists still hold what the pair arrays now do.
   const bool kept_before = keep && (buf.held == 0 || buf.held == team) && kept_lists_hold(buf, nl, team);
   if (!kept_before) buf.settle(nl);
-  if (keep && !kept_before) {
-    if (buf.reverse_of != nl.generation()) {
-      const std::vector<std::uint32_t>& rpair = nl.rpair();
-      buf.reverse.assign(nl.pairs(), 0);
-      for (std::uint32_t m = 0; m < rpair.size(); ++m) buf.reverse[rpair[m]] = m;
-      buf.reverse_of = nl.generation();
-    }
-    buf.output_codes.assign(nl.rpair().size(), 0);
-    buf.partner_codes.resize(nl.rpair().size());
-    buf.partner_count.resize(p.size());
-    buf.stale.assign(p.size(), 1);
-  }
   parallel_team(m, [&](std::size_t me, std::size_t t) {
     frictional_step_part<E>(p, nl, prm, ctx, buf, me, t, keep, kept_before);
   });
   buf.cleared_list = nl.generation();
   buf.held = keep ? team : 0;
-  buf.outputs_by_contact = keep;
 }
 
 template <class E, bool Friction>
@@ -360,7 +347,6 @@ void pair_kernel(Particles& p, NeighborList& nl, const ContactParams& prm, const
     if (ctx.update_history) return pair_kernel_frictional_step<E>(p, nl, prm, ctx, buf);
   }
   buf.settle(nl);
-  buf.outputs_by_contact = false;
   pair_kernel_scalar<E, Friction>(p, nl, prm, ctx, buf);
 }
 
@@ -583,9 +569,7 @@ void PairForceBuffer::settle(NeighborList& nl) {
   // Every pair not in a kept list is clear: the kept lists are all the contacts there are.
   std::fill(nl.history().begin(), nl.history().end(), Vec3{});
   std::fill(nl.touching().begin(), nl.touching().end(), std::uint8_t{0});
-  std::fill(force.begin(), force.end(), Vec3{});
-  std::fill(torque.begin(), torque.end(), Vec3{});
-  for (std::size_t t = 0; t < held; ++t) kept[t].scatter(nl.history().data(), nl.touching().data(), force.data(), torque.data());
+  for (std::size_t t = 0; t < held; ++t) kept[t].scatter(nl.history().data(), nl.touching().data());
   held = 0;
 }
 
@@ -596,14 +580,7 @@ PairForceBuffer& PairForceBuffer::operator=(const PairForceBuffer& o) {
   contacts = o.contacts;
   cleared_list = o.cleared_list;
   kept = o.kept;
-  output_codes = o.output_codes;
-  reverse = o.reverse;
-  reverse_of = o.reverse_of;
-  partner_codes = o.partner_codes;
-  partner_count = o.partner_count;
-  stale = o.stale;
   held = o.held;
-  outputs_by_contact = o.outputs_by_contact;
   evaluations = o.evaluations;
   blocks.resize(o.blocks.size());
   return *this;
@@ -715,48 +692,9 @@ WallKernel select_wall_kernel(ContactModel model, const std::vector<Wall>& walls
 
 namespace {
 
-// Where the gather finds each pair's outputs: by pair, or through the codes of the kept contacts.
-struct OutputsByPair {
-  const Vec3* force;
-  const Vec3* torque;
-};
-struct OutputsByContact {
-  const std::uint32_t* code;  // by place in the reverse index
-  std::uint32_t* rows;        // PairForceBuffer::partner_codes, partner_count and stale
-  std::uint32_t* count;
-  std::uint8_t* stale;
-  const PairOutput* const* out;  // each thread's kept outputs
-  const PairOutput& at(std::uint32_t c) const { return out[c >> kSlotBits][c & kSlotMask]; }
-  // Particle i's outputs as partner over the reverse index's [r0, r1), subtracted from f and
-  // added to t. A stale row is read through every pair's code (a pair without contact reads the
-  // zero output) and made again on the way, branch-free; a row as it was, over its contacts only.
-  // The gather of a particle's row is its thread's, so no other writes it.
-  void add(std::size_t i, std::uint32_t r0, std::uint32_t r1, Vec3& f, Vec3& t) const {
-    if (stale[i]) {
-      std::uint32_t n = r0;
-      for (std::uint32_t m = r0; m < r1; ++m) {
-        const std::uint32_t c = code[m];
-        const PairOutput& o = at(c);
-        f -= o.force;
-        t += o.torque;
-        rows[n] = c;
-        n += c != 0;
-      }
-      count[i] = n - r0;
-      stale[i] = 0;
-      return;
-    }
-    for (std::uint32_t r = r0, e = r0 + count[i]; r < e; ++r) {
-      const PairOutput& o = at(rows[r]);
-      f -= o.force;
-      t += o.torque;
-    }
-  }
-};
-
 // With Rolling, each pair's rolling torque too: +roll on its owner, -roll on its partner.
-template <bool Rolling, class Outputs>
-void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, const Outputs outputs, Vec3 g,
+template <bool Rolling>
+void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
                   const std::vector<std::uint32_t>* active) {
   const std::size_t n = active ? active->size() : p.size();
   const auto& rpair = nl.rpair();
@@ -766,7 +704,8 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
     // compiler load the arrays' addresses again.
     const std::uint32_t* rp = rpair.data();
     const std::uint32_t* rstart = nl.roffsets().data();
-    const Outputs o = outputs;
+    const Vec3* force = buf.force.data();
+    const Vec3* torque = buf.torque.data();
     Vec3* pf = p.f.data();
     Vec3* pt = p.torque.data();
     const double* rad = p.radius.data();
@@ -775,16 +714,10 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
     for (std::size_t a = range.lo; a < range.hi; ++a) {
       const std::size_t i = range[a];
       Vec3 f = pf[i], t = pt[i];  // the sums over i's own pairs, from the pair kernel
-      if constexpr (std::is_same_v<Outputs, OutputsByContact>) {
-        // Over the pairs that touch where the row is kept: the others' outputs are zero, and
-        // adding a zero changes no sum here (none is a negative zero: each starts from +0).
-        o.add(i, rstart[i], rstart[i + 1], f, t);
-      } else {
-        for (std::uint32_t m = rstart[i], e = rstart[i + 1]; m < e; ++m) {
-          const std::uint32_t k = rp[m];
-          f -= o.force[k];
-          t += o.torque[k];
-        }
+      for (std::uint32_t m = rstart[i], e = rstart[i + 1]; m < e; ++m) {
+        const std::uint32_t k = rp[m];
+        f -= force[k];
+        t += torque[k];
       }
       pf[i] = fixed[i] ? f : f + g * mass[i];
       pt[i] = t * (-rad[i]);
@@ -800,17 +733,10 @@ void gather_pairs(Particles& p, const NeighborList& nl, const PairForceBuffer& b
 
 }  // namespace
 
-void gather_pair_forces(Particles& p, const NeighborList& nl, PairForceBuffer& buf, Vec3 g,
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
                         const std::vector<std::uint32_t>* active) {
-  const OutputsByPair by_pair{buf.force.data(), buf.torque.data()};
-  if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, by_pair, g, active);
-  if (!buf.outputs_by_contact) return gather_pairs<false>(p, nl, buf, by_pair, g, active);
-  // The outputs of each thread's kept list (code 0 is list 0's zero).
-  std::vector<const PairOutput*> out(buf.kept.size());
-  for (std::size_t t = 0; t < out.size(); ++t) out[t] = buf.kept[t].out.data();
-  const OutputsByContact by_contact{buf.output_codes.data(), buf.partner_codes.data(), buf.partner_count.data(),
-                                    buf.stale.data(), out.data()};
-  gather_pairs<false>(p, nl, buf, by_contact, g, active);
+  if (buf.roll.size() == nl.pairs() && nl.pairs() > 0) return gather_pairs<true>(p, nl, buf, g, active);
+  gather_pairs<false>(p, nl, buf, g, active);
 }
 
 }  // namespace hscell::dem

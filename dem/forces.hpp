@@ -39,21 +39,11 @@ struct PairForceBuffer {
   std::uint64_t cleared_list = NeighborList::kNoGeneration;
   // Without sleeping grains, the frictional step keeps each thread's contacts between steps
   // (dem/kept_contacts.hpp) and steps them there. While `held` threads' lists hold the
-  // contacts' state, the pair arrays (the list's history and touch flags, force and torque
-  // here) are stale: settle() writes the state back, and whatever reads the pair arrays calls it
-  // first (World does for everything outside the step).
+  // contacts' histories, the list's own (and its touch flags) are stale: settle() writes them
+  // back, and whatever reads them calls it first (World does for everything outside the step).
+  // Forces and torques are kept by pair all along.
   std::vector<KeptContacts> kept;
-  // The output_code of each pair's contact (0 if none) in the order of the neighbour list's
-  // reverse index, and where each pair is in that index (for the generation `reverse_of`).
-  std::vector<std::uint32_t> output_codes, reverse;
-  std::uint64_t reverse_of = NeighborList::kNoGeneration;
-  // Each particle's nonzero codes as partner, in that order, in its row of the reverse index
-  // (partner_count of them), made again by the gather where `stale`: the gather then reads a
-  // grain's contacts as partner only, not every pair.
-  std::vector<std::uint32_t> partner_codes, partner_count;
-  std::vector<std::uint8_t> stale;
   std::size_t held = 0;
-  bool outputs_by_contact = false;  // the last evaluation's outputs are in kept, not force/torque
   std::uint64_t evaluations = 0;    // pair kernel calls on this buffer
   void reserve_threads(std::size_t threads);
   void settle(NeighborList& nl);
@@ -134,7 +124,7 @@ bool any_wall_rolling(const std::vector<Wall>& walls);
 
 // Completes f and torque of every particle (of `active` ones, if given) with the pairs in which
 // it is the partner, and adds gravity g m to each moving one.
-void gather_pair_forces(Particles& p, const NeighborList& nl, PairForceBuffer& buf, Vec3 g,
+void gather_pair_forces(Particles& p, const NeighborList& nl, const PairForceBuffer& buf, Vec3 g,
                         const std::vector<std::uint32_t>* active = nullptr);
 
 }  // namespace hscell::dem
