@@ -1,9 +1,11 @@
 // What the frictional step's pair forces and their gather cost in other layouts, on the contacts
 // of the plain 10 003-grain pile, one thread (bench/README.md, "Where the time goes, and the
 // floor"):
-//   BM_StepLayout/layout:0  today's kernel (select_pair_kernel and gather_pair_forces): each
-//                           contact's history, force and torque stored by pair, 17 values staged
-//                           per contact, the partner's side gathered over every pair;
+//   BM_StepLayout/layout:0  the engine's kernel (select_pair_kernel and gather_pair_forces).
+//                           Before the kept contacts (dem/kept_contacts.hpp) it stored each
+//                           contact's history, force and torque by pair and staged 17 values per
+//                           contact; now it keeps history and constants by contact (as layout 5)
+//                           and the outputs by pair, the partner's side gathered over every pair;
 //   BM_StepLayout/layout:M  a prototype of a persistent contact list in structure of arrays: each
 //                           contact's two grains by contact, and of three pieces those in the mask
 //                           M (1 to 7): 1 the history by contact, read and written by the lanes in
