@@ -171,17 +171,9 @@ void law_over_contacts(const StepArrays& arr, const ContactParams& prm, double d
       const std::uint32_t k = contacts[b0 + m];
       const std::uint32_t i = owner[k], j = partner[k];
       const double ri = rad[i], rj = rad[j];
-      blk.dx[m] = x[i].x - x[j].x;
-      blk.dy[m] = x[i].y - x[j].y;
-      blk.dz[m] = x[i].z - x[j].z;
+      blk.stage_kinematics(m, x[i], x[j], v[i], v[j], w[i], w[j], ri, rj);
       blk.ri[m] = ri;
       blk.rj[m] = rj;
-      blk.vx[m] = v[i].x - v[j].x;
-      blk.vy[m] = v[i].y - v[j].y;
-      blk.vz[m] = v[i].z - v[j].z;
-      blk.wx[m] = w[i].x * ri + w[j].x * rj;
-      blk.wy[m] = w[i].y * ri + w[j].y * rj;
-      blk.wz[m] = w[i].z * ri + w[j].z * rj;
       const double mi = mass[i], mj = mass[j];
       blk.meff[m] = fixed[i] ? mj : fixed[j] ? mi : mi * mj / (mi + mj);
       blk.ux[m] = shear[k].x;
@@ -235,16 +227,7 @@ void law_over_kept(const StepArrays& arr, const ContactParams& prm, double dt, K
     double* uz = kc.uz.data() + s0;
     for (std::size_t m = 0; m < nb; ++m) {
       const std::uint32_t i = ci[m], j = cj[m];
-      const double ri = cri[m], rj = crj[m];
-      blk.dx[m] = x[i].x - x[j].x;
-      blk.dy[m] = x[i].y - x[j].y;
-      blk.dz[m] = x[i].z - x[j].z;
-      blk.vx[m] = v[i].x - v[j].x;
-      blk.vy[m] = v[i].y - v[j].y;
-      blk.vz[m] = v[i].z - v[j].z;
-      blk.wx[m] = w[i].x * ri + w[j].x * rj;
-      blk.wy[m] = w[i].y * ri + w[j].y * rj;
-      blk.wz[m] = w[i].z * ri + w[j].z * rj;
+      blk.stage_kinematics(m, x[i], x[j], v[i], v[j], w[i], w[j], cri[m], crj[m]);
     }
 #pragma omp simd
     for (std::size_t m = 0; m < nb; ++m) {

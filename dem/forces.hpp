@@ -22,6 +22,19 @@ struct ContactBlock {
   alignas(64) double vx[kSize], vy[kSize], vz[kSize], wx[kSize], wy[kSize], wz[kSize], meff[kSize];
   alignas(64) double ux[kSize], uy[kSize], uz[kSize];
   alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize];
+  // Lane m's kinematics: the grains' relative position and velocity, and their spins times their
+  // radii summed.
+  void stage_kinematics(std::size_t m, Vec3 xi, Vec3 xj, Vec3 vi, Vec3 vj, Vec3 wi, Vec3 wj, double ri, double rj) {
+    dx[m] = xi.x - xj.x;
+    dy[m] = xi.y - xj.y;
+    dz[m] = xi.z - xj.z;
+    vx[m] = vi.x - vj.x;
+    vy[m] = vi.y - vj.y;
+    vz[m] = vi.z - vj.z;
+    wx[m] = wi.x * ri + wj.x * rj;
+    wy[m] = wi.y * ri + wj.y * rj;
+    wz[m] = wi.z * ri + wj.z * rj;
+  }
 };
 
 struct PairForceBuffer {

@@ -106,21 +106,6 @@ ContactList make_contact_list(const Pile& pile, const std::vector<std::uint32_t>
   return cl;
 }
 
-// A contact's 9 kinematic values staged into lane m: the grains' relative position and
-// velocity, and their spins times their radii summed.
-inline void stage_kinematics(dem::ContactBlock& blk, std::size_t m, Vec3 xi, Vec3 xj, Vec3 vi, Vec3 vj, Vec3 wi,
-                             Vec3 wj, double ri, double rj) {
-  blk.dx[m] = xi.x - xj.x;
-  blk.dy[m] = xi.y - xj.y;
-  blk.dz[m] = xi.z - xj.z;
-  blk.vx[m] = vi.x - vj.x;
-  blk.vy[m] = vi.y - vj.y;
-  blk.vz[m] = vi.z - vj.z;
-  blk.wx[m] = wi.x * ri + wj.x * rj;
-  blk.wy[m] = wi.y * ri + wj.y * rj;
-  blk.wz[m] = wi.z * ri + wj.z * rj;
-}
-
 // The three pieces of the persistent list, each of which a layout may take (a bit mask): the
 // history read and written by contact (else by pair, staged), the forces and torques written by
 // contact and the partner's side gathered over the contacts (else written by pair and gathered
@@ -190,7 +175,7 @@ bool step_on_contacts(dem::Particles& p, const dem::NeighborList& nl, const dem:
         const double mi = mass[i], mj = mass[j];
         blk.meff[m] = fixed[i] ? mj : fixed[j] ? mi : mi * mj / (mi + mj);
       }
-      stage_kinematics(blk, m, x[i], x[j], v[i], v[j], w[i], w[j], cri[m], crj[m]);
+      blk.stage_kinematics(m, x[i], x[j], v[i], v[j], w[i], w[j], cri[m], crj[m]);
       if constexpr (!by_contact_history) {
         const Vec3 u = hist[ck[m]];
         blk.ux[m] = u.x, blk.uy[m] = u.y, blk.uz[m] = u.z;
@@ -290,7 +275,7 @@ void step_on_shell(dem::Particles& p, const dem::ContactParams& prm, double dt, 
     const double* crj = cl.rj.data() + b0;
     for (std::size_t m = 0; m < nb; ++m) {
       const std::uint32_t i = ci[m], j = cj[m];
-      stage_kinematics(blk, m, x[i], x[j], v[i], v[j], w[i], w[j], cri[m], crj[m]);
+      blk.stage_kinematics(m, x[i], x[j], v[i], v[j], w[i], w[j], cri[m], crj[m]);
     }
     const double* meff = cl.meff.data() + b0;
     double *ux = cl.ux.data() + b0, *uy = cl.uy.data() + b0, *uz = cl.uz.data() + b0;
