@@ -278,10 +278,7 @@ void frictional_step_part(Particles& p, NeighborList& nl, const ContactParams& p
     const std::size_t nc = list_contacts<true>(arr, nl, range, fresh_list, contacts);
     kc.merged.clear();
     for (std::size_t c = 0; c < nc; ++c) kc.merged.push_back(src.contact(contacts[c], arr.shear[contacts[c]]));
-    const std::vector<std::uint32_t>& off = nl.offsets();
-    const std::vector<KeptContact> laid = std::move(kc.merged);
-    kc.merged.clear();
-    kc.lay_out(laid, off[range.lo], off[range.hi]);
+    kc.lay_out(kc.merged, nl.offsets()[range.lo], nl.offsets()[range.hi]);
   }
   law_over_kept<E>(arr, prm, ctx.dt, kc, *buf.blocks[me]);
   kc.generation = nl.generation(), kc.lo = range.lo, kc.hi = range.hi, kc.evaluation = buf.evaluations;
@@ -309,8 +306,9 @@ void pair_kernel_frictional_step(Particles& p, NeighborList& nl, const ContactPa
   // (OpenMP free to change it, or a step called inside a parallel region), whose lists would
   // not be the threads'.
   const bool keep = !ctx.active && !omp_get_dynamic() && !omp_in_parallel();
-  // Settled since (held 0), the kept lists still hold what the pair arrays now do.
-  const bool kept_before = keep && (buf.held == 0 || buf.held == team) && kept_lists_hold(buf, nl, team);
+  // (Settled since, held 0, the kept lists still hold what the pair arrays now do; a team of
+  // another size finds some list of another split or evaluation.)
+  const bool kept_before = keep && kept_lists_hold(buf, nl, team);
   if (!kept_before) buf.settle(nl);
   parallel_team(m, [&](std::size_t me, std::size_t t) {
     frictional_step_part<E>(p, nl, prm, ctx, buf, me, t, keep, kept_before);

@@ -59,9 +59,7 @@ void KeptContacts::edit(const std::uint32_t* now, std::size_t count, const Conta
         merge(d * kBlock, used[d], q, r);
         q = r;
       }
-      const std::vector<KeptContact> all = std::move(merged);
-      merged.clear();
-      return lay_out(all, first_pair[0], first_pair[blocks()]);
+      return lay_out(merged, first_pair[0], first_pair[blocks()]);  // reads `merged`, writes the slots
     }
     merge(s0, u, c, e);
     for (std::size_t m = 0; m < merged.size(); ++m) put(s0 + m, merged[m]);

@@ -42,8 +42,8 @@ class World {
   Particles& particles() { return p_; }
   const Particles& particles() const { return p_; }
   const std::vector<Wall>& walls() const { return walls_; }
-  // The pair arrays (histories, touch flags, forces) as of the last force evaluation: the step
-  // keeps contacts elsewhere while nothing looks (PairForceBuffer::kept), and these calls write
+  // The list with its histories and touch flags as of the last force evaluation: the step keeps
+  // contacts' histories elsewhere while nothing looks (PairForceBuffer::kept), and this writes
   // them back first (a pass over the pairs; a step after it goes on as before).
   const NeighborList& neighbors() const {
     settle_pairs();
@@ -52,10 +52,7 @@ class World {
   const std::vector<WallLoad>& wall_loads() const { return loads_; }
   const WallHistory& wall_history() const { return wall_hist_; }
   const StageTimers& timers() const { return timers_; }
-  const PairForceBuffer& pair_forces() const {
-    settle_pairs();
-    return pair_buf_;
-  }
+  const PairForceBuffer& pair_forces() const { return pair_buf_; }  // forces are kept by pair
   const Sleep& sleep() const { return sleep_; }
   // From now on every grain is stepped and every contact computed, as in a run without sleeping:
   // what the frozen contacts held is computed again from positions and histories. For measuring
